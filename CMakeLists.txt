@@ -1,0 +1,73 @@
+cmake_minimum_required(VERSION 3.25)
+project(pgbench VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PGBENCH_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
+option(PGBENCH_BUILD_TESTS "Build the Catch2 test suite" ON)
+set(PGBENCH_SANITIZE "" CACHE STRING "Sanitizers: '', 'address;undefined' or 'thread'")
+
+# Every dependency comes from a Debian 12 package; name the package when one is missing.
+macro(pgbench_require pkg apt)
+  find_package(${pkg} ${ARGN} QUIET)
+  if(NOT ${pkg}_FOUND)
+    message(FATAL_ERROR "pgbench needs ${pkg}: install it with `apt-get install ${apt}` "
+                        "(or run scripts/install-deps.sh)")
+  endif()
+endmacro()
+pgbench_require(Eigen3 libeigen3-dev 3.3 NO_MODULE)
+pgbench_require(CLI11 libcli11-dev)
+pgbench_require(nlohmann_json nlohmann-json3-dev 3.10)
+pgbench_require(spdlog libspdlog-dev)
+find_package(Threads REQUIRED)
+
+set(PGBENCH_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
+                     -Wnon-virtual-dtor -Wold-style-cast)
+if(PGBENCH_WERROR)
+  list(APPEND PGBENCH_WARNINGS -Werror)
+endif()
+if(PGBENCH_SANITIZE)
+  string(REPLACE ";" "," _san "${PGBENCH_SANITIZE}")
+  add_compile_options(-fsanitize=${_san} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${_san})
+endif()
+
+# Build provenance for the result files' `context` block.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE PGBENCH_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT PGBENCH_GIT_COMMIT)
+  set(PGBENCH_GIT_COMMIT "unknown")
+endif()
+configure_file(src/core/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/pgbench/build_info.hpp)
+
+file(GLOB PGBENCH_CORE_SOURCES CONFIGURE_DEPENDS
+     src/core/*.cpp src/config/*.cpp src/plant/*.cpp src/policy/*.cpp src/estimators/*.cpp
+     src/updaters/*.cpp src/experiment/*.cpp src/runner/*.cpp src/stats/*.cpp src/io/*.cpp
+     src/cli/*.cpp src/registry.cpp)
+add_library(pgbench_core STATIC ${PGBENCH_CORE_SOURCES})
+target_include_directories(pgbench_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)
+target_compile_options(pgbench_core PRIVATE ${PGBENCH_WARNINGS})
+target_link_libraries(pgbench_core PUBLIC Eigen3::Eigen CLI11::CLI11 nlohmann_json::nlohmann_json
+                                          spdlog::spdlog Threads::Threads)
+target_compile_definitions(pgbench_core PUBLIC PGBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(pgbench src/main.cpp)
+target_compile_options(pgbench PRIVATE ${PGBENCH_WARNINGS})
+target_link_libraries(pgbench PRIVATE pgbench_core)
+
+add_executable(pgbench_bench bench/bench_main.cpp)
+target_compile_options(pgbench_bench PRIVATE ${PGBENCH_WARNINGS})
+target_link_libraries(pgbench_bench PRIVATE pgbench_core)
+
+if(PGBENCH_BUILD_TESTS)
+  pgbench_require(Catch2 catch2 2.13)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages pgbench needs, only those that are missing.
+#   scripts/install-deps.sh          build and test dependencies
+#   scripts/install-deps.sh --report also gnuplot-nox, for the figures of `pgbench report`
+set -euo pipefail
+pkgs=(build-essential cmake git libeigen3-dev libcli11-dev nlohmann-json3-dev libspdlog-dev catch2)
+[[ "${1:-}" == "--report" ]] && pkgs+=(gnuplot-nox)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "install-deps: installing ${missing[*]}" >&2
+  SUDO=""
+  [[ $(id -u) -ne 0 ]] && SUDO=sudo
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "install-deps: all packages present" >&2
+fi

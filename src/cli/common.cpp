@@ -1,0 +1,103 @@
+#include "cli/common.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "config/load.hpp"
+#include "core/error.hpp"
+
+namespace pgbench::cli {
+namespace {
+std::vector<std::string> g_argv;
+
+constexpr std::array kCommands{
+    Command{"train", "learn a controller with an estimator/updater pair over parallel repeats", setup_train},
+    Command{"evaluate", "test a fixed controller on the paper's test protocol", setup_evaluate},
+    Command{"simulate", "run one episode of a fixed controller and print its trajectory", setup_simulate},
+    Command{"estimate", "estimate the gradient repeatedly at a fixed controller (mean, covariance, dump)",
+            setup_estimate},
+    Command{"validate", "check a preset (and --set overrides) without running it", setup_validate},
+    Command{"config", "print the resolved configuration, or the reference of every key", setup_config},
+    Command{"list", "list the registered plants, estimators and updaters", setup_list},
+};
+}  // namespace
+
+std::span<const Command> commands() { return kCommands; }
+
+void add_config_options(CLI::App& app, ConfigOptions& o) {
+  app.add_option("--preset", o.preset, "JSON preset file (keys: docs/presets.md)");
+  app.add_option("--set", o.sets, "override a key, e.g. --set plant.noise_level=0.05 (repeatable)")
+      ->take_all()
+      ->expected(1);
+}
+
+Config build_config(const ConfigOptions& o, const std::function<void(Config&)>& apply_flags) {
+  Config cfg = load_config(o.preset, o.sets);
+  if (apply_flags) apply_flags(cfg);
+  resolve(cfg);
+  validate(cfg);
+  return cfg;
+}
+
+std::array<double, 4> parse_four(const std::string& text, const std::string& flag) {
+  std::array<double, 4> v{};
+  std::size_t count = 0;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    double x = 0.0;
+    const char* b = item.data();
+    const char* e = b + item.size();
+    while (b < e && *b == ' ') ++b;
+    const auto res = std::from_chars(b, e, x);
+    if (res.ec != std::errc() || res.ptr != e || !std::isfinite(x) || count >= 4)
+      throw ConfigError(flag + " " + text + ": expected four finite numbers separated by commas");
+    v[count++] = x;
+  }
+  if (count != 4) throw ConfigError(flag + " " + text + ": expected four finite numbers separated by commas");
+  return v;
+}
+
+Vec4 parse_gains(const std::string& text) {
+  const auto g = parse_four(text, "--gains");
+  return Vec4(g[0], g[1], g[2], g[3]);
+}
+
+std::vector<State> read_starts_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw IoError("cannot read " + path);
+  std::string line;
+  if (!std::getline(in, line)) throw ConfigError(path + ": empty file (expected a header)");
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line != "angle,angular_velocity,position,velocity")
+    throw ConfigError(path + ":1: expected the header angle,angular_velocity,position,velocity");
+  std::vector<State> starts;
+  int lineno = 1;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    try {
+      starts.push_back(parse_four(line, "row"));
+    } catch (const ConfigError&) {
+      throw ConfigError(path + ":" + std::to_string(lineno) + ": expected four finite numbers, got \"" + line + "\"");
+    }
+  }
+  if (starts.empty()) throw ConfigError(path + ": no start states");
+  return starts;
+}
+
+void set_argv(int argc, char** argv) { g_argv.assign(argv, argv + argc); }
+
+RunContext make_context(int threads) {
+  RunContext c;
+  c.argv = g_argv;
+  c.threads = threads;
+  c.started_utc = utc_now_iso8601();
+  return c;
+}
+
+}  // namespace pgbench::cli

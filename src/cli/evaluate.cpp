@@ -1,0 +1,98 @@
+// pgbench evaluate: the paper's test protocol for a fixed controller.
+#include <chrono>
+#include <memory>
+#include <spdlog/spdlog.h>
+
+#include "cli/common.hpp"
+#include "config/load.hpp"
+#include "experiment/evaluate.hpp"
+#include "experiment/learn.hpp"
+#include "io/output.hpp"
+#include "registry.hpp"
+#include "stats/stats.hpp"
+
+namespace pgbench::cli {
+namespace {
+
+struct EvaluateOptions {
+  ConfigOptions config;
+  std::string gains, starts_file, format = "json", output = "-";
+  int episodes = 50, steps = 500;
+  double noise = 0.0;
+  std::uint64_t seed = 1;
+  bool no_clip = false;
+};
+
+void run_evaluate(const EvaluateOptions& o, const CLI::App& sub) {
+  const Config cfg = build_config(o.config, [&](Config& c) {
+    if (sub.count("--episodes")) c.protocol.test_episodes = o.episodes;
+    if (sub.count("--steps")) c.protocol.test_steps = o.steps;
+    if (sub.count("--noise")) c.plant.noise_level = o.noise;
+    if (sub.count("--seed")) c.protocol.seed = o.seed;
+    if (o.no_clip) c.plant.clip_force = false;
+  });
+  const Vec4 gains = parse_gains(o.gains);
+  TestSet test = make_test_set(cfg.protocol, 0);
+  if (!o.starts_file.empty()) {
+    test.starts = read_starts_csv(o.starts_file);
+    test.noise_seeds.clear();
+    for (std::size_t i = 0; i < test.starts.size(); ++i)
+      test.noise_seeds.push_back(derive_seed(cfg.protocol.seed, {0, kStreamTestNoise, i}));
+  }
+  check_writable(o.output);
+
+  const auto plant = make_plant(cfg.plant);
+  const auto t0 = std::chrono::steady_clock::now();
+  const EvalResult r = evaluate_controller(*plant, gains, test.starts, test.noise_seeds, cfg.protocol.test_steps);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  std::string text;
+  if (o.format == "csv") {
+    text = "episode,angle,angular_velocity,position,velocity,cost,length,failed\n";
+    for (std::size_t i = 0; i < r.costs.size(); ++i) {
+      text += std::to_string(i);
+      for (double v : test.starts[i]) text += "," + format_double(v);
+      text += "," + format_double(r.costs[i]) + "," + std::to_string(r.lengths[i]) + "," +
+              (r.failed[i] ? "true" : "false") + "\n";
+    }
+  } else {
+    Json j;
+    RunContext ctx = make_context(1);
+    ctx.wall_time_s = secs;
+    j["context"] = context_json(ctx);
+    j["config"] = to_json(cfg);
+    j["gains"] = {gains[0], gains[1], gains[2], gains[3]};
+    j["mean_cost"] = r.mean_cost;
+    j["std_cost"] = stddev(r.costs);
+    j["failures"] = r.failures;
+    j["costs"] = r.costs;
+    j["lengths"] = r.lengths;
+    Json starts = Json::array();
+    for (const auto& s : test.starts) starts.push_back(s);
+    j["starts"] = starts;
+    text = dump_json(j);
+  }
+  write_output(o.output, text);
+  spdlog::info("evaluate: mean cost {:.2f} over {} episodes of {} steps ({} failed), {:.3f} s", r.mean_cost,
+               r.costs.size(), cfg.protocol.test_steps, r.failures, secs);
+}
+
+}  // namespace
+
+void setup_evaluate(CLI::App& sub) {
+  auto o = std::make_shared<EvaluateOptions>();
+  sub.add_option("--gains", o->gains, "controller gains theta (angle, angular velocity, position, velocity)")
+      ->required();
+  sub.add_option("--episodes", o->episodes, "test episodes M (protocol.test_episodes, default 50)");
+  sub.add_option("--steps", o->steps, "steps per episode N (protocol.test_steps, default 500)");
+  sub.add_option("--seed", o->seed, "root seed of the test set (protocol.seed; repeat 0's test set of train)");
+  sub.add_option("--starts", o->starts_file, "CSV of start states (header angle,angular_velocity,position,velocity)");
+  sub.add_option("--noise", o->noise, "plant noise level (plant.noise_level)");
+  sub.add_flag("--no-clip", o->no_clip, "unbounded force (plant.clip_force = false)");
+  sub.add_option("--format", o->format, "json or csv")->check(CLI::IsMember({"json", "csv"}));
+  sub.add_option("-o,--output", o->output, "output file, - for stdout");
+  add_config_options(sub, o->config);
+  sub.callback([o, &sub] { run_evaluate(*o, sub); });
+}
+
+}  // namespace pgbench::cli

@@ -1,0 +1,47 @@
+// pgbench validate, config and list: inspecting presets and the registry.
+#include <iostream>
+#include <memory>
+
+#include "cli/common.hpp"
+#include "config/load.hpp"
+#include "io/output.hpp"
+#include "registry.hpp"
+
+namespace pgbench::cli {
+
+void setup_validate(CLI::App& sub) {
+  auto o = std::make_shared<ConfigOptions>();
+  sub.add_option("preset", o->preset, "preset file to check")->required();
+  sub.add_option("--set", o->sets, "override a key (repeatable)")->take_all()->expected(1);
+  sub.callback([o] {
+    build_config(*o, {});
+    std::cout << o->preset << ": ok\n";
+  });
+}
+
+void setup_config(CLI::App& sub) {
+  auto o = std::make_shared<ConfigOptions>();
+  auto reference = std::make_shared<bool>(false);
+  add_config_options(sub, *o);
+  sub.add_flag("--reference", *reference, "print the Markdown reference of every key (docs/presets.md)");
+  sub.callback([o, reference] {
+    if (*reference) {
+      std::cout << config_reference_markdown();
+      return;
+    }
+    std::cout << dump_json(to_json(build_config(*o, {})));
+  });
+}
+
+void setup_list(CLI::App& sub) {
+  sub.callback([] {
+    std::cout << "plants:\n";
+    for (const auto& e : plant_table()) std::cout << "  " << e.name << "  " << e.description << "\n";
+    std::cout << "estimators (--method):\n";
+    for (const auto& e : estimator_table()) std::cout << "  " << e.name << "  " << e.description << "\n";
+    std::cout << "updaters (--update):\n";
+    for (const auto& e : updater_table()) std::cout << "  " << e.name << "  " << e.description << "\n";
+  });
+}
+
+}  // namespace pgbench::cli

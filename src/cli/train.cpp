@@ -1,0 +1,79 @@
+// pgbench train: the paper's learning protocol over parallel repeats.
+#include <chrono>
+#include <memory>
+#include <spdlog/spdlog.h>
+
+#include "cli/common.hpp"
+#include "config/load.hpp"
+#include "experiment/train.hpp"
+#include "io/results.hpp"
+#include "runner/progress.hpp"
+#include "runner/thread_pool.hpp"
+
+namespace pgbench::cli {
+namespace {
+
+struct TrainOptions {
+  ConfigOptions config;
+  std::string method, update, output = "results.json", csv;
+  int seeds = 20, episodes = 50000, threads = 0;
+  std::uint64_t seed = 1;
+  double lr = 0.0, noise = 0.0;
+  bool no_clip = false;
+};
+
+std::string level_text(const std::optional<int>& e) { return e ? std::to_string(*e) : "-"; }
+
+void run_train(const TrainOptions& o, const CLI::App& sub) {
+  const Config cfg = build_config(o.config, [&](Config& c) {
+    if (sub.count("--method")) c.estimator.method = o.method;
+    if (sub.count("--update")) c.updater.name = o.update;
+    if (sub.count("--seeds")) c.protocol.repeats = o.seeds;
+    if (sub.count("--episodes")) c.protocol.episodes = o.episodes;
+    if (sub.count("--seed")) c.protocol.seed = o.seed;
+    if (sub.count("--lr")) c.updater.lr = o.lr;
+    if (sub.count("--noise")) c.plant.noise_level = o.noise;
+    if (o.no_clip) c.plant.clip_force = false;
+  });
+  check_writable(o.output);
+  if (!o.csv.empty()) check_writable(o.csv);
+  const int threads = o.threads > 0 ? o.threads : hardware_threads();
+  RunContext ctx = make_context(threads);
+
+  spdlog::info("train: {}-{}, {} repeats x {} episodes on {} threads", cfg.estimator.method, cfg.updater.name,
+               cfg.protocol.repeats, cfg.protocol.episodes, threads);
+  Progress progress("train", static_cast<std::size_t>(cfg.protocol.repeats),
+                    static_cast<std::int64_t>(cfg.protocol.repeats) * cfg.protocol.episodes);
+  const TrainOutput out = train(cfg, threads, &progress);
+  ctx.wall_time_s = progress.elapsed_s();
+
+  write_output(o.output, dump_json(train_result_json(cfg, out, ctx)));
+  if (!o.csv.empty()) write_output(o.csv, train_curves_csv(out));
+  int diverged = 0;
+  for (const auto& r : out.runs) diverged += r.diverged ? 1 : 0;
+  const auto& s = out.summary;
+  spdlog::info("train: initial {:.1f}, best {:.1f} at episode {}, episodes to -120: {}, to -80: {}{}; {:.1f} s",
+               s.initial, s.best, s.best_episode, level_text(s.to_120), level_text(s.to_80),
+               diverged ? fmt::format(", {} diverged", diverged) : "", ctx.wall_time_s);
+}
+
+}  // namespace
+
+void setup_train(CLI::App& sub) {
+  auto o = std::make_shared<TrainOptions>();
+  sub.add_option("--method", o->method, "gradient estimator: fd, vpg or enac (estimator.method)");
+  sub.add_option("--update", o->update, "update rule: gd, rprop, irprop- or irprop+ (updater.name)");
+  sub.add_option("--seeds", o->seeds, "independent repeats (protocol.repeats, default 20)");
+  sub.add_option("--episodes", o->episodes, "training episodes per repeat (protocol.episodes, default 50000)");
+  sub.add_option("--seed", o->seed, "root seed (protocol.seed, default 1)");
+  sub.add_option("--lr", o->lr, "gd learning rate (updater.lr; default: the paper's rate for the method)");
+  sub.add_option("--noise", o->noise, "plant noise level (plant.noise_level)");
+  sub.add_flag("--no-clip", o->no_clip, "unbounded force (plant.clip_force = false)");
+  sub.add_option("--threads", o->threads, "worker threads (default: all cores); results do not depend on it");
+  sub.add_option("-o,--output", o->output, "result JSON file, - for stdout (default results.json)");
+  sub.add_option("--csv", o->csv, "also write the learning curves as long-format CSV");
+  add_config_options(sub, o->config);
+  sub.callback([o, &sub] { run_train(*o, sub); });
+}
+
+}  // namespace pgbench::cli

@@ -1,0 +1,393 @@
+#include "config/load.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace pgbench {
+namespace {
+
+std::string format_number(double x) {
+  std::ostringstream os;
+  os.precision(15);
+  os << x;
+  return os.str();
+}
+
+std::string range_text(const Range& r) {
+  std::string s;
+  if (r.lo) s += (r.lo_open ? "> " : ">= ") + format_number(*r.lo);
+  if (r.hi) s += std::string(s.empty() ? "" : " and ") + (r.hi_open ? "< " : "<= ") + format_number(*r.hi);
+  return s;
+}
+
+bool in_range(double x, const Range& r) {
+  if (r.lo && (r.lo_open ? !(x > *r.lo) : !(x >= *r.lo))) return false;
+  if (r.hi && (r.hi_open ? !(x < *r.hi) : !(x <= *r.hi))) return false;
+  return true;
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+// --- to JSON -------------------------------------------------------------------------------
+struct ToJson {
+  Json* out;
+  template <class T> void field(const char* k, T& x, const char*, const char*, const Range&) {
+    (*out)[k] = x;
+  }
+  void field(const char* k, std::optional<double>& x, const char*, const char*, const Range&) {
+    if (x)
+      (*out)[k] = *x;
+    else
+      (*out)[k] = nullptr;
+  }
+  void flag(const char* k, bool& x, const char*) { (*out)[k] = x; }
+  void choice(const char* k, std::string& x, const std::vector<std::string>&, const char*) {
+    (*out)[k] = x;
+  }
+  void vec4(const char* k, std::array<double, 4>& x, const char*, const char*, const Range&) {
+    (*out)[k] = x;
+  }
+  template <class S> void section(const char* k, S& s, const char*) {
+    Json sub = Json::object();
+    ToJson inner{&sub};
+    describe(s, inner);
+    (*out)[k] = std::move(sub);
+  }
+};
+
+// --- from JSON (strict) --------------------------------------------------------------------
+struct FromJson {
+  const Json* in;
+  std::string path;    // JSON pointer of `in`
+  std::string source;  // for messages
+  std::vector<std::string> keys{};
+
+  [[noreturn]] void fail(const std::string& key, const std::string& msg) const {
+    throw ConfigError(source + ": " + path + "/" + key + ": " + msg);
+  }
+  const Json* find(const char* k) {
+    keys.emplace_back(k);
+    auto it = in->find(k);
+    return it == in->end() ? nullptr : &*it;
+  }
+  double number(const char* k, const Json& j) const {
+    if (!j.is_number()) fail(k, std::string("expected a number, got ") + j.type_name());
+    const double x = j.get<double>();
+    if (!std::isfinite(x)) fail(k, "expected a finite number");
+    return x;
+  }
+  void field(const char* k, double& x, const char*, const char*, const Range&) {
+    if (const Json* j = find(k)) x = number(k, *j);
+  }
+  void field(const char* k, std::optional<double>& x, const char*, const char*, const Range&) {
+    if (const Json* j = find(k)) {
+      if (j->is_null())
+        x.reset();
+      else
+        x = number(k, *j);
+    }
+  }
+  void field(const char* k, int& x, const char*, const char*, const Range&) {
+    if (const Json* j = find(k)) {
+      const double d = number(k, *j);
+      if (d != std::floor(d) || std::abs(d) > 2147483647.0) fail(k, "expected an integer, got " + j->dump());
+      x = static_cast<int>(d);
+    }
+  }
+  void field(const char* k, std::uint64_t& x, const char*, const char*, const Range&) {
+    if (const Json* j = find(k)) {
+      if (j->is_number_unsigned())
+        x = j->get<std::uint64_t>();
+      else if (j->is_number_integer() && j->get<std::int64_t>() >= 0)
+        x = static_cast<std::uint64_t>(j->get<std::int64_t>());
+      else
+        fail(k, "expected a non-negative integer, got " + j->dump());
+    }
+  }
+  void flag(const char* k, bool& x, const char*) {
+    if (const Json* j = find(k)) {
+      if (!j->is_boolean()) fail(k, std::string("expected true or false, got ") + j->dump());
+      x = j->get<bool>();
+    }
+  }
+  void choice(const char* k, std::string& x, const std::vector<std::string>& choices, const char*) {
+    if (const Json* j = find(k)) {
+      if (!j->is_string()) fail(k, std::string("expected a string, got ") + j->type_name());
+      const auto s = j->get<std::string>();
+      if (std::find(choices.begin(), choices.end(), s) == choices.end()) {
+        const std::string hint = did_you_mean(s, choices);
+        fail(k, "unknown value \"" + s + "\"" + (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") +
+                    "; choose one of: " + join(choices));
+      }
+      x = s;
+    }
+  }
+  void vec4(const char* k, std::array<double, 4>& x, const char*, const char*, const Range&) {
+    if (const Json* j = find(k)) {
+      if (!j->is_array() || j->size() != 4) fail(k, "expected an array of 4 numbers, got " + j->dump());
+      for (std::size_t i = 0; i < 4; ++i) {
+        const Json& e = (*j)[i];
+        if (!e.is_number() || !std::isfinite(e.get<double>()))
+          throw ConfigError(source + ": " + path + "/" + k + "/" + std::to_string(i) + ": expected a finite number, got " + e.dump());
+        x[i] = e.get<double>();
+      }
+    }
+  }
+  template <class S> void section(const char* k, S& s, const char*) {
+    if (const Json* j = find(k)) {
+      if (!j->is_object()) fail(k, std::string("expected an object, got ") + j->type_name());
+      FromJson inner{j, path + "/" + k, source};
+      describe(s, inner);
+      inner.reject_unknown();
+    }
+  }
+  void reject_unknown() const {
+    for (auto it = in->begin(); it != in->end(); ++it) {
+      if (std::find(keys.begin(), keys.end(), it.key()) != keys.end()) continue;
+      if (path.empty() && (it.key() == "$schema" || it.key() == "description")) continue;
+      const std::string hint = did_you_mean(it.key(), keys);
+      throw ConfigError(source + ": " + path + "/" + it.key() + ": unknown key" +
+                        (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
+    }
+  }
+};
+
+// --- validation ----------------------------------------------------------------------------
+struct Validate {
+  std::string path;
+  template <class T> void field(const char* k, T& x, const char*, const char*, const Range& r) {
+    check(k, static_cast<double>(x), r);
+  }
+  void field(const char* k, std::optional<double>& x, const char*, const char*, const Range& r) {
+    if (x) check(k, *x, r);
+  }
+  void check(const char* k, double x, const Range& r) const {
+    if (!std::isfinite(x)) throw ConfigError(path + "/" + k + ": expected a finite number");
+    if (!in_range(x, r))
+      throw ConfigError(path + "/" + k + ": " + format_number(x) + " is out of range (must be " + range_text(r) + ")");
+  }
+  void flag(const char*, bool&, const char*) {}
+  void choice(const char* k, std::string& x, const std::vector<std::string>& choices, const char*) {
+    if (std::find(choices.begin(), choices.end(), x) == choices.end())
+      throw ConfigError(path + "/" + k + ": unknown value \"" + x + "\"; choose one of: " + join(choices));
+  }
+  void vec4(const char* k, std::array<double, 4>& x, const char*, const char*, const Range& r) {
+    for (std::size_t i = 0; i < 4; ++i) check((std::string(k) + "/" + std::to_string(i)).c_str(), x[i], r);
+  }
+  template <class S> void section(const char* k, S& s, const char*) {
+    Validate inner{path + "/" + k};
+    describe(s, inner);
+  }
+};
+
+// --- reference documentation ---------------------------------------------------------------
+struct DocWriter {
+  std::string path;
+  std::ostringstream* os;
+  const Json* defaults;
+  template <class T> void field(const char* k, T&, const char* unit, const char* doc, const Range& r) {
+    row(k, "number", unit, doc, range_text(r));
+  }
+  void field(const char* k, int&, const char* unit, const char* doc, const Range& r) {
+    row(k, "integer", unit, doc, range_text(r));
+  }
+  void field(const char* k, std::uint64_t&, const char* unit, const char* doc, const Range&) {
+    row(k, "integer", unit, doc, ">= 0");
+  }
+  void field(const char* k, std::optional<double>&, const char* unit, const char* doc, const Range& r) {
+    row(k, "number or null", unit, doc, range_text(r));
+  }
+  void flag(const char* k, bool&, const char* doc) { row(k, "boolean", "", doc, ""); }
+  void choice(const char* k, std::string&, const std::vector<std::string>& choices, const char* doc) {
+    row(k, "string", "", doc, "one of " + join(choices));
+  }
+  void vec4(const char* k, std::array<double, 4>&, const char* unit, const char* doc, const Range& r) {
+    row(k, "4 numbers", unit, doc, range_text(r));
+  }
+  void row(const char* k, const std::string& type, const std::string& unit, const std::string& doc,
+           const std::string& range) {
+    const std::string ptr = path + "/" + k;
+    const Json& d = defaults->at(Json::json_pointer(ptr));
+    *os << "| `" << ptr << "` | " << type << " | " << (unit.empty() ? "" : unit) << " | `" << d.dump()
+        << "` | " << (range.empty() ? "" : range) << " | " << doc << " |\n";
+  }
+  template <class S> void section(const char* k, S& s, const char* doc) {
+    *os << "\n### `" << path << "/" << k << "`: " << doc << "\n\n"
+        << "| key | type | unit | default | allowed | meaning |\n|---|---|---|---|---|---|\n";
+    DocWriter inner{path + "/" + k, os, defaults};
+    describe(s, inner);
+  }
+};
+
+// Collects the JSON pointers of all leaves, for "did you mean" on --set paths.
+struct Leaves {
+  std::string path;
+  std::vector<std::string>* out;
+  template <class T> void field(const char* k, T&, const char*, const char*, const Range&) { add(k); }
+  void flag(const char* k, bool&, const char*) { add(k); }
+  void choice(const char* k, std::string&, const std::vector<std::string>&, const char*) { add(k); }
+  void vec4(const char* k, std::array<double, 4>&, const char*, const char*, const Range&) { add(k); }
+  void add(const char* k) { out->push_back(path + "/" + k); }
+  template <class S> void section(const char* k, S& s, const char*) {
+    Leaves inner{path + "/" + k, out};
+    describe(s, inner);
+  }
+};
+
+}  // namespace
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string did_you_mean(const std::string& key, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_d = std::numeric_limits<std::size_t>::max();
+  for (const auto& c : candidates) {
+    const std::size_t d = edit_distance(key, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  // accept a suggestion within a third of the key's length (at least 2 edits)
+  return best_d <= std::max<std::size_t>(2, key.size() / 3) ? best : std::string();
+}
+
+Json to_json(const Config& cfg) {
+  Json j = Json::object();
+  ToJson v{&j};
+  describe(const_cast<Config&>(cfg), v);  // describe() only reads through ToJson
+  return j;
+}
+
+void apply_json(const Json& j, Config& cfg, const std::string& source) {
+  if (!j.is_object()) throw ConfigError(source + ": the top level must be a JSON object");
+  FromJson v{&j, "", source};
+  describe(cfg, v);
+  v.reject_unknown();
+}
+
+Json parse_json_text(const std::string& text, const std::string& source) {
+  try {
+    return Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    // locate the byte offset as line:column
+    std::size_t line = 1, col = 1;
+    const std::size_t end = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+    for (std::size_t i = 0; i < end; ++i) {
+      if (text[i] == '\n') {
+        ++line;
+        col = 1;
+      } else {
+        ++col;
+      }
+    }
+    std::string what = e.what();
+    const auto pos = what.find("syntax error");
+    throw ConfigError(source + ":" + std::to_string(line) + ":" + std::to_string(col) + ": malformed JSON: " +
+                      (pos == std::string::npos ? what : what.substr(pos)));
+  }
+}
+
+Json read_json_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError("cannot read " + path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_json_text(ss.str(), path);
+}
+
+void apply_set(const std::string& assignment, Config& cfg) {
+  const auto eq = assignment.find('=');
+  const std::string source = "--set " + assignment;
+  if (eq == std::string::npos || eq == 0) throw ConfigError(source + ": expected key=value");
+  std::string key = assignment.substr(0, eq);
+  const std::string value = assignment.substr(eq + 1);
+  std::string ptr = key[0] == '/' ? key : "/" + key;
+  if (key[0] != '/') std::replace(ptr.begin(), ptr.end(), '.', '/');
+
+  std::vector<std::string> leaves;
+  Leaves collect{"", &leaves};
+  describe(cfg, collect);
+  if (std::find(leaves.begin(), leaves.end(), ptr) == leaves.end()) {
+    const std::string hint = did_you_mean(ptr, leaves);
+    throw ConfigError(source + ": " + ptr + ": unknown key" + (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
+  }
+  Json v;
+  try {
+    v = Json::parse(value);
+  } catch (const Json::parse_error&) {
+    v = value;  // a bare word is a string
+  }
+  Json patch = Json::object();
+  patch[Json::json_pointer(ptr)] = v;
+  apply_json(patch, cfg, source);
+}
+
+void resolve(Config& cfg) {
+  if (!cfg.updater.lr) {
+    const std::string& m = cfg.estimator.method;
+    cfg.updater.lr = m == "fd" ? 0.001 : m == "enac" ? 0.01 : 0.2;
+  }
+}
+
+void validate(Config& cfg) {
+  Validate v{""};
+  describe(cfg, v);
+  const auto& p = cfg.plant;
+  if (p.target_angle >= p.fail_angle) throw ConfigError("/plant/target_angle: must be below /plant/fail_angle");
+  if (p.target_position >= p.fail_position)
+    throw ConfigError("/plant/target_position: must be below /plant/fail_position");
+  for (std::size_t i = 0; i < 4; ++i)
+    if (cfg.init.low[i] > cfg.init.high[i])
+      throw ConfigError("/init/low/" + std::to_string(i) + ": must not exceed /init/high/" + std::to_string(i));
+  for (std::size_t i = 0; i < 4; ++i)
+    if (cfg.init.stab_low[i] > cfg.init.stab_high[i])
+      throw ConfigError("/init/stab_low/" + std::to_string(i) + ": must not exceed /init/stab_high/" + std::to_string(i));
+  const auto& r = cfg.updater.rprop;
+  if (r.delta_min > r.delta_max) throw ConfigError("/updater/rprop/delta_min: must not exceed /updater/rprop/delta_max");
+  if (r.delta0 < r.delta_min || r.delta0 > r.delta_max)
+    throw ConfigError("/updater/rprop/delta0: must lie in [delta_min, delta_max]");
+  if (cfg.policy.sigma < cfg.policy.sigma_min && cfg.policy.learn_sigma)
+    throw ConfigError("/policy/sigma: must not be below /policy/sigma_min when learn_sigma is true");
+}
+
+Config load_config(const std::string& preset_path, const std::vector<std::string>& sets) {
+  Config cfg;
+  if (!preset_path.empty()) apply_json(read_json_file(preset_path), cfg, preset_path);
+  for (const auto& s : sets) apply_set(s, cfg);
+  return cfg;
+}
+
+std::string config_reference_markdown() {
+  Config cfg;
+  resolve(cfg);
+  cfg.updater.lr.reset();
+  const Json defaults = to_json(cfg);
+  std::ostringstream os;
+  DocWriter w{"", &os, &defaults};
+  describe(cfg, w);
+  return os.str();
+}
+
+}  // namespace pgbench

@@ -1,0 +1,64 @@
+// Episodic natural actor-critic (Section II-C): regress each episode's return on
+// [sum_t grad log pi(u_t | x_t), 1]; the policy part of the solution is the natural gradient,
+// the last entry the estimated expected return J. The normal equations get a small relative
+// ridge (enac.ridge times the mean diagonal of X^T X) and are solved by a rank-revealing
+// complete orthogonal decomposition, so a rank-deficient batch gives the minimum-norm answer.
+#include <Eigen/QR>
+
+#include "estimators/factories.hpp"
+
+namespace pgbench {
+namespace {
+
+class EnacEstimator final : public Estimator {
+ public:
+  explicit EnacEstimator(const Config& cfg)
+      : ridge_(cfg.estimator.enac.ridge),
+        learn_sigma_(cfg.policy.learn_sigma),
+        sigma_(cfg.policy.sigma),
+        n_episodes_(cfg.protocol.episodes_per_update),
+        scale_(gradient_scale(cfg.estimator.scale, n_episodes_, cfg.protocol.train_steps, false)) {}
+
+  int episodes() const override { return n_episodes_; }
+  bool stochastic() const override { return true; }
+
+  std::vector<EpisodeSpec> design(const Vec& params, const EpisodeSource& source) const override {
+    return design_on_policy(params, sigma_, n_episodes_, source);
+  }
+
+  GradientEstimate estimate(const Vec& params, std::span<const EpisodeSpec>,
+                            std::span<const Trajectory> batch) const override {
+    const Vec4 gains = gains_of(params);
+    const double sigma = sigma_of(params, sigma_);
+    const Eigen::Index d = learn_sigma_ ? 5 : 4;
+    const auto s = static_cast<Eigen::Index>(batch.size());
+    Eigen::MatrixXd x(s, d + 1);
+    Eigen::VectorXd y(s);
+    for (Eigen::Index p = 0; p < s; ++p) {
+      const Trajectory& tr = batch[static_cast<std::size_t>(p)];
+      x.row(p).head(d) = episode_score(tr, gains, sigma, learn_sigma_).transpose();
+      x(p, d) = 1.0;
+      y(p) = tr.ret;
+    }
+    Eigen::MatrixXd xtx = x.transpose() * x;
+    const double lambda = ridge_ * xtx.diagonal().mean();
+    xtx.diagonal().array() += lambda;
+    const Eigen::VectorXd beta = xtx.completeOrthogonalDecomposition().solve(x.transpose() * y);
+    return {beta.head(d) * scale_, beta(d)};
+  }
+
+ private:
+  double ridge_;
+  bool learn_sigma_;
+  double sigma_;
+  int n_episodes_;
+  double scale_;
+};
+
+}  // namespace
+
+std::unique_ptr<Estimator> make_enac_estimator(const Config& cfg) {
+  return std::make_unique<EnacEstimator>(cfg);
+}
+
+}  // namespace pgbench

@@ -1,0 +1,94 @@
+// 'Vanilla' policy gradient with the paper's optimal baseline (Section II-B, algorithm box):
+//   G_{p,t} = sum_{h<=t} grad log pi(u_h | x_h)                     (per episode p)
+//   b_i^t   = sum_p G_{p,t,i}^2 r_{p,t} / sum_p G_{p,t,i}^2           (per component i, step t)
+//   g_i     = scale * sum_p sum_t G_{p,t,i} (r_{p,t} - b_i^t)
+// Episodes that failed before step t have no reward and no score at t: the sums over p at step
+// t run over the episodes still running at t (after a failure the episode is absorbed with no
+// further reward, and its terms are not padded with zeros). baseline = none sets b = 0.
+#include <algorithm>
+
+#include "estimators/factories.hpp"
+
+namespace pgbench {
+namespace {
+
+class VpgEstimator final : public Estimator {
+ public:
+  explicit VpgEstimator(const Config& cfg)
+      : optimal_baseline_(cfg.estimator.vpg.baseline == "optimal"),
+        learn_sigma_(cfg.policy.learn_sigma),
+        sigma_(cfg.policy.sigma),
+        n_episodes_(cfg.protocol.episodes_per_update),
+        steps_(cfg.protocol.train_steps),
+        scale_(gradient_scale(cfg.estimator.scale, n_episodes_, steps_, true)) {}
+
+  int episodes() const override { return n_episodes_; }
+  bool stochastic() const override { return true; }
+
+  std::vector<EpisodeSpec> design(const Vec& params, const EpisodeSource& source) const override {
+    return design_on_policy(params, sigma_, n_episodes_, source);
+  }
+
+  GradientEstimate estimate(const Vec& params, std::span<const EpisodeSpec>,
+                            std::span<const Trajectory> batch) const override {
+    const Vec4 gains = gains_of(params);
+    const double sigma = sigma_of(params, sigma_);
+    const Eigen::Index d = learn_sigma_ ? 5 : 4;
+    std::size_t horizon = 0;
+    for (const auto& tr : batch) horizon = std::max(horizon, static_cast<std::size_t>(tr.length));
+
+    // cumulative scores G_{p,t}, one column per step
+    std::vector<Eigen::MatrixXd> cum(batch.size());
+    for (std::size_t p = 0; p < batch.size(); ++p) {
+      const Trajectory& tr = batch[p];
+      cum[p].resize(d, tr.length);
+      Vec run = Vec::Zero(d);
+      for (std::size_t t = 0; t < static_cast<std::size_t>(tr.length); ++t) {
+        run.head<4>() += grad_log_gains(gains, sigma, tr.states[t], tr.actions[t]);
+        if (learn_sigma_) run[4] += grad_log_sigma(gains, sigma, tr.states[t], tr.actions[t]);
+        cum[p].col(static_cast<Eigen::Index>(t)) = run;
+      }
+    }
+
+    Vec g = Vec::Zero(d);
+    Vec num(d), den(d), b(d);
+    for (std::size_t t = 0; t < horizon; ++t) {
+      const auto ti = static_cast<Eigen::Index>(t);
+      // optimal baseline over the episodes running at t
+      b.setZero();
+      if (optimal_baseline_) {
+        num.setZero();
+        den.setZero();
+        for (std::size_t p = 0; p < batch.size(); ++p) {
+          if (t >= static_cast<std::size_t>(batch[p].length)) continue;
+          const auto sq = cum[p].col(ti).array().square();
+          num.array() += sq * batch[p].rewards[t];
+          den.array() += sq;
+        }
+        for (Eigen::Index i = 0; i < d; ++i) b(i) = den(i) > 0.0 ? num(i) / den(i) : 0.0;
+      }
+      for (std::size_t p = 0; p < batch.size(); ++p) {
+        if (t >= static_cast<std::size_t>(batch[p].length)) continue;
+        g.array() += cum[p].col(ti).array() * (batch[p].rewards[t] - b.array());
+      }
+    }
+    double value = 0.0;
+    for (const auto& tr : batch) value += tr.ret;
+    value /= static_cast<double>(batch.size());
+    return {g * scale_, value};
+  }
+
+ private:
+  bool optimal_baseline_;
+  bool learn_sigma_;
+  double sigma_;
+  int n_episodes_;
+  int steps_;
+  double scale_;
+};
+
+}  // namespace
+
+std::unique_ptr<Estimator> make_vpg_estimator(const Config& cfg) { return std::make_unique<VpgEstimator>(cfg); }
+
+}  // namespace pgbench

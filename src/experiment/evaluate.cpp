@@ -1,0 +1,32 @@
+#include "experiment/evaluate.hpp"
+
+#include "experiment/rollout.hpp"
+
+namespace pgbench {
+
+EvalResult evaluate_controller(const Plant& plant, const Vec4& gains, const std::vector<State>& starts,
+                               const std::vector<std::uint64_t>& plant_seeds, int steps) {
+  std::vector<EpisodeSpec> specs(starts.size());
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    specs[i].gains = gains;
+    specs[i].sigma = 0.0;
+    specs[i].start = starts[i];
+    specs[i].plant_seed = i < plant_seeds.size() ? plant_seeds[i] : 0;
+  }
+  std::vector<Trajectory> out;
+  rollout(plant, specs, steps, false, out);
+  EvalResult r;
+  r.costs.reserve(out.size());
+  double sum = 0.0;
+  for (const auto& t : out) {
+    r.costs.push_back(t.ret);
+    r.lengths.push_back(t.length);
+    r.failed.push_back(t.failed ? 1 : 0);
+    r.failures += t.failed ? 1 : 0;
+    sum += t.ret;
+  }
+  r.mean_cost = out.empty() ? 0.0 : sum / static_cast<double>(out.size());
+  return r;
+}
+
+}  // namespace pgbench

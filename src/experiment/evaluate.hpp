@@ -1,0 +1,25 @@
+#pragma once
+// The paper's test protocol for a fixed controller: the noise-free policy from given start
+// states, each episode's cumulated cost reported in start order.
+#include <cstdint>
+#include <vector>
+
+#include "plant/plant.hpp"
+#include "policy/linear_policy.hpp"
+
+namespace pgbench {
+
+struct EvalResult {
+  std::vector<double> costs;  // one per start, in order
+  std::vector<int> lengths;   // steps taken
+  std::vector<std::uint8_t> failed;
+  double mean_cost = 0.0;
+  int failures = 0;
+};
+
+// plant_seeds[i] seeds the plant noise of episode i (ignored by a deterministic plant); it may
+// be empty for a deterministic plant.
+EvalResult evaluate_controller(const Plant& plant, const Vec4& gains, const std::vector<State>& starts,
+                               const std::vector<std::uint64_t>& plant_seeds, int steps);
+
+}  // namespace pgbench

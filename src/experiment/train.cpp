@@ -1,0 +1,41 @@
+#include "experiment/train.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "runner/progress.hpp"
+#include "runner/thread_pool.hpp"
+
+namespace pgbench {
+
+TrainOutput aggregate_runs(const Config& cfg, std::vector<RunResult> runs) {
+  TrainOutput out;
+  out.runs = std::move(runs);
+  std::vector<std::vector<double>> values;
+  values.reserve(out.runs.size());
+  for (const auto& r : out.runs) values.push_back(r.eval_costs);
+  out.curve = curve_statistics(evaluation_points(cfg.protocol), values, cfg.protocol.seed);
+  out.summary = summarize(out.curve);
+  return out;
+}
+
+TrainOutput train(const Config& cfg, int threads, Progress* progress) {
+  const auto n = static_cast<std::size_t>(cfg.protocol.repeats);
+  std::vector<RunResult> runs(n);
+  const bool log_each = !stderr_is_terminal();
+  parallel_for(
+      n, threads,
+      [&](std::size_t i) {
+        runs[i] = run_learning(cfg, static_cast<int>(i), progress ? &progress->episodes() : nullptr);
+        if (progress) progress->job_done();
+        if (log_each)
+          spdlog::info("repeat {} done: initial {:.1f}, final {:.1f}{}", i, runs[i].eval_costs.front(),
+                       runs[i].eval_costs.back(), runs[i].diverged ? " (diverged)" : "");
+      },
+      [&] {
+        if (progress) progress->draw();
+      });
+  if (progress) progress->finish();
+  return aggregate_runs(cfg, std::move(runs));
+}
+
+}  // namespace pgbench

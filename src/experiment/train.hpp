@@ -1,0 +1,26 @@
+#pragma once
+// Training over repeats: each repeat is one job on the thread pool; results are gathered in
+// repeat order, and the statistics over repeats are computed from them.
+#include <vector>
+
+#include "config/config.hpp"
+#include "experiment/learn.hpp"
+#include "stats/stats.hpp"
+
+namespace pgbench {
+
+class Progress;
+
+struct TrainOutput {
+  std::vector<RunResult> runs;       // in repeat order
+  std::vector<CurvePoint> curve;     // statistics over repeats per evaluation point
+  CurveSummary summary;
+};
+
+// Aggregates finished runs (used by train and sweep).
+TrainOutput aggregate_runs(const Config& cfg, std::vector<RunResult> runs);
+
+// Runs cfg.protocol.repeats repeats on `threads` threads.
+TrainOutput train(const Config& cfg, int threads, Progress* progress = nullptr);
+
+}  // namespace pgbench

@@ -1,0 +1,24 @@
+#pragma once
+// Writing result files: atomically (a temporary file in the same folder, then rename), or to
+// stdout for "-". Numbers are printed in their shortest exact (round-trip) form.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace pgbench {
+
+using Json = nlohmann::ordered_json;
+
+// Writes `content` to `path` ("-" is stdout). Throws IoError.
+void write_output(const std::string& path, const std::string& content);
+// Fails early (IoError) when `path` cannot be written, before any work is done.
+void check_writable(const std::string& path);
+
+std::string format_double(double x);  // shortest round-trip decimal; "nan"/"inf" spelled out
+std::string dump_json(const Json& j);  // two-space indent, trailing newline
+
+// A JSON number, or null when x is not finite.
+Json finite_or_null(double x);
+
+}  // namespace pgbench

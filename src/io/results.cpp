@@ -1,0 +1,75 @@
+#include "io/results.hpp"
+
+#include "config/load.hpp"
+
+namespace pgbench {
+
+Json params_json(const Vec& params) {
+  Json j = Json::object();
+  Json g = Json::array();
+  for (Eigen::Index i = 0; i < 4; ++i) g.push_back(finite_or_null(params(i)));
+  j["gains"] = g;
+  if (params.size() > 4) j["sigma"] = finite_or_null(params(4));
+  return j;
+}
+
+Json summary_json(const CurveSummary& s) {
+  Json j;
+  j["initial"] = s.initial;
+  j["best"] = s.best;
+  j["best_episode"] = s.best_episode;
+  Json to = Json::object();
+  to["-120"] = s.to_120 ? Json(*s.to_120) : Json(nullptr);
+  to["-80"] = s.to_80 ? Json(*s.to_80) : Json(nullptr);
+  j["episodes_to"] = to;
+  return j;
+}
+
+Json curve_json(const std::vector<CurvePoint>& curve) {
+  Json c = Json::array();
+  for (const auto& p : curve) {
+    Json e;
+    e["episode"] = p.episode;
+    e["mean"] = p.mean;
+    e["std"] = p.std;
+    e["ci95"] = {p.ci95.lo, p.ci95.hi};
+    e["n"] = p.n;
+    c.push_back(e);
+  }
+  return c;
+}
+
+Json train_result_json(const Config& cfg, const TrainOutput& out, const RunContext& ctx) {
+  Json j;
+  j["context"] = context_json(ctx);
+  j["config"] = to_json(cfg);
+  Json runs = Json::array();
+  for (const auto& r : out.runs) {
+    Json e;
+    e["repeat"] = r.repeat;
+    e["seed"] = r.seed;
+    e["initial"] = params_json(r.initial_params);
+    e["final"] = params_json(r.final_params);
+    e["status"] = r.diverged ? "diverged" : "ok";
+    e["diverged_at_episode"] = r.diverged ? Json(r.diverged_at_episode) : Json(nullptr);
+    e["updates"] = r.updates;
+    e["episodes_used"] = r.episodes_used;
+    e["curve"] = {{"episode", r.eval_episodes}, {"cost", r.eval_costs}};
+    runs.push_back(e);
+  }
+  j["runs"] = runs;
+  j["curve"] = curve_json(out.curve);
+  j["summary"] = summary_json(out.summary);
+  return j;
+}
+
+std::string train_curves_csv(const TrainOutput& out) {
+  std::string s = "repeat,seed,episode,cost,status\n";
+  for (const auto& r : out.runs)
+    for (std::size_t p = 0; p < r.eval_episodes.size(); ++p)
+      s += std::to_string(r.repeat) + "," + std::to_string(r.seed) + "," + std::to_string(r.eval_episodes[p]) + "," +
+           format_double(r.eval_costs[p]) + "," + (r.diverged ? "diverged" : "ok") + "\n";
+  return s;
+}
+
+}  // namespace pgbench

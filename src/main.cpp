@@ -1,0 +1,51 @@
+// pgbench: the command line. Parsing and every error -> exit code mapping happen here.
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "cli/common.hpp"
+#include "core/error.hpp"
+#include "pgbench/build_info.hpp"
+
+int main(int argc, char** argv) {
+  using namespace pgbench;
+  // logs go to stderr; data goes to stdout or files
+  auto logger = spdlog::stderr_color_mt("pgbench");
+  logger->set_pattern("[%H:%M:%S] %^%l%$ %v");
+  spdlog::set_default_logger(logger);
+  cli::set_argv(argc, argv);
+
+  CLI::App app{"pgbench: policy-gradient methods on the cart-pole benchmark (Riedmiller, Peters, Schaal 2007)"};
+  app.set_version_flag("--version", std::string(build::kVersion) + " (" + build::kGitCommit + ")");
+  app.require_subcommand(1);
+  bool quiet = false;
+  app.add_flag("-q,--quiet", quiet, "only warnings and errors on stderr");
+  app.parse_complete_callback([&quiet] {
+    if (quiet) spdlog::set_level(spdlog::level::warn);
+  });
+  for (const auto& c : cli::commands()) c.setup(*app.add_subcommand(c.name, c.description));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitUsage;
+  } catch (const ConfigError& e) {
+    spdlog::error("{}", e.what());
+    return kExitConfig;
+  } catch (const IoError& e) {
+    spdlog::error("{}", e.what());
+    return kExitIo;
+  } catch (const std::exception& e) {
+    spdlog::error("internal error: {}", e.what());
+    return kExitFailure;
+  }
+  return kExitOk;
+}

@@ -1,0 +1,78 @@
+#include "plant/cart_pole.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pgbench {
+
+State cart_pole_derivative(const PlantConfig& p, const State& x, double f) {
+  const double th = x[0], dth = x[1], dx = x[3];
+  const double s = std::sin(th), c = std::cos(th);
+  const double m = p.mass_cart + p.mass_pole, ml = p.mass_pole * p.half_length;
+  // angular acceleration (Appendix VI, with the appendix's 'ms' read as the pole mass)
+  const double ddth = (p.gravity * s * m - (f + ml * dth * dth * s) * c) /
+                      (4.0 / 3.0 * p.half_length * m - ml * c * c);
+  // cart acceleration
+  const double ddx = (f - ml * (ddth * c - dth * dth * s)) / m;
+  return {dth, ddth, dx, ddx};
+}
+
+namespace {
+inline State axpy(const State& x, double h, const State& k) {
+  return {x[0] + h * k[0], x[1] + h * k[1], x[2] + h * k[2], x[3] + h * k[3]};
+}
+}  // namespace
+
+State cart_pole_rk4(const PlantConfig& p, const State& x, double f, double h) {
+  const State k1 = cart_pole_derivative(p, x, f);
+  const State k2 = cart_pole_derivative(p, axpy(x, 0.5 * h, k1), f);
+  const State k3 = cart_pole_derivative(p, axpy(x, 0.5 * h, k2), f);
+  const State k4 = cart_pole_derivative(p, axpy(x, h, k3), f);
+  State y;
+  for (std::size_t i = 0; i < y.size(); ++i) y[i] = x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+  return y;
+}
+
+State cart_pole_interval(const PlantConfig& p, const State& x, double f) {
+  const double h = p.dt / p.rk4_substeps;
+  State y = x;
+  for (int k = 0; k < p.rk4_substeps; ++k) y = cart_pole_rk4(p, y, f, h);
+  return y;
+}
+
+double cart_pole_energy(const PlantConfig& p, const State& x) {
+  const double th = x[0], dth = x[1], dx = x[3];
+  const double l = p.half_length;
+  // pole centre of mass at (x + l sin th, l cos th); pole inertia about its centre m l^2 / 3
+  const double vx = dx + l * dth * std::cos(th), vy = -l * dth * std::sin(th);
+  const double kinetic = 0.5 * p.mass_cart * dx * dx + 0.5 * p.mass_pole * (vx * vx + vy * vy) +
+                         0.5 * (p.mass_pole * l * l / 3.0) * dth * dth;
+  return kinetic + p.mass_pole * p.gravity * l * std::cos(th);
+}
+
+void CartPole::step(BatchState& s, const double* force, const std::uint8_t* active, Rng* noise) const {
+  const std::size_t n = s.size();
+  const bool add_noise = p_.noise_level > 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!active[i]) continue;
+    State x = cart_pole_interval(p_, s.get(i), force[i]);
+    // noisy plant: x(t+1) = f(x(t), u(t)) + xi, xi_k ~ N(0, (noise_level * s_k)^2)
+    if (add_noise)
+      for (std::size_t k = 0; k < 4; ++k) x[k] += p_.noise_level * p_.noise_std_factors[k] * noise[i].normal();
+    s.set(i, x);
+  }
+}
+
+double CartPole::applied_force(double u) const {
+  return p_.clip_force ? std::clamp(u, -p_.force_limit, p_.force_limit) : u;
+}
+
+Region CartPole::judge(const State& x) const {
+  const double a = std::abs(x[0]), q = std::abs(x[2]);
+  // written so that a non-finite state counts as failed
+  if (!(a <= p_.fail_angle) || !(q <= p_.fail_position)) return Region::kFailed;
+  if (a <= p_.target_angle && q <= p_.target_position) return Region::kTarget;
+  return Region::kOther;
+}
+
+}  // namespace pgbench

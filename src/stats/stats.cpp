@@ -1,0 +1,89 @@
+#include "stats/stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/rng.hpp"
+
+namespace pgbench {
+
+double mean(std::span<const double> x) {
+  if (x.empty()) return 0.0;
+  double s = 0.0;
+  for (double v : x) s += v;
+  return s / static_cast<double>(x.size());
+}
+
+double stddev(std::span<const double> x) {
+  if (x.size() < 2) return 0.0;
+  const double m = mean(x);
+  double s = 0.0;
+  for (double v : x) s += (v - m) * (v - m);
+  return std::sqrt(s / static_cast<double>(x.size() - 1));
+}
+
+Interval bootstrap_mean_ci(std::span<const double> x, double level, int resamples, std::uint64_t seed) {
+  if (x.empty()) return {};
+  if (x.size() == 1) return {x[0], x[0]};
+  Rng rng(seed);
+  std::vector<double> means(static_cast<std::size_t>(resamples));
+  for (auto& m : means) {
+    double s = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) s += x[rng.below(x.size())];
+    m = s / static_cast<double>(x.size());
+  }
+  std::sort(means.begin(), means.end());
+  // percentile interval with linear interpolation between order statistics
+  auto quantile = [&means](double q) {
+    const double pos = q * static_cast<double>(means.size() - 1);
+    const auto i = static_cast<std::size_t>(std::floor(pos));
+    const std::size_t j = std::min(i + 1, means.size() - 1);
+    return means[i] + (pos - static_cast<double>(i)) * (means[j] - means[i]);
+  };
+  const double a = 0.5 * (1.0 - level);
+  return {quantile(a), quantile(1.0 - a)};
+}
+
+std::vector<CurvePoint> curve_statistics(const std::vector<int>& episodes, const std::vector<std::vector<double>>& values,
+                                         std::uint64_t seed) {
+  std::vector<CurvePoint> curve;
+  curve.reserve(episodes.size());
+  std::vector<double> column;
+  for (std::size_t p = 0; p < episodes.size(); ++p) {
+    column.clear();
+    for (const auto& run : values)
+      if (p < run.size()) column.push_back(run[p]);
+    CurvePoint c;
+    c.episode = episodes[p];
+    c.n = static_cast<int>(column.size());
+    c.mean = mean(column);
+    c.std = stddev(column);
+    c.ci95 = bootstrap_mean_ci(column, 0.95, 2000, derive_seed(seed, {kStreamBootstrap, p}));
+    curve.push_back(c);
+  }
+  return curve;
+}
+
+std::optional<int> first_reaching(const std::vector<CurvePoint>& curve, double level) {
+  for (const auto& c : curve)
+    if (c.mean >= level) return c.episode;
+  return std::nullopt;
+}
+
+CurveSummary summarize(const std::vector<CurvePoint>& curve) {
+  CurveSummary s;
+  if (curve.empty()) return s;
+  s.initial = curve.front().mean;
+  s.best = curve.front().mean;
+  s.best_episode = curve.front().episode;
+  for (const auto& c : curve)
+    if (c.mean > s.best) {
+      s.best = c.mean;
+      s.best_episode = c.episode;
+    }
+  s.to_120 = first_reaching(curve, -120.0);
+  s.to_80 = first_reaching(curve, -80.0);
+  return s;
+}
+
+}  // namespace pgbench

@@ -1,0 +1,24 @@
+#pragma once
+// The update-rule interface: parameters are changed in place from a gradient estimate (ascent:
+// the gradient points to a higher expected return).
+#include <memory>
+
+#include "config/config.hpp"
+#include "policy/linear_policy.hpp"
+
+namespace pgbench {
+
+class Updater {
+ public:
+  virtual ~Updater() = default;
+  // Prepares the rule's state for parameters of this size (called once per learning run).
+  virtual void reset(const Vec& params) = 0;
+  // One update; `value` estimates J at params (used by irprop+ only).
+  virtual void update(Vec& params, const Vec& gradient, double value) = 0;
+};
+
+std::unique_ptr<Updater> make_gd_updater(const Config& cfg);
+// variant: "rprop" (Section II-D), "irprop-" or "irprop+" (Igel & Huesken 2000)
+std::unique_ptr<Updater> make_rprop_updater(const Config& cfg, const std::string& variant);
+
+}  // namespace pgbench

@@ -1,0 +1,10 @@
+file(GLOB PGBENCH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(pgbench_tests ${PGBENCH_TEST_SOURCES})
+target_compile_options(pgbench_tests PRIVATE ${PGBENCH_WARNINGS})
+target_link_libraries(pgbench_tests PRIVATE pgbench_core Catch2::Catch2)
+target_compile_definitions(pgbench_tests PRIVATE PGBENCH_EXE="$<TARGET_FILE:pgbench>"
+                                                 PGBENCH_PRESETS_DIR="${CMAKE_SOURCE_DIR}/presets")
+add_dependencies(pgbench_tests pgbench)
+
+include(Catch)
+catch_discover_tests(pgbench_tests)

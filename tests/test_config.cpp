@@ -1,0 +1,407 @@
+// Tests of config/load: strict JSON loading, --set overrides, validation, resolution and the
+// generated reference of the Config tree.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "config/config.hpp"
+#include "config/load.hpp"
+#include "core/error.hpp"
+
+using pgbench::Config;
+using pgbench::ConfigError;
+using pgbench::Json;
+
+namespace {
+
+// Runs f and returns the message of the ConfigError it throws; fails the test otherwise.
+std::string config_error(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  FAIL("expected a ConfigError");
+  return {};
+}
+
+Config from_json_text(const std::string& text) {
+  Config c;
+  pgbench::apply_json(pgbench::parse_json_text(text, "test"), c, "test");
+  return c;
+}
+
+std::string apply_json_error(const std::string& text) {
+  return config_error([&] { from_json_text(text); });
+}
+
+std::string set_error(const std::string& assignment) {
+  return config_error([&] {
+    Config c;
+    pgbench::apply_set(assignment, c);
+  });
+}
+
+std::string validate_error(const std::function<void(Config&)>& change) {
+  Config c;
+  change(c);
+  return config_error([&] { pgbench::validate(c); });
+}
+
+// JSON pointers of all leaves (non-object values) of a JSON tree.
+void leaves(const Json& j, const std::string& path, std::vector<std::string>& out) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string p = path + "/" + it.key();
+    if (it->is_object())
+      leaves(*it, p, out);
+    else
+      out.push_back(p);
+  }
+}
+
+// A config in which every field differs from its default.
+Config changed_config() {
+  Config c;
+  c.plant.mass_cart = 1.5;
+  c.plant.mass_pole = 0.2;
+  c.plant.half_length = 0.6;
+  c.plant.gravity = 9.0;
+  c.plant.dt = 0.01;
+  c.plant.rk4_substeps = 4;
+  c.plant.clip_force = false;
+  c.plant.force_limit = 12.0;
+  c.plant.fail_angle = 0.8;
+  c.plant.fail_position = 2.0;
+  c.plant.target_angle = 0.04;
+  c.plant.target_position = 0.06;
+  c.plant.noise_level = 0.1;
+  c.plant.noise_std_factors = {1.0, 1.5, 2.5, 3.0};
+  c.policy.sigma = 0.5;
+  c.policy.learn_sigma = true;
+  c.policy.sigma_min = 0.1;
+  c.estimator.method = "enac";
+  c.estimator.scale = "sum";
+  c.estimator.fd.variant = "sequential";
+  c.estimator.fd.delta_max = 1.0;
+  c.estimator.fd.perturbations_per_parameter = 3;
+  c.estimator.fd.common_random_numbers = false;
+  c.estimator.vpg.baseline = "none";
+  c.estimator.enac.ridge = 1e-6;
+  c.updater.name = "irprop+";
+  c.updater.lr = 0.05;
+  c.updater.rprop = {0.4, 1.3, 0.2, 0.001, 4.0};
+  c.init.kind = "uniform";
+  c.init.low = {-1.0, -2.0, -3.0, -4.0};
+  c.init.high = {1.0, 2.0, 3.0, 4.0};
+  c.init.gains = {10.0, 2.0, 0.1, 0.5};
+  c.init.stab_low = {1.0, 1.0, 1.0, 1.0};
+  c.init.stab_high = {2.0, 2.0, 2.0, 2.0};
+  c.protocol.episodes = 1000;
+  c.protocol.episodes_per_update = 5;
+  c.protocol.train_steps = 100;
+  c.protocol.eval_every = 25;
+  c.protocol.test_episodes = 10;
+  c.protocol.test_steps = 250;
+  c.protocol.repeats = 3;
+  c.protocol.seed = 18446744073709551557ULL;  // above INT64_MAX
+  c.protocol.start.angle = 0.1;
+  c.protocol.start.position = 0.25;
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("config: to_json of the defaults holds the paper's values", "[config]") {
+  const Json j = pgbench::to_json(Config{});
+  CHECK(j.at("plant").at("name") == "cartpole");
+  CHECK(j.at("plant").at("mass_cart") == 1.0);
+  CHECK(j.at("plant").at("mass_pole") == 0.1);
+  CHECK(j.at("plant").at("half_length") == 0.5);
+  CHECK(j.at("plant").at("gravity") == 9.81);
+  CHECK(j.at("plant").at("dt") == 0.02);
+  CHECK(j.at("plant").at("force_limit") == 10.0);
+  CHECK(j.at("plant").at("noise_std_factors") == Json::array({0.5, 2.0, 2.0, 2.0}));
+  CHECK(j.at("updater").at("lr").is_null());
+  CHECK(j.at("protocol").at("seed") == 1);
+  // sections in describe() order
+  std::vector<std::string> keys;
+  for (auto it = j.begin(); it != j.end(); ++it) keys.push_back(it.key());
+  CHECK(keys == std::vector<std::string>{"plant", "policy", "estimator", "updater", "init", "protocol"});
+}
+
+TEST_CASE("config: to_json and apply_json round-trip", "[config]") {
+  // the defaults
+  {
+    const Json j = pgbench::to_json(Config{});
+    Config c;
+    pgbench::apply_json(j, c, "roundtrip");
+    CHECK(pgbench::to_json(c) == j);
+  }
+  // a config with every field changed, read onto the defaults, through text
+  {
+    const Config changed = changed_config();
+    const Json j = pgbench::to_json(changed);
+    CHECK(j != pgbench::to_json(Config{}));
+    // every leaf differs from its default, so the round trip below checks every field
+    std::vector<std::string> ptrs;
+    leaves(j, "", ptrs);
+    const Json defaults = pgbench::to_json(Config{});
+    for (const auto& p : ptrs) {
+      if (p == "/plant/name") continue;  // the registry holds one plant only
+      INFO(p);
+      CHECK(j.at(Json::json_pointer(p)) != defaults.at(Json::json_pointer(p)));
+    }
+    const Config c = from_json_text(j.dump(2));
+    CHECK(pgbench::to_json(c) == j);
+    CHECK(c.protocol.seed == 18446744073709551557ULL);
+    CHECK(c.updater.lr == 0.05);
+    CHECK(c.init.high == std::array<double, 4>{1.0, 2.0, 3.0, 4.0});
+  }
+  // a partial document only touches its keys
+  {
+    const Config c = from_json_text(R"({"plant": {"noise_level": 0.25}, "protocol": {"start": {"angle": 0.3}}})");
+    Config expected;
+    expected.plant.noise_level = 0.25;
+    expected.protocol.start.angle = 0.3;
+    CHECK(pgbench::to_json(c) == pgbench::to_json(expected));
+  }
+  // an integer-valued number is accepted for an int field; null clears an optional
+  {
+    const Config c = from_json_text(R"({"plant": {"rk4_substeps": 3.0}, "updater": {"lr": null}})");
+    CHECK(c.plant.rk4_substeps == 3);
+    CHECK_FALSE(c.updater.lr.has_value());
+  }
+  // the top level may carry "$schema" and "description"
+  CHECK_NOTHROW(from_json_text(R"({"$schema": "x", "description": "y"})"));
+}
+
+TEST_CASE("config: apply_json rejects unknown keys with a suggestion", "[config]") {
+  const std::string e = apply_json_error(R"({"plant": {"mas_cart": 1}})");
+  CHECK_THAT(e, Catch::Contains("/plant/mas_cart") && Catch::Contains("mass_cart") && Catch::Contains("unknown key"));
+  CHECK_THAT(e, Catch::StartsWith("test: "));
+  CHECK_THAT(apply_json_error(R"({"plnt": {}})"), Catch::Contains("/plnt") && Catch::Contains("\"plant\""));
+  CHECK_THAT(apply_json_error(R"({"protocol": {"start": {"angel": 0.1}}})"),
+             Catch::Contains("/protocol/start/angel") && Catch::Contains("angle"));
+  // no suggestion for a key unlike every candidate
+  const std::string far = apply_json_error(R"({"plant": {"completely_different_thing": 1}})");
+  CHECK_THAT(far, Catch::Contains("/plant/completely_different_thing"));
+  CHECK_THAT(far, !Catch::Contains("did you mean"));
+  // "$schema" is only allowed at the top
+  CHECK_THAT(apply_json_error(R"({"plant": {"$schema": 1}})"), Catch::Contains("/plant/$schema"));
+}
+
+TEST_CASE("config: apply_json rejects wrong types", "[config]") {
+  CHECK_THAT(apply_json_error(R"({"plant": {"dt": "0.02"}})"),
+             Catch::Contains("/plant/dt") && Catch::Contains("expected a number"));
+  CHECK_THAT(apply_json_error(R"({"plant": {"rk4_substeps": 1.5}})"),
+             Catch::Contains("/plant/rk4_substeps") && Catch::Contains("integer"));
+  CHECK_THAT(apply_json_error(R"({"protocol": {"train_steps": 1e12}})"),
+             Catch::Contains("/protocol/train_steps") && Catch::Contains("integer"));
+  CHECK_THAT(apply_json_error(R"({"protocol": {"seed": -1}})"), Catch::Contains("/protocol/seed"));
+  CHECK_THAT(apply_json_error(R"({"protocol": {"seed": 1.5}})"), Catch::Contains("/protocol/seed"));
+  CHECK_THAT(apply_json_error(R"({"plant": {"clip_force": 1}})"),
+             Catch::Contains("/plant/clip_force") && Catch::Contains("true or false"));
+  CHECK_THAT(apply_json_error(R"({"plant": {"name": 3}})"),
+             Catch::Contains("/plant/name") && Catch::Contains("expected a string"));
+  CHECK_THAT(apply_json_error(R"({"plant": {"noise_std_factors": [1, 2, 3]}})"),
+             Catch::Contains("/plant/noise_std_factors") && Catch::Contains("4 numbers"));
+  CHECK_THAT(apply_json_error(R"({"init": {"gains": [1, 2, "x", 4]}})"), Catch::Contains("/init/gains/2"));
+  CHECK_THAT(apply_json_error(R"({"plant": 5})"), Catch::Contains("/plant") && Catch::Contains("object"));
+  CHECK_THAT(apply_json_error(R"({"updater": {"lr": "fast"}})"), Catch::Contains("/updater/lr"));
+  CHECK_THAT(apply_json_error("[1, 2]"), Catch::Contains("object"));
+}
+
+TEST_CASE("config: apply_json rejects a bad choice with a suggestion", "[config]") {
+  const std::string e = apply_json_error(R"({"estimator": {"method": "enak"}})");
+  CHECK_THAT(e, Catch::Contains("/estimator/method") && Catch::Contains("\"enak\"") &&
+                    Catch::Contains("did you mean \"enac\"") && Catch::Contains("fd, vpg, enac"));
+  CHECK_THAT(apply_json_error(R"({"updater": {"name": "rprp"}})"), Catch::Contains("did you mean \"rprop\""));
+  CHECK_THAT(apply_json_error(R"({"plant": {"name": "acrobot"}})"), Catch::Contains("cartpole"));
+  CHECK_THAT(apply_json_error(R"({"estimator": {"fd": {"variant": "regresion"}}})"),
+             Catch::Contains("/estimator/fd/variant") && Catch::Contains("did you mean \"regression\""));
+  // a choice is case-sensitive
+  CHECK_THAT(apply_json_error(R"({"estimator": {"method": "VPG"}})"), Catch::Contains("/estimator/method"));
+}
+
+TEST_CASE("config: parse_json_text reports line and column of a syntax error", "[config]") {
+  const std::string text = "{\n  \"plant\": {\n    \"dt\": ,\n  }\n}\n";
+  const std::string e = config_error([&] { pgbench::parse_json_text(text, "preset.json"); });
+  CHECK_THAT(e, Catch::StartsWith("preset.json:3:11: malformed JSON"));
+  // an error on the first line
+  const std::string e1 = config_error([] { pgbench::parse_json_text("{\"a\" 1}", "x.json"); });
+  CHECK_THAT(e1, Catch::StartsWith("x.json:1:6:"));
+  // well-formed text parses
+  const Json j = pgbench::parse_json_text("{\"a\": [1, 2]}", "ok.json");
+  CHECK(j.at("a").size() == 2);
+}
+
+TEST_CASE("config: apply_set with dotted and pointer paths", "[config]") {
+  Config c;
+  pgbench::apply_set("plant.noise_level=0.1", c);
+  CHECK(c.plant.noise_level == 0.1);
+  pgbench::apply_set("/plant/dt=0.01", c);
+  CHECK(c.plant.dt == 0.01);
+  pgbench::apply_set("protocol.start.angle=0.15", c);
+  CHECK(c.protocol.start.angle == 0.15);
+  pgbench::apply_set("plant.rk4_substeps=5", c);
+  CHECK(c.plant.rk4_substeps == 5);
+  pgbench::apply_set("protocol.seed=12345678901234567890", c);
+  CHECK(c.protocol.seed == 12345678901234567890ULL);
+  // booleans
+  pgbench::apply_set("plant.clip_force=false", c);
+  CHECK_FALSE(c.plant.clip_force);
+  // a bare word is a string; a quoted JSON string too
+  pgbench::apply_set("estimator.method=enac", c);
+  CHECK(c.estimator.method == "enac");
+  pgbench::apply_set("updater.name=\"irprop-\"", c);
+  CHECK(c.updater.name == "irprop-");
+  pgbench::apply_set("updater.name=irprop+", c);
+  CHECK(c.updater.name == "irprop+");
+  // arrays
+  pgbench::apply_set("init.gains=[1, 2.5, 3, 4]", c);
+  CHECK(c.init.gains == std::array<double, 4>{1.0, 2.5, 3.0, 4.0});
+  // null clears the optional learning rate
+  pgbench::apply_set("updater.lr=0.5", c);
+  CHECK(c.updater.lr == 0.5);
+  pgbench::apply_set("updater.lr=null", c);
+  CHECK_FALSE(c.updater.lr.has_value());
+  // nothing else changed
+  Config expected;
+  expected.plant.noise_level = 0.1;
+  expected.plant.dt = 0.01;
+  expected.protocol.start.angle = 0.15;
+  expected.plant.rk4_substeps = 5;
+  expected.protocol.seed = 12345678901234567890ULL;
+  expected.plant.clip_force = false;
+  expected.estimator.method = "enac";
+  expected.updater.name = "irprop+";
+  expected.init.gains = {1.0, 2.5, 3.0, 4.0};
+  CHECK(pgbench::to_json(c) == pgbench::to_json(expected));
+}
+
+TEST_CASE("config: apply_set rejects unknown keys and bad values", "[config]") {
+  CHECK_THAT(set_error("plant.noise_levl=0.1"),
+             Catch::Contains("/plant/noise_levl") && Catch::Contains("unknown key") && Catch::Contains("/plant/noise_level"));
+  CHECK_THAT(set_error("/plant/noise_levl=0.1"), Catch::Contains("/plant/noise_level"));
+  CHECK_THAT(set_error("plant=1"), Catch::Contains("unknown key"));  // a section is not a leaf
+  CHECK_THAT(set_error("plant.dt"), Catch::Contains("key=value"));
+  CHECK_THAT(set_error("=3"), Catch::Contains("key=value"));
+  CHECK_THAT(set_error("plant.dt=fast"), Catch::Contains("/plant/dt") && Catch::Contains("expected a number"));
+  CHECK_THAT(set_error("plant.rk4_substeps=2.5"), Catch::Contains("integer"));
+  CHECK_THAT(set_error("estimator.method=enak"), Catch::Contains("did you mean \"enac\""));
+  CHECK_THAT(set_error("plant.clip_force=yes"), Catch::Contains("true or false"));
+  // the message names the override
+  CHECK_THAT(set_error("plant.dt=fast"), Catch::StartsWith("--set plant.dt=fast"));
+}
+
+TEST_CASE("config: validate accepts the defaults and rejects out-of-range values", "[config]") {
+  {
+    Config c;
+    CHECK_NOTHROW(pgbench::validate(c));
+    Config changed = changed_config();
+    CHECK_NOTHROW(pgbench::validate(changed));
+  }
+  CHECK_THAT(validate_error([](Config& c) { c.plant.dt = 0.0; }), Catch::Contains("/plant/dt") && Catch::Contains("out of range"));
+  CHECK_THAT(validate_error([](Config& c) { c.plant.dt = -0.02; }), Catch::Contains("/plant/dt"));
+  CHECK_THAT(validate_error([](Config& c) { c.plant.dt = std::numeric_limits<double>::quiet_NaN(); }),
+             Catch::Contains("/plant/dt"));
+  CHECK_THAT(validate_error([](Config& c) { c.plant.mass_cart = 0.0; }), Catch::Contains("/plant/mass_cart"));
+  CHECK_THAT(validate_error([](Config& c) { c.plant.mass_pole = -0.1; }), Catch::Contains("/plant/mass_pole"));
+  CHECK_THAT(validate_error([](Config& c) { c.plant.noise_level = -0.01; }), Catch::Contains("/plant/noise_level"));
+  CHECK_THAT(validate_error([](Config& c) { c.plant.noise_std_factors[2] = -1.0; }),
+             Catch::Contains("/plant/noise_std_factors/2"));
+  CHECK_THAT(validate_error([](Config& c) { c.protocol.train_steps = 0; }), Catch::Contains("/protocol/train_steps"));
+  CHECK_THAT(validate_error([](Config& c) { c.plant.rk4_substeps = 0; }), Catch::Contains("/plant/rk4_substeps"));
+  CHECK_THAT(validate_error([](Config& c) { c.updater.lr = 0.0; }), Catch::Contains("/updater/lr"));
+  CHECK_THAT(validate_error([](Config& c) { c.updater.rprop.eta_minus = 1.5; }),
+             Catch::Contains("/updater/rprop/eta_minus"));
+  CHECK_THAT(validate_error([](Config& c) { c.estimator.method = "bogus"; }), Catch::Contains("/estimator/method"));
+  // cross-field checks
+  CHECK_THAT(validate_error([](Config& c) { c.plant.target_angle = 0.7; }), Catch::Contains("/plant/target_angle"));
+  CHECK_THAT(validate_error([](Config& c) { c.init.low[1] = 100.0; }), Catch::Contains("/init/low/1"));
+  CHECK_THAT(validate_error([](Config& c) { c.updater.rprop.delta0 = 10.0; }), Catch::Contains("/updater/rprop/delta0"));
+  // the bounds of closed ranges are allowed
+  {
+    Config c;
+    c.plant.rk4_substeps = 1;
+    c.protocol.train_steps = 1;
+    c.plant.noise_level = 0.0;
+    c.updater.rprop.eta_minus = 1.0;
+    CHECK_NOTHROW(pgbench::validate(c));
+  }
+}
+
+TEST_CASE("config: resolve fills the learning rate by method", "[config]") {
+  const auto lr_for = [](const std::string& method) {
+    Config c;
+    c.estimator.method = method;
+    pgbench::resolve(c);
+    REQUIRE(c.updater.lr.has_value());
+    return *c.updater.lr;
+  };
+  CHECK(lr_for("fd") == 0.001);
+  CHECK(lr_for("vpg") == 0.2);
+  CHECK(lr_for("enac") == 0.01);
+  // an explicit rate is kept
+  Config c;
+  c.estimator.method = "fd";
+  c.updater.lr = 0.3;
+  pgbench::resolve(c);
+  CHECK(c.updater.lr == 0.3);
+}
+
+TEST_CASE("config: load_config applies preset then overrides; read_json_file errors", "[config]") {
+  const auto path = std::filesystem::temp_directory_path() / "pgbench_test_config_preset.json";
+  {
+    std::ofstream out(path);
+    out << R"({"plant": {"noise_level": 0.2, "dt": 0.01}, "estimator": {"method": "fd"}})";
+  }
+  const Config c = pgbench::load_config(path.string(), {"plant.noise_level=0.3", "updater.name=gd"});
+  CHECK(c.plant.noise_level == 0.3);  // --set beats the preset
+  CHECK(c.plant.dt == 0.01);
+  CHECK(c.estimator.method == "fd");
+  CHECK(c.updater.name == "gd");
+  const Config d = pgbench::load_config("", {});
+  CHECK(pgbench::to_json(d) == pgbench::to_json(Config{}));
+  // errors in a preset name the file
+  {
+    std::ofstream out(path);
+    out << "{\"plant\": {\"dt\": 1,}}";
+  }
+  CHECK_THAT(config_error([&] { pgbench::load_config(path.string(), {}); }), Catch::StartsWith(path.string() + ":1:"));
+  std::filesystem::remove(path);
+  CHECK_THROWS_AS(pgbench::read_json_file(path.string()), pgbench::IoError);
+}
+
+TEST_CASE("config: config_reference_markdown documents every key", "[config]") {
+  const std::string md = pgbench::config_reference_markdown();
+  for (const char* section : {"/plant", "/policy", "/estimator", "/updater", "/init", "/protocol"}) {
+    INFO(section);
+    CHECK_THAT(md, Catch::Contains(std::string("### `") + section + "`"));
+  }
+  std::vector<std::string> ptrs;
+  leaves(pgbench::to_json(Config{}), "", ptrs);
+  CHECK(ptrs.size() > 40);
+  for (const auto& p : ptrs) {
+    INFO(p);
+    CHECK_THAT(md, Catch::Contains("| `" + p + "` |"));
+  }
+  // defaults and units appear in the rows
+  CHECK_THAT(md, Catch::Contains("| `/plant/dt` | number | s | `0.02` |"));
+  CHECK_THAT(md, Catch::Contains("| `/updater/lr` | number or null |"));
+}
+
+TEST_CASE("config: edit_distance and did_you_mean", "[config]") {
+  CHECK(pgbench::edit_distance("kitten", "sitting") == 3);
+  CHECK(pgbench::edit_distance("", "abc") == 3);
+  CHECK(pgbench::edit_distance("same", "same") == 0);
+  CHECK(pgbench::did_you_mean("mas_cart", {"mass_pole", "mass_cart", "dt"}) == "mass_cart");
+  CHECK(pgbench::did_you_mean("zzzzzzzz", {"mass_pole", "mass_cart"}).empty());
+  CHECK(pgbench::did_you_mean("x", {}).empty());
+}

@@ -1,0 +1,288 @@
+// Tests of core/rng: the xoshiro256** engine, its seeding, stream derivation and samplers.
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <set>
+#include <vector>
+
+#include "core/rng.hpp"
+
+using pgbench::derive_seed;
+using pgbench::Rng;
+
+namespace {
+
+// Sample mean, variance, skewness and kurtosis (central moments, two passes).
+struct Moments {
+  double mean = 0.0, var = 0.0, skew = 0.0, kurt = 0.0;
+};
+
+Moments moments(const std::vector<double>& x) {
+  const double n = static_cast<double>(x.size());
+  double m = 0.0;
+  for (double v : x) m += v;
+  m /= n;
+  double m2 = 0.0, m3 = 0.0, m4 = 0.0;
+  for (double v : x) {
+    const double d = v - m;
+    m2 += d * d;
+    m3 += d * d * d;
+    m4 += d * d * d * d;
+  }
+  m2 /= n;
+  m3 /= n;
+  m4 /= n;
+  return {m, m2, m3 / std::pow(m2, 1.5), m4 / (m2 * m2)};
+}
+
+// The reference xoshiro256** of Blackman & Vigna (prng.di.unimi.it/xoshiro256starstar.c),
+// written out independently of src/, seeded by splitmix64 as rng.hpp documents.
+struct ReferenceXoshiro {
+  std::array<std::uint64_t, 4> s{};
+  static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  explicit ReferenceXoshiro(std::uint64_t seed) {
+    std::uint64_t z = seed;
+    for (auto& w : s) {
+      std::uint64_t r = (z += 0x9e3779b97f4a7c15ULL);
+      r = (r ^ (r >> 30)) * 0xbf58476d1ce4e5b9ULL;
+      r = (r ^ (r >> 27)) * 0x94d049bb133111ebULL;
+      w = r ^ (r >> 31);
+    }
+  }
+  std::uint64_t next() {
+    const std::uint64_t result = rotl(s[1] * 5, 7) * 9;
+    const std::uint64_t t = s[1] << 17;
+    s[2] ^= s[0];
+    s[3] ^= s[1];
+    s[1] ^= s[2];
+    s[0] ^= s[3];
+    s[2] ^= t;
+    s[3] = rotl(s[3], 45);
+    return result;
+  }
+};
+
+constexpr std::size_t kSamples = 200000;
+
+}  // namespace
+
+TEST_CASE("rng: golden values of the stream for seed 42", "[rng]") {
+  // These constants pin the random stream: every result of pgbench (start states, exploration,
+  // noise) derives from it, so a change here means all published results silently change.
+  // Update them only deliberately, together with a note in the changelog.
+  Rng r(42);
+  CHECK(r.next_u64() == 0x15780b2e0c2ec716ULL);
+  CHECK(r.next_u64() == 0x6104d9866d113a7eULL);
+  CHECK(r.next_u64() == 0xae17533239e499a1ULL);
+}
+
+TEST_CASE("rng: splitmix64 matches its reference output", "[rng]") {
+  // Published first output of splitmix64 from state 0 (Vigna's splitmix64.c).
+  std::uint64_t state = 0;
+  CHECK(pgbench::splitmix64(state) == 0xe220a8397b1dcdafULL);
+  CHECK(state == 0x9e3779b97f4a7c15ULL);
+}
+
+TEST_CASE("rng: engine equals the reference xoshiro256**", "[rng]") {
+  for (std::uint64_t seed : {0ULL, 1ULL, 42ULL, 0xdeadbeefcafef00dULL}) {
+    Rng r(seed);
+    ReferenceXoshiro ref(seed);
+    for (int i = 0; i < 1000; ++i) REQUIRE(r.next_u64() == ref.next());
+  }
+}
+
+TEST_CASE("rng: same seed gives the same stream, different seeds differ", "[rng]") {
+  Rng a(123), b(123), c(124);
+  int equal_ac = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const std::uint64_t xa = a.next_u64();
+    REQUIRE(xa == b.next_u64());
+    if (xa == c.next_u64()) ++equal_ac;
+  }
+  CHECK(equal_ac == 0);
+
+  // the samplers (including the cached second normal of a pair) are reproducible too
+  Rng n1(7), n2(7);
+  for (int i = 0; i < 1001; ++i) {
+    REQUIRE(n1.normal() == n2.normal());
+    REQUIRE(n1.uniform() == n2.uniform());
+    REQUIRE(n1.below(17) == n2.below(17));
+  }
+  // default-constructed engines agree with seed 0
+  Rng d0, z0(0);
+  CHECK(d0.next_u64() == z0.next_u64());
+}
+
+TEST_CASE("rng: derive_seed depends on root, ids and their order", "[rng]") {
+  const std::uint64_t root = 20070101;
+  // deterministic
+  CHECK(derive_seed(root, {1, 4, 7, 9}) == derive_seed(root, {1, 4, 7, 9}));
+  // order of the path matters
+  CHECK(derive_seed(root, {1, 2}) != derive_seed(root, {2, 1}));
+  CHECK(derive_seed(root, {0, pgbench::kStreamTrain, 3, 5}) != derive_seed(root, {0, pgbench::kStreamTrain, 5, 3}));
+  // the root matters
+  CHECK(derive_seed(root, {1, 2}) != derive_seed(root + 1, {1, 2}));
+  // the path length matters (a trailing 0 is not a no-op)
+  CHECK(derive_seed(root, {1}) != derive_seed(root, {1, 0}));
+  CHECK(derive_seed(root, {}) != derive_seed(root, {0}));
+  // every id matters
+  CHECK(derive_seed(root, {0, 1, 2}) != derive_seed(root, {0, 1, 3}));
+  CHECK(derive_seed(root, {0, 1, 2}) != derive_seed(root, {1, 1, 2}));
+
+  // a grid of nearby paths gives distinct seeds (no structure-induced collisions)
+  std::set<std::uint64_t> seen;
+  int count = 0;
+  for (std::uint64_t rep = 0; rep < 8; ++rep)
+    for (std::uint64_t stream = 1; stream <= 6; ++stream)
+      for (std::uint64_t e = 0; e < 40; ++e) {
+        seen.insert(derive_seed(root, {rep, stream, e}));
+        ++count;
+      }
+  CHECK(seen.size() == static_cast<std::size_t>(count));
+}
+
+TEST_CASE("rng: uniform() lies in [0,1) with mean 1/2 and variance 1/12", "[rng]") {
+  Rng r(2024);
+  std::vector<double> x(kSamples);
+  double lo = 1.0, hi = 0.0;
+  for (auto& v : x) {
+    v = r.uniform();
+    REQUIRE(v >= 0.0);
+    REQUIRE(v < 1.0);
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  const Moments m = moments(x);
+  const double n = static_cast<double>(kSamples);
+  // 5 standard errors: se(mean) = sqrt(1/12 / n), se(var) = sqrt((1/80 - 1/144) / n)
+  CHECK(std::abs(m.mean - 0.5) < 5.0 * std::sqrt(1.0 / 12.0 / n));
+  CHECK(std::abs(m.var - 1.0 / 12.0) < 5.0 * std::sqrt((1.0 / 80.0 - 1.0 / 144.0) / n));
+  CHECK(std::abs(m.skew) < 0.02);
+  // the sample covers the interval
+  CHECK(lo < 1e-4);
+  CHECK(hi > 1.0 - 1e-4);
+
+  // ten equal bins: chi-square with 9 degrees of freedom (p = 1e-5 at ~ 37.5)
+  std::array<double, 10> bins{};
+  for (double v : x) bins[static_cast<std::size_t>(v * 10.0)] += 1.0;
+  double chi2 = 0.0;
+  for (double b : bins) chi2 += (b - n / 10.0) * (b - n / 10.0) / (n / 10.0);
+  CHECK(chi2 < 37.5);
+}
+
+TEST_CASE("rng: uniform(lo, hi) lies in [lo, hi)", "[rng]") {
+  Rng r(99);
+  double sum = 0.0;
+  const int n = 50000;
+  double lo_seen = 1e9, hi_seen = -1e9;
+  for (int i = 0; i < n; ++i) {
+    const double v = r.uniform(-2.5, 4.0);
+    REQUIRE(v >= -2.5);
+    REQUIRE(v < 4.0);
+    lo_seen = std::min(lo_seen, v);
+    hi_seen = std::max(hi_seen, v);
+    sum += v;
+  }
+  // mean 0.75, sd of the mean 6.5/sqrt(12 n)
+  CHECK(std::abs(sum / n - 0.75) < 5.0 * 6.5 / std::sqrt(12.0 * n));
+  CHECK(lo_seen < -2.49);
+  CHECK(hi_seen > 3.99);
+  // a degenerate interval returns its end
+  CHECK(r.uniform(3.0, 3.0) == 3.0);
+}
+
+TEST_CASE("rng: normal() has mean 0, variance 1, skewness 0, kurtosis 3", "[rng]") {
+  Rng r(31337);
+  std::vector<double> x(kSamples);
+  for (auto& v : x) {
+    v = r.normal();
+    REQUIRE(std::isfinite(v));
+  }
+  const Moments m = moments(x);
+  const double n = static_cast<double>(kSamples);
+  // 5 standard errors of the normal sample moments
+  CHECK(std::abs(m.mean) < 5.0 / std::sqrt(n));
+  CHECK(std::abs(m.var - 1.0) < 5.0 * std::sqrt(2.0 / n));
+  CHECK(std::abs(m.skew) < 5.0 * std::sqrt(6.0 / n));
+  CHECK(std::abs(m.kurt - 3.0) < 5.0 * std::sqrt(24.0 / n));
+
+  // tail mass: P(|z| > 2) = 0.0455, P(|z| > 3) = 0.0027
+  double t2 = 0.0, t3 = 0.0;
+  for (double v : x) {
+    if (std::abs(v) > 2.0) t2 += 1.0;
+    if (std::abs(v) > 3.0) t3 += 1.0;
+  }
+  CHECK(std::abs(t2 / n - 0.0455003) < 5.0 * std::sqrt(0.0455 * 0.9545 / n));
+  CHECK(std::abs(t3 / n - 0.0026998) < 5.0 * std::sqrt(0.0027 * 0.9973 / n));
+
+  // consecutive variates (the two halves of a polar pair, and across pairs) are uncorrelated
+  double c = 0.0;
+  for (std::size_t i = 0; i + 1 < x.size(); ++i) c += x[i] * x[i + 1];
+  CHECK(std::abs(c / (n - 1.0)) < 5.0 / std::sqrt(n));
+}
+
+TEST_CASE("rng: normal(mean, stddev) scales and shifts", "[rng]") {
+  Rng a(5), b(5);
+  for (int i = 0; i < 100; ++i) {
+    const double z = a.normal();
+    CHECK(b.normal(3.0, 0.5) == Approx(3.0 + 0.5 * z).epsilon(1e-15));
+  }
+}
+
+TEST_CASE("rng: below(n) is in range and unbiased", "[rng]") {
+  Rng r(77);
+  CHECK(r.below(0) == 0);
+  for (int i = 0; i < 100; ++i) REQUIRE(r.below(1) == 0);
+
+  // small n: chi-square over 7 buckets, 6 degrees of freedom (p = 1e-5 at ~ 33.1)
+  {
+    const std::uint64_t n = 7;
+    const int draws = 140000;
+    std::array<double, 7> counts{};
+    for (int i = 0; i < draws; ++i) {
+      const std::uint64_t v = r.below(n);
+      REQUIRE(v < n);
+      counts[v] += 1.0;
+    }
+    const double e = draws / 7.0;
+    double chi2 = 0.0;
+    for (double c : counts) chi2 += (c - e) * (c - e) / e;
+    CHECK(chi2 < 33.1);
+  }
+
+  // large n = 3 * 2^62: a modulo reduction would put half of the mass in the lowest third;
+  // unbiased sampling gives each third 1/3
+  {
+    const std::uint64_t n = 3ULL << 62;
+    const std::uint64_t third = 1ULL << 62;
+    const int draws = 60000;
+    std::array<double, 3> counts{};
+    for (int i = 0; i < draws; ++i) {
+      const std::uint64_t v = r.below(n);
+      REQUIRE(v < n);
+      counts[v / third] += 1.0;
+    }
+    const double e = draws / 3.0;
+    for (double c : counts) CHECK(std::abs(c - e) < 5.0 * std::sqrt(e * 2.0 / 3.0));
+  }
+
+  // the largest n: every value but ~0 is allowed, values stay below n
+  {
+    const std::uint64_t n = ~0ULL;
+    for (int i = 0; i < 1000; ++i) REQUIRE(r.below(n) < n);
+  }
+  // n = 2^63 + 1, just above a power of two: the rejection loop is hit about half the time
+  {
+    const std::uint64_t n = (1ULL << 63) + 1;
+    int upper = 0;
+    for (int i = 0; i < 20000; ++i) {
+      const std::uint64_t v = r.below(n);
+      REQUIRE(v < n);
+      if (v >= (1ULL << 62)) ++upper;
+    }
+    // P(v >= 2^62) is ~ 1/2
+    CHECK(std::abs(upper / 20000.0 - 0.5) < 5.0 * std::sqrt(0.25 / 20000.0));
+  }
+}

@@ -1,0 +1,289 @@
+// Tests of experiment/rollout: episode logic of Section III-A on batches run in lockstep.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+#include <vector>
+
+#include "config/config.hpp"
+#include "core/rng.hpp"
+#include "experiment/rollout.hpp"
+#include "plant/cart_pole.hpp"
+
+using pgbench::CartPole;
+using pgbench::EpisodeSpec;
+using pgbench::PlantConfig;
+using pgbench::Region;
+using pgbench::State;
+using pgbench::Trajectory;
+using pgbench::Vec4;
+
+namespace {
+
+const Vec4 kStabilising(30.61, 7.77, 0.45, 1.72);
+
+EpisodeSpec spec(const Vec4& gains, const State& start, double sigma = 0.0, std::uint64_t policy_seed = 0,
+                 std::uint64_t plant_seed = 0) {
+  EpisodeSpec e;
+  e.gains = gains;
+  e.start = start;
+  e.sigma = sigma;
+  e.policy_seed = policy_seed;
+  e.plant_seed = plant_seed;
+  return e;
+}
+
+Trajectory run_one(const pgbench::Plant& plant, const EpisodeSpec& e, int steps, bool record = true) {
+  std::vector<Trajectory> out;
+  rollout(plant, std::span<const EpisodeSpec>(&e, 1), steps, record, out);
+  REQUIRE(out.size() == 1);
+  return out[0];
+}
+
+double sum(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return s;
+}
+
+// Checks the invariants every recorded trajectory satisfies.
+void check_consistent(const pgbench::Plant& plant, const EpisodeSpec& e, const Trajectory& tr, int steps) {
+  const auto len = static_cast<std::size_t>(tr.length);
+  REQUIRE(tr.states.size() == len + 1);
+  REQUIRE(tr.actions.size() == len);
+  REQUIRE(tr.forces.size() == len);
+  REQUIRE(tr.rewards.size() == len);
+  CHECK(tr.states[0] == e.start);
+  CHECK(tr.ret == sum(tr.rewards));
+  for (std::size_t t = 0; t < len; ++t) {
+    const Region region = plant.judge(tr.states[t + 1]);
+    CHECK(tr.rewards[t] == pgbench::step_reward(region, static_cast<int>(t), steps));
+    CHECK(tr.forces[t] == plant.applied_force(tr.actions[t]));
+    // only the last state may be failed
+    if (t + 1 < len) CHECK(region != Region::kFailed);
+  }
+  CHECK(tr.failed == (plant.judge(tr.states[len]) == Region::kFailed));
+  CHECK(tr.length == (tr.failed ? tr.length : steps));
+}
+
+}  // namespace
+
+TEST_CASE("rollout: a stabilising controller runs the full episode into the target", "[rollout]") {
+  const PlantConfig p;
+  const CartPole plant{p};
+  const EpisodeSpec e = spec(kStabilising, State{0.1, 0.0, 0.3, 0.0});
+  const int steps = 500;
+  const Trajectory tr = run_one(plant, e, steps);
+  check_consistent(plant, e, tr, steps);
+  CHECK_FALSE(tr.failed);
+  CHECK(tr.length == steps);
+  CHECK(tr.states.size() == static_cast<std::size_t>(tr.length) + 1);
+  CHECK(plant.judge(tr.states.back()) == Region::kTarget);
+  CHECK(tr.rewards.back() == 0.0);
+  // the cost is the number of steps spent outside the target: between 1 and N - 1
+  CHECK(tr.ret < -1.0);
+  CHECK(tr.ret > -static_cast<double>(steps));
+  CHECK(tr.ret == std::floor(tr.ret));
+  // the deterministic policy applies exactly its mean, and the plant follows the RK4 model
+  for (std::size_t t = 0; t < 5; ++t) {
+    CHECK(tr.actions[t] == pgbench::policy_mean(kStabilising, tr.states[t]));
+    CHECK(tr.states[t + 1] == pgbench::cart_pole_interval(p, tr.states[t], tr.forces[t]));
+  }
+}
+
+TEST_CASE("rollout: a failing episode stops with the failure penalty", "[rollout]") {
+  const CartPole plant{PlantConfig{}};
+  const EpisodeSpec e = spec(Vec4::Zero(), State{0.6, 0.0, 0.0, 0.0});
+  const int steps = 200;
+  const Trajectory tr = run_one(plant, e, steps);
+  check_consistent(plant, e, tr, steps);
+  CHECK(tr.failed);
+  REQUIRE(tr.length > 1);
+  CHECK(tr.length < steps);
+  const int t_fail = tr.length - 1;
+  CHECK(std::abs(tr.states.back()[0]) > 0.7);
+  CHECK(std::abs(tr.states[tr.states.size() - 2][0]) <= 0.7);
+  CHECK(tr.rewards.back() == -2.0 * (steps - t_fail));
+  // every earlier step is outside the target (|angle| >= 0.6) and costs -1
+  CHECK(tr.ret == -static_cast<double>(t_fail) - 2.0 * (steps - t_fail));
+  // the unrecorded fast path agrees
+  const Trajectory fast = run_one(plant, e, steps, false);
+  CHECK(fast.failed);
+  CHECK(fast.length == tr.length);
+  CHECK(fast.ret == tr.ret);
+}
+
+TEST_CASE("rollout: a failure on the first step costs -2N", "[rollout]") {
+  const CartPole plant{PlantConfig{}};
+  // fast enough to leave [-0.7, 0.7] within one 0.02 s interval
+  const EpisodeSpec e = spec(Vec4::Zero(), State{0.69, 5.0, 0.0, 0.0});
+  const int steps = 300;
+  const Trajectory tr = run_one(plant, e, steps);
+  CHECK(tr.failed);
+  CHECK(tr.length == 1);
+  CHECK(tr.ret == -600.0);
+  CHECK(tr.states.size() == 2);
+}
+
+TEST_CASE("rollout: rewards are judged on the state after each step, not the start", "[rollout]") {
+  const CartPole plant{PlantConfig{}};
+  const int steps = 3;
+  // start inside the target, moving out of it within one interval
+  {
+    const EpisodeSpec e = spec(Vec4::Zero(), State{0.04, 2.0, 0.0, 0.0});
+    REQUIRE(plant.judge(e.start) == Region::kTarget);
+    const Trajectory tr = run_one(plant, e, steps);
+    check_consistent(plant, e, tr, steps);
+    REQUIRE(plant.judge(tr.states[1]) == Region::kOther);
+    CHECK(tr.rewards[0] == -1.0);
+  }
+  // start outside the target, moving into it within one interval
+  {
+    const EpisodeSpec e = spec(Vec4::Zero(), State{0.06, -2.0, 0.0, 0.0});
+    REQUIRE(plant.judge(e.start) == Region::kOther);
+    const Trajectory tr = run_one(plant, e, steps);
+    check_consistent(plant, e, tr, steps);
+    REQUIRE(plant.judge(tr.states[1]) == Region::kTarget);
+    CHECK(tr.rewards[0] == 0.0);
+  }
+  // a start at rest on the equilibrium stays in the target: cost 0
+  {
+    const Trajectory tr = run_one(plant, spec(Vec4::Zero(), State{}), 50);
+    CHECK(tr.ret == 0.0);
+    CHECK(tr.length == 50);
+    CHECK_FALSE(tr.failed);
+  }
+}
+
+TEST_CASE("rollout: record=false gives the same results as record=true", "[rollout]") {
+  PlantConfig p;
+  p.noise_level = 0.05;
+  const CartPole plant{p};
+  std::vector<EpisodeSpec> specs{
+      spec(kStabilising, State{0.1, 0.0, 0.3, 0.0}, 1.0, 3, 4),
+      spec(Vec4::Zero(), State{0.5, 0.0, 0.0, 0.0}, 1.0, 5, 6),
+      spec(Vec4(20.0, 5.0, 0.2, 1.0), State{-0.15, 0.0, -0.4, 0.0}, 0.5, 7, 8),
+  };
+  std::vector<Trajectory> with, without;
+  rollout(plant, specs, 200, true, with);
+  rollout(plant, specs, 200, false, without);
+  REQUIRE(with.size() == specs.size());
+  REQUIRE(without.size() == specs.size());
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    INFO("episode " << i);
+    CHECK(with[i].ret == without[i].ret);
+    CHECK(with[i].length == without[i].length);
+    CHECK(with[i].failed == without[i].failed);
+    CHECK(without[i].states.empty());
+    CHECK(without[i].actions.empty());
+    CHECK(without[i].forces.empty());
+    CHECK(without[i].rewards.empty());
+  }
+  // the zero controller from 0.5 fails, so both paths saw an early stop
+  CHECK(with[1].failed);
+}
+
+TEST_CASE("rollout: episodes of a batch are independent of each other", "[rollout]") {
+  PlantConfig p;
+  p.noise_level = 0.01;
+  const CartPole plant{p};
+  const int steps = 300;
+  std::vector<EpisodeSpec> specs;
+  pgbench::Rng r(2007);
+  for (std::uint64_t i = 0; i < 12; ++i) {
+    const Vec4 g(r.uniform(0.0, 40.0), r.uniform(0.0, 10.0), r.uniform(0.0, 3.0), r.uniform(0.0, 6.0));
+    const State x{r.uniform(-0.2, 0.2), 0.0, r.uniform(-0.5, 0.5), 0.0};
+    specs.push_back(spec(g, x, i % 3 == 0 ? 0.0 : 0.5 * static_cast<double>(i % 3), 100 + i, 200 + i));
+  }
+  specs.push_back(spec(Vec4::Zero(), State{0.6, 0.0, 0.0, 0.0}, 1.0, 1, 2));  // fails early
+  specs.push_back(spec(kStabilising, State{0.1, 0.0, 0.3, 0.0}, 0.0, 3, 4));   // runs on
+  specs.push_back(spec(kStabilising, State{-0.1, 0.0, 0.2, 0.0}, 0.3, 5, 6));  // runs on
+
+  std::vector<Trajectory> batch;
+  rollout(plant, specs, steps, true, batch);
+  REQUIRE(batch.size() == specs.size());
+  int failed = 0, full = 0;
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    INFO("episode " << i);
+    const Trajectory alone = run_one(plant, specs[i], steps);
+    check_consistent(plant, specs[i], batch[i], steps);
+    CHECK(batch[i].ret == alone.ret);
+    CHECK(batch[i].length == alone.length);
+    CHECK(batch[i].failed == alone.failed);
+    CHECK(batch[i].states == alone.states);
+    CHECK(batch[i].actions == alone.actions);
+    CHECK(batch[i].rewards == alone.rewards);
+    failed += batch[i].failed ? 1 : 0;
+    full += batch[i].length == steps ? 1 : 0;
+  }
+  INFO(failed << " of " << specs.size() << " failed, " << full << " ran all steps");
+  // the batch really mixes episodes that stop early with ones that run on
+  CHECK(failed >= 1);
+  CHECK(full >= 1);
+
+  // the order of the batch does not matter either
+  std::vector<EpisodeSpec> reversed(specs.rbegin(), specs.rend());
+  std::vector<Trajectory> rev;
+  rollout(plant, reversed, steps, false, rev);
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    CHECK(rev[specs.size() - 1 - i].ret == batch[i].ret);
+    CHECK(rev[specs.size() - 1 - i].length == batch[i].length);
+  }
+  // and an output vector that held an earlier result is overwritten, not appended to
+  rollout(plant, specs, steps, true, rev);
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    CHECK(rev[i].ret == batch[i].ret);
+    CHECK(rev[i].states.size() == batch[i].states.size());
+  }
+}
+
+TEST_CASE("rollout: sampled actions explore around the mean and forces are clipped", "[rollout]") {
+  const CartPole plant{PlantConfig{}};
+  const double sigma = 20.0;
+  const EpisodeSpec e = spec(kStabilising, State{0.0, 0.0, 0.0, 0.0}, sigma, 4242, 0);
+  const int steps = 40;
+  const Trajectory tr = run_one(plant, e, steps);
+  check_consistent(plant, e, tr, steps);
+  REQUIRE(tr.length > 5);
+  // the exploration noise is sigma times the policy stream's normals
+  pgbench::Rng explore(4242);
+  int clipped = 0;
+  double max_force = 0.0;
+  for (std::size_t t = 0; t < static_cast<std::size_t>(tr.length); ++t) {
+    const double mean = pgbench::policy_mean(kStabilising, tr.states[t]);
+    CHECK(tr.actions[t] != mean);
+    CHECK(tr.actions[t] - mean == Approx(sigma * explore.normal()).margin(1e-9));
+    max_force = std::max(max_force, std::abs(tr.forces[t]));
+    if (std::abs(tr.actions[t]) > 10.0) {
+      ++clipped;
+      CHECK(std::abs(tr.forces[t]) == 10.0);
+      CHECK(std::signbit(tr.forces[t]) == std::signbit(tr.actions[t]));
+    } else {
+      CHECK(tr.forces[t] == tr.actions[t]);
+    }
+  }
+  CHECK(clipped > 0);
+  CHECK(max_force == 10.0);
+
+  // a different policy seed explores differently; the same seed repeats the episode
+  const Trajectory again = run_one(plant, e, steps);
+  CHECK(again.actions == tr.actions);
+  EpisodeSpec e2 = e;
+  e2.policy_seed = 4243;
+  const Trajectory other = run_one(plant, e2, steps);
+  CHECK(other.actions[0] != tr.actions[0]);
+}
+
+TEST_CASE("rollout: zero steps and an empty batch", "[rollout]") {
+  const CartPole plant{PlantConfig{}};
+  std::vector<Trajectory> out(3);
+  rollout(plant, std::span<const EpisodeSpec>(), 100, true, out);
+  CHECK(out.empty());
+  const EpisodeSpec e = spec(kStabilising, State{0.1, 0.0, 0.0, 0.0});
+  const Trajectory tr = run_one(plant, e, 0);
+  CHECK(tr.length == 0);
+  CHECK(tr.ret == 0.0);
+  CHECK_FALSE(tr.failed);
+  CHECK(tr.states.size() == 1);
+}
