@@ -28,7 +28,8 @@ pgbench_require(spdlog libspdlog-dev)
 find_package(Threads REQUIRED)
 
 set(PGBENCH_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
-                     -Wnon-virtual-dtor -Wold-style-cast)
+                     -Wnon-virtual-dtor -Wold-style-cast
+                     -Wno-restrict)  # GCC 12 false positive in std::string (GCC bug 105651)
 if(PGBENCH_WERROR)
   list(APPEND PGBENCH_WARNINGS -Werror)
 endif()

@@ -21,7 +21,9 @@ struct Point {
 
 Point random_point(pgbench::Rng& r) {
   Point p;
-  p.gains = Vec4(r.uniform(-40.0, 40.0), r.uniform(-10.0, 10.0), r.uniform(-3.0, 3.0), r.uniform(-6.0, 6.0));
+  // braced lists fix the order of the draws (function arguments would not)
+  const State g{r.uniform(-40.0, 40.0), r.uniform(-10.0, 10.0), r.uniform(-3.0, 3.0), r.uniform(-6.0, 6.0)};
+  p.gains = pgbench::to_vec(g);
   p.sigma = r.uniform(0.2, 3.0);
   p.x = {r.uniform(-0.7, 0.7), r.uniform(-2.0, 2.0), r.uniform(-2.4, 2.4), r.uniform(-2.0, 2.0)};
   p.u = pgbench::policy_mean(p.gains, p.x) + p.sigma * r.normal();

@@ -76,6 +76,17 @@ TEST_CASE("rng: golden values of the stream for seed 42", "[rng]") {
   CHECK(r.next_u64() == 0x15780b2e0c2ec716ULL);
   CHECK(r.next_u64() == 0x6104d9866d113a7eULL);
   CHECK(r.next_u64() == 0xae17533239e499a1ULL);
+
+  // the stream derivation is pinned the same way: it decides which stream each repeat,
+  // purpose, update and episode gets
+  CHECK(derive_seed(42, {}) == 0xbdd732262feb6e95ULL);
+  CHECK(derive_seed(42, {0, pgbench::kStreamTrain, 3, 7}) == 0xdd510e8660b46f67ULL);
+
+  // and the samplers on top of it (the normals through libm's log, hence a tolerance)
+  Rng s(42);
+  CHECK(s.uniform() == 0.083862971059882163);
+  CHECK(s.normal() == Approx(-1.0195252891247546).epsilon(1e-12));
+  CHECK(s.normal() == Approx(1.5167674010943253).epsilon(1e-12));
 }
 
 TEST_CASE("rng: splitmix64 matches its reference output", "[rng]") {

@@ -192,7 +192,9 @@ TEST_CASE("rollout: episodes of a batch are independent of each other", "[rollou
   std::vector<EpisodeSpec> specs;
   pgbench::Rng r(2007);
   for (std::uint64_t i = 0; i < 12; ++i) {
-    const Vec4 g(r.uniform(0.0, 40.0), r.uniform(0.0, 10.0), r.uniform(0.0, 3.0), r.uniform(0.0, 6.0));
+    // braced lists fix the order of the draws (function arguments would not)
+    const State k{r.uniform(0.0, 40.0), r.uniform(0.0, 10.0), r.uniform(0.0, 3.0), r.uniform(0.0, 6.0)};
+    const Vec4 g = pgbench::to_vec(k);
     const State x{r.uniform(-0.2, 0.2), 0.0, r.uniform(-0.5, 0.5), 0.0};
     specs.push_back(spec(g, x, i % 3 == 0 ? 0.0 : 0.5 * static_cast<double>(i % 3), 100 + i, 200 + i));
   }

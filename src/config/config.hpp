@@ -48,7 +48,7 @@ struct FdConfig {
 };
 
 struct VpgConfig {
-  std::string baseline = "optimal";    // optimal (time-dependent, per component) | none
+  std::string baseline = "optimal";    // optimal (time-dependent, per component) | optimal_loo | none
 };
 
 struct EnacConfig {
@@ -84,8 +84,8 @@ struct InitConfig {
   std::array<double, 4> gains{30.61, 7.77, 0.45, 1.72};   // fixed: the gains
   // random_stabilising: gains ~ U[stab_low, stab_high], redrawn until the linearised closed
   // loop is stable. The box is calibrated so that the mean initial test cost is near -245.7.
-  std::array<double, 4> stab_low{5.0, 0.5, 0.0, 0.0};
-  std::array<double, 4> stab_high{45.0, 10.0, 3.0, 6.0};
+  std::array<double, 4> stab_low{5.0, 0.5, 0.5, 0.5};
+  std::array<double, 4> stab_high{45.0, 10.0, 4.0, 8.0};
 };
 
 struct ProtocolConfig {
@@ -164,7 +164,7 @@ template <class V> void describe(FdConfig& c, V& v) {
 }
 
 template <class V> void describe(VpgConfig& c, V& v) {
-  v.choice("baseline", c.baseline, {"optimal", "none"}, "optimal: the time-dependent per-component baseline b_i^t of the paper's algorithm; none: b = 0");
+  v.choice("baseline", c.baseline, {"optimal", "optimal_loo", "none"}, "optimal: the time-dependent per-component baseline b_i^t of the paper's algorithm, fitted on the same batch; optimal_loo: the same, each episode's from the other episodes only (unbiased); none: b = 0");
 }
 
 template <class V> void describe(EnacConfig& c, V& v) {

@@ -33,7 +33,7 @@ class Rng {
   std::uint64_t next_u64();
   // Uniform on [0, 1) with 53 random bits.
   double uniform();
-  // Uniform on [lo, hi).
+  // Uniform on [lo, hi); rounding can return hi itself (with probability about 2^-53).
   double uniform(double lo, double hi);
   // Standard normal by Marsaglia's polar method; the second variate of each pair is cached.
   double normal();

@@ -5,6 +5,10 @@
 // Episodes that failed before step t have no reward and no score at t: the sums over p at step
 // t run over the episodes still running at t (after a failure the episode is absorbed with no
 // further reward, and its terms are not padded with zeros). baseline = none sets b = 0.
+// baseline = optimal_loo computes episode p's baseline from the other episodes only (leave one
+// out): the paper's in-batch baseline correlates with the episode it is subtracted from, which
+// shrinks the estimate by O(1/s) (about 25% at s = 10 on the test bandit); leave-one-out is
+// unbiased.
 #include <algorithm>
 
 #include "estimators/factories.hpp"
@@ -15,7 +19,8 @@ namespace {
 class VpgEstimator final : public Estimator {
  public:
   explicit VpgEstimator(const Config& cfg)
-      : optimal_baseline_(cfg.estimator.vpg.baseline == "optimal"),
+      : optimal_baseline_(cfg.estimator.vpg.baseline != "none"),
+        leave_one_out_(cfg.estimator.vpg.baseline == "optimal_loo"),
         learn_sigma_(cfg.policy.learn_sigma),
         sigma_(cfg.policy.sigma),
         n_episodes_(cfg.protocol.episodes_per_update),
@@ -69,7 +74,19 @@ class VpgEstimator final : public Estimator {
       }
       for (std::size_t p = 0; p < batch.size(); ++p) {
         if (t >= static_cast<std::size_t>(batch[p].length)) continue;
-        g.array() += cum[p].col(ti).array() * (batch[p].rewards[t] - b.array());
+        const auto gp = cum[p].col(ti).array();
+        const double r = batch[p].rewards[t];
+        if (leave_one_out_) {
+          // the same ratio over the other episodes running at t
+          for (Eigen::Index i = 0; i < d; ++i) {
+            const double sq = gp(i) * gp(i);
+            const double dn = den(i) - sq;
+            const double bi = dn > 1e-12 * den(i) && dn > 0.0 ? (num(i) - sq * r) / dn : 0.0;
+            g(i) += gp(i) * (r - bi);
+          }
+        } else {
+          g.array() += gp * (r - b.array());
+        }
       }
     }
     double value = 0.0;
@@ -80,6 +97,7 @@ class VpgEstimator final : public Estimator {
 
  private:
   bool optimal_baseline_;
+  bool leave_one_out_;
   bool learn_sigma_;
   double sigma_;
   int n_episodes_;

@@ -71,11 +71,13 @@ RunResult run_learning(const Config& cfg, int repeat, std::atomic<std::int64_t>*
         r.diverged_at_episode = used;
       }
     }
-    // a diverged controller is evaluated as it is: non-finite gains fail at the first step
-    const EvalResult ev = evaluate_controller(*plant, gains_of(params), test.starts, test.noise_seeds,
-                                              cfg.protocol.test_steps);
+    // a non-finite controller counts as failing at the first step of every test episode
+    const double cost = params.allFinite() ? evaluate_controller(*plant, gains_of(params), test.starts,
+                                                                 test.noise_seeds, cfg.protocol.test_steps)
+                                                 .mean_cost
+                                           : step_reward(Region::kFailed, 0, cfg.protocol.test_steps);
     r.eval_episodes.push_back(point);
-    r.eval_costs.push_back(ev.mean_cost);
+    r.eval_costs.push_back(cost);
   }
   if (episodes_done && r.diverged) episodes_done->fetch_add(cfg.protocol.episodes - used, std::memory_order_relaxed);
   r.final_params = params;

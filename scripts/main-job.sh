@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Quick start, command 1: install what is missing, build, and run the main job: the paper's
+# VPG-Rprop experiment (20 repeats x 50,000 episodes) into results/vpg-rprop.json (+ .csv).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+cmake --preset release >/dev/null
+cmake --build --preset release -j"$(nproc)"
+mkdir -p results
+build/release/pgbench train --method vpg --update rprop -o results/vpg-rprop.json --csv results/vpg-rprop.csv

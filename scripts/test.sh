@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Quick start, command 2: install what is missing, build with warnings as errors, and run the
+# whole test suite through CTest; then the same suite under AddressSanitizer+UBSan and the
+# thread-pool tests under ThreadSanitizer (skip those with PGBENCH_FAST=1).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+jobs=$(nproc)
+cmake --preset ci >/dev/null
+cmake --build --preset ci -j"$jobs"
+ctest --preset ci -j"$jobs"
+if [[ "${PGBENCH_FAST:-0}" != 1 ]]; then
+  cmake --preset debug >/dev/null
+  cmake --build --preset debug -j"$jobs"
+  ctest --preset debug -j"$jobs" -LE slow
+  cmake --preset tsan >/dev/null
+  cmake --build --preset tsan -j"$jobs"
+  ctest --preset tsan -j"$jobs" -R "runner|determinism"
+fi

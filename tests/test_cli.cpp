@@ -1,0 +1,727 @@
+// End-to-end tests of the pgbench executable: each test runs the real binary (PGBENCH_EXE) in a
+// fresh temporary directory and checks its exit code, its stdout and the files it writes.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kGains = "30.61,7.77,0.45,1.72";  // the paper's stabilising controller
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) {
+    if (c == '\'')
+      q += "'\\''";
+    else
+      q += c;
+  }
+  return q + "'";
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A fresh directory per test: `work()` is the working directory of the runs, captured output
+// goes beside it so that `entries()` lists only what the tool (or the test) put there.
+class TempDir {
+ public:
+  TempDir() {
+    static std::atomic<unsigned> counter{0};
+    const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
+    root_ = fs::temp_directory_path() / ("pgbench_cli_" + std::to_string(getpid()) + "_" + std::to_string(stamp) +
+                                         "_" + std::to_string(counter++));
+    fs::create_directories(root_ / "work");
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(root_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+
+  fs::path root() const { return root_; }
+  fs::path work() const { return root_ / "work"; }
+  fs::path operator/(const std::string& name) const { return work() / name; }
+  std::string path(const std::string& name) const { return (work() / name).string(); }
+
+  void write(const std::string& name, const std::string& text) const {
+    std::ofstream out(work() / name, std::ios::binary);
+    out << text;
+    REQUIRE(out.good());
+  }
+  std::string read(const std::string& name) const { return read_text(work() / name); }
+  bool exists(const std::string& name) const { return fs::exists(work() / name); }
+
+  std::set<std::string> entries() const {
+    std::set<std::string> s;
+    for (const auto& e : fs::directory_iterator(work())) s.insert(e.path().filename().string());
+    return s;
+  }
+
+ private:
+  fs::path root_;
+};
+
+struct Result {
+  std::string cmd;
+  int code = -1;
+  std::string out, err;
+};
+
+Result run(const TempDir& dir, const std::vector<std::string>& args) {
+  Result r;
+  r.cmd = shell_quote(PGBENCH_EXE);
+  for (const auto& a : args) r.cmd.append(" ").append(shell_quote(a));
+  const fs::path out = dir.root() / "stdout.txt", err = dir.root() / "stderr.txt";
+  std::string full = "cd ";
+  full.append(shell_quote(dir.work().string())).append(" && ").append(r.cmd);
+  full.append(" >").append(shell_quote(out.string())).append(" 2>").append(shell_quote(err.string()));
+  const int status = std::system(full.c_str());
+  r.code = status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_text(out);
+  r.err = read_text(err);
+  return r;
+}
+
+// Runs a command that must succeed.
+Result run_ok(const TempDir& dir, const std::vector<std::string>& args) {
+  Result r = run(dir, args);
+  INFO(r.cmd << "\nstderr:\n" << r.err);
+  REQUIRE(r.code == 0);
+  return r;
+}
+
+// Runs a command that must be rejected with `code`, and checks that it leaves the working
+// directory as it was (no output file, no temporary file).
+Result run_rejected(const TempDir& dir, const std::vector<std::string>& args, int code) {
+  const auto before = dir.entries();
+  Result r = run(dir, args);
+  INFO(r.cmd << "\nstdout:\n" << r.out << "\nstderr:\n" << r.err);
+  CHECK(r.code == code);
+  CHECK(dir.entries() == before);
+  return r;
+}
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> v;
+  std::string item;
+  std::istringstream ss(s);
+  while (std::getline(ss, item, sep)) v.push_back(item);
+  if (!s.empty() && s.back() == sep) v.emplace_back();  // a trailing empty field
+  return v;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> v;
+  std::string line;
+  std::istringstream ss(text);
+  while (std::getline(ss, line)) v.push_back(line);
+  return v;
+}
+
+// header + rows, each split on commas
+struct Csv {
+  std::string header;
+  std::vector<std::vector<std::string>> rows;
+};
+Csv parse_csv(const std::string& text) {
+  Csv c;
+  const auto ls = lines(text);
+  REQUIRE(!ls.empty());
+  c.header = ls[0];
+  for (std::size_t i = 1; i < ls.size(); ++i) c.rows.push_back(split(ls[i], ','));
+  return c;
+}
+
+double num(const std::string& s) {
+  std::size_t used = 0;
+  const double x = std::stod(s, &used);
+  REQUIRE(used == s.size());
+  return x;
+}
+
+json parse(const std::string& text) {
+  INFO(text.substr(0, 400));
+  REQUIRE(json::accept(text));
+  return json::parse(text);
+}
+
+double sum(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return s;
+}
+
+}  // namespace
+
+// --- simulate --------------------------------------------------------------------------------
+
+TEST_CASE("cli: simulate prints the trajectory as CSV", "[cli]") {
+  TempDir dir;
+  const auto r = run_ok(dir, {"simulate", "--gains", kGains, "--state", "0.1,0,0.3,0"});
+  const Csv csv = parse_csv(r.out);
+  CHECK(csv.header == "step,angle,angular_velocity,position,velocity,force,reward");
+  REQUIRE(csv.rows.size() == 501);
+  for (std::size_t t = 0; t < csv.rows.size(); ++t) {
+    INFO("row " << t);
+    REQUIRE(csv.rows[t].size() == 7);
+    CHECK(csv.rows[t][0] == std::to_string(t));
+  }
+  // row 0: the start state, no force and no reward
+  CHECK(num(csv.rows[0][1]) == 0.1);
+  CHECK(num(csv.rows[0][2]) == 0.0);
+  CHECK(num(csv.rows[0][3]) == 0.3);
+  CHECK(num(csv.rows[0][4]) == 0.0);
+  CHECK(csv.rows[0][5].empty());
+  CHECK(csv.rows[0][6].empty());
+  // the force of step t is the clipped policy output at the state of row t - 1
+  const double g[4] = {30.61, 7.77, 0.45, 1.72};
+  std::size_t first_target = 0;
+  for (std::size_t t = 1; t < csv.rows.size(); ++t) {
+    const auto& prev = csv.rows[t - 1];
+    double u = 0.0;
+    for (std::size_t k = 0; k < 4; ++k) u += g[k] * num(prev[k + 1]);
+    INFO("row " << t);
+    CHECK(num(csv.rows[t][5]) == Approx(std::clamp(u, -10.0, 10.0)).margin(1e-9));
+    const double reward = num(csv.rows[t][6]);
+    CHECK((reward == 0.0 || reward == -1.0));  // a stabilising controller never fails
+    if (reward == 0.0 && first_target == 0) first_target = t;
+  }
+  // it enters the target (|angle| <= 0.05 and |position| <= 0.05) before the end
+  CHECK(first_target > 0);
+  CHECK(first_target < 500);
+  CHECK(std::abs(num(csv.rows[first_target][1])) <= 0.05);
+  CHECK(std::abs(num(csv.rows[first_target][3])) <= 0.05);
+}
+
+TEST_CASE("cli: simulate --format json has the CSV's columns", "[cli]") {
+  TempDir dir;
+  const std::vector<std::string> base{"simulate", "--gains", kGains, "--state", "0.1,0,0.3,0"};
+  auto args = base;
+  args.insert(args.end(), {"--format", "json"});
+  const json j = parse(run_ok(dir, args).out);
+  const Csv csv = parse_csv(run_ok(dir, base).out);
+
+  const json& cols = j.at("columns");
+  const std::vector<std::string> names{"step", "angle", "angular_velocity", "position", "velocity", "force", "reward"};
+  CHECK(csv.header == "step,angle,angular_velocity,position,velocity,force,reward");
+  for (const auto& n : names) {
+    INFO(n);
+    REQUIRE(cols.contains(n));
+    REQUIRE(cols.at(n).is_array());
+    CHECK(cols.at(n).size() == 501);
+  }
+  CHECK(cols.at("force").at(0).is_null());
+  CHECK(cols.at("reward").at(0).is_null());
+  // the same numbers as the CSV
+  for (std::size_t t = 0; t < 501; t += 50) {
+    INFO("step " << t);
+    CHECK(cols.at("step").at(t).get<std::size_t>() == t);
+    for (std::size_t k = 1; k <= 4; ++k) CHECK(cols.at(names[k]).at(t).get<double>() == num(csv.rows[t][k]));
+  }
+  double total = 0.0;
+  for (std::size_t t = 1; t < 501; ++t) total += cols.at("reward").at(t).get<double>();
+  CHECK(j.at("total_cost").get<double>() == total);
+  CHECK(total < 0.0);
+  CHECK(total > -500.0);  // some steps in the target
+  CHECK(j.at("length").get<int>() == 500);
+  CHECK(j.at("failed").get<bool>() == false);
+  CHECK(j.at("gains") == json::array({30.61, 7.77, 0.45, 1.72}));
+}
+
+TEST_CASE("cli: simulate of a failing controller stops early with the failure cost", "[cli]") {
+  TempDir dir;
+  const auto r = run_ok(dir, {"simulate", "--gains", "0,0,0,0", "--state", "0.5,0,0,0"});
+  const Csv csv = parse_csv(r.out);
+  REQUIRE(csv.rows.size() >= 2);
+  REQUIRE(csv.rows.size() < 501);
+  const std::size_t last = csv.rows.size() - 1;  // the state of row `last` failed, after step t = last - 1
+  CHECK(std::abs(num(csv.rows[last][1])) > 0.7);
+  for (std::size_t t = 1; t < last; ++t) {
+    CHECK(std::abs(num(csv.rows[t][1])) <= 0.7);
+    CHECK(num(csv.rows[t][6]) == -1.0);  // outside the target, not failed
+  }
+  // reward -2 (N - t) with N = 500 and t = last - 1 the 0-based step
+  const double t = static_cast<double>(last - 1);
+  CHECK(num(csv.rows[last][6]) == -2.0 * (500.0 - t));
+
+  const json j = parse(run_ok(dir, {"simulate", "--gains", "0,0,0,0", "--state", "0.5,0,0,0", "--format", "json"}).out);
+  CHECK(j.at("failed").get<bool>() == true);
+  CHECK(j.at("length").get<std::size_t>() == last);
+  CHECK(j.at("total_cost").get<double>() == -static_cast<double>(last - 1) - 2.0 * (500.0 - t));
+}
+
+TEST_CASE("cli: simulate -o writes the file instead of stdout", "[cli]") {
+  TempDir dir;
+  const auto r = run_ok(dir, {"simulate", "--gains", kGains, "--state", "0.1,0,0.3,0", "-o", "traj.csv"});
+  CHECK(r.out.empty());
+  REQUIRE(dir.exists("traj.csv"));
+  const auto stdout_run = run_ok(dir, {"simulate", "--gains", kGains, "--state", "0.1,0,0.3,0"});
+  CHECK(dir.read("traj.csv") == stdout_run.out);
+}
+
+// --- evaluate --------------------------------------------------------------------------------
+
+TEST_CASE("cli: evaluate reports 50 test episodes from the start distribution", "[cli]") {
+  TempDir dir;
+  const json j = parse(run_ok(dir, {"evaluate", "--gains", kGains}).out);
+  const auto costs = j.at("costs").get<std::vector<double>>();
+  REQUIRE(costs.size() == 50);
+  CHECK(j.at("lengths").size() == 50);
+  CHECK(j.at("mean_cost").get<double>() == Approx(sum(costs) / 50.0).epsilon(1e-12));
+  for (double c : costs) {
+    CHECK(c <= 0.0);
+    CHECK(c >= -500.0);  // the paper's controller does not fail from these starts
+  }
+  CHECK(j.at("failures").get<int>() == 0);
+
+  const json& starts = j.at("starts");
+  REQUIRE(starts.size() == 50);
+  std::set<double> angles;
+  for (const auto& s : starts) {
+    REQUIRE(s.size() == 4);
+    const auto x = s.get<std::vector<double>>();
+    CHECK(std::abs(x[0]) <= 0.2);
+    CHECK(x[1] == 0.0);
+    CHECK(std::abs(x[2]) <= 0.5);
+    CHECK(x[3] == 0.0);
+    angles.insert(x[0]);
+  }
+  CHECK(angles.size() > 40);  // random draws, not one state repeated
+
+  const json& cfg = j.at("config");
+  for (const char* section : {"plant", "policy", "estimator", "updater", "init", "protocol"}) CHECK(cfg.contains(section));
+  CHECK(cfg.at("protocol").at("test_episodes").get<int>() == 50);
+  CHECK(cfg.at("protocol").at("test_steps").get<int>() == 500);
+  CHECK(cfg.at("plant").at("mass_cart").get<double>() == 1.0);
+  CHECK(cfg.at("plant").at("noise_level").get<double>() == 0.0);
+  CHECK(j.at("gains") == json::array({30.61, 7.77, 0.45, 1.72}));
+  CHECK(j.contains("context"));
+}
+
+TEST_CASE("cli: evaluate --starts uses the given start states in order", "[cli]") {
+  TempDir dir;
+  const std::vector<std::string> rows{"0.1,0,0.3,0", "-0.15,0,-0.4,0", "0.05,0.1,0,-0.2"};
+  std::string csv = "angle,angular_velocity,position,velocity\n";
+  for (const auto& row : rows) csv += row + "\n";
+  dir.write("starts.csv", csv);
+  const json j = parse(run_ok(dir, {"evaluate", "--gains", kGains, "--starts", "starts.csv"}).out);
+  REQUIRE(j.at("costs").size() == 3);
+  REQUIRE(j.at("starts").size() == 3);
+  CHECK(j.at("starts").at(0) == json::array({0.1, 0.0, 0.3, 0.0}));
+  CHECK(j.at("starts").at(1) == json::array({-0.15, 0.0, -0.4, 0.0}));
+  CHECK(j.at("starts").at(2) == json::array({0.05, 0.1, 0.0, -0.2}));
+  // each cost is that of the episode `simulate` runs from the same state
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const json s = parse(run_ok(dir, {"simulate", "--gains", kGains, "--state", rows[i], "--format", "json"}).out);
+    INFO("start " << rows[i]);
+    CHECK(j.at("costs").at(i).get<double>() == s.at("total_cost").get<double>());
+  }
+}
+
+TEST_CASE("cli: evaluate --format csv has one row per episode", "[cli]") {
+  TempDir dir;
+  const json j = parse(run_ok(dir, {"evaluate", "--gains", kGains}).out);
+  const Csv csv = parse_csv(run_ok(dir, {"evaluate", "--gains", kGains, "--format", "csv"}).out);
+  CHECK(csv.header == "episode,angle,angular_velocity,position,velocity,cost,length,failed");
+  REQUIRE(csv.rows.size() == 50);
+  for (std::size_t i = 0; i < 50; ++i) {
+    INFO("episode " << i);
+    REQUIRE(csv.rows[i].size() == 8);
+    CHECK(csv.rows[i][0] == std::to_string(i));
+    for (std::size_t k = 0; k < 4; ++k) CHECK(num(csv.rows[i][k + 1]) == j.at("starts").at(i).at(k).get<double>());
+    CHECK(num(csv.rows[i][5]) == j.at("costs").at(i).get<double>());
+    CHECK(csv.rows[i][6] == std::to_string(j.at("lengths").at(i).get<int>()));
+    CHECK(csv.rows[i][7] == "false");
+  }
+}
+
+TEST_CASE("cli: evaluate with plant noise is reproducible per seed", "[cli]") {
+  TempDir dir;
+  auto eval = [&](const std::vector<std::string>& extra) {
+    std::vector<std::string> args{"evaluate", "--gains", kGains};
+    args.insert(args.end(), extra.begin(), extra.end());
+    json j = parse(run_ok(dir, args).out);
+    j.erase("context");
+    return j;
+  };
+  const json a = eval({"--noise", "0.05", "--seed", "3"});
+  const json b = eval({"--noise", "0.05", "--seed", "3"});
+  const json c = eval({"--noise", "0.05", "--seed", "4"});
+  CHECK(a == b);
+  CHECK(a.at("costs") != c.at("costs"));
+  CHECK(a.at("config").at("plant").at("noise_level").get<double>() == 0.05);
+
+  // the same start states: the noise streams alone make the difference
+  dir.write("starts.csv", "angle,angular_velocity,position,velocity\n0.1,0,0.3,0\n-0.1,0,-0.2,0\n0.15,0,0.1,0\n");
+  const json s3 = eval({"--noise", "0.05", "--seed", "3", "--starts", "starts.csv"});
+  const json s3b = eval({"--noise", "0.05", "--seed", "3", "--starts", "starts.csv"});
+  const json s4 = eval({"--noise", "0.05", "--seed", "4", "--starts", "starts.csv"});
+  const json s0 = eval({"--seed", "3", "--starts", "starts.csv"});
+  CHECK(s3.at("costs") == s3b.at("costs"));
+  CHECK(s3.at("costs") != s4.at("costs"));
+  CHECK(s3.at("costs") != s0.at("costs"));
+}
+
+// --- train -----------------------------------------------------------------------------------
+
+TEST_CASE("cli: train writes the result JSON and the learning-curve CSV", "[cli]") {
+  TempDir dir;
+  const auto r = run_ok(dir, {"train", "--method", "vpg", "--update", "rprop", "--seeds", "2", "--episodes", "100",
+                              "-o", "r.json", "--csv", "c.csv"});
+  REQUIRE(dir.exists("r.json"));
+  REQUIRE(dir.exists("c.csv"));
+  CHECK(dir.entries() == std::set<std::string>{"r.json", "c.csv"});  // no temporary files left
+  const json j = parse(dir.read("r.json"));
+  for (const char* key : {"context", "config", "runs", "curve", "summary"}) {
+    INFO(key);
+    CHECK(j.contains(key));
+  }
+  CHECK(j.at("config").at("estimator").at("method") == "vpg");
+  CHECK(j.at("config").at("updater").at("name") == "rprop");
+  CHECK(j.at("config").at("protocol").at("repeats").get<int>() == 2);
+  CHECK(j.at("config").at("protocol").at("episodes").get<int>() == 100);
+
+  const json& runs = j.at("runs");
+  REQUIRE(runs.size() == 2);
+  for (std::size_t k = 0; k < 2; ++k) {
+    INFO("repeat " << k);
+    CHECK(runs[k].at("repeat").get<std::size_t>() == k);
+    CHECK(runs[k].at("curve").at("episode") == json::array({0, 50, 100}));
+    CHECK(runs[k].at("curve").at("cost").size() == 3);
+    CHECK(runs[k].at("updates").get<int>() == 10);  // 100 episodes / 10 per update
+    CHECK(runs[k].at("episodes_used").get<int>() == 100);
+  }
+  CHECK(runs[0].at("seed") != runs[1].at("seed"));
+
+  const json& curve = j.at("curve");
+  REQUIRE(curve.size() == 3);
+  for (std::size_t p = 0; p < 3; ++p) {
+    INFO("point " << p);
+    CHECK(curve[p].at("episode").get<std::size_t>() == 50 * p);
+    CHECK(curve[p].at("n").get<int>() == 2);
+    const double m = 0.5 * (runs[0].at("curve").at("cost").at(p).get<double>() +
+                            runs[1].at("curve").at("cost").at(p).get<double>());
+    CHECK(curve[p].at("mean").get<double>() == Approx(m).epsilon(1e-12));
+  }
+
+  const json& summary = j.at("summary");
+  CHECK(summary.at("initial").get<double>() == curve[0].at("mean").get<double>());
+  const json& to = summary.at("episodes_to");
+  REQUIRE(to.contains("-120"));
+  REQUIRE(to.contains("-80"));
+  CHECK(to.size() == 2);
+  for (const char* level : {"-120", "-80"}) CHECK((to.at(level).is_null() || to.at(level).is_number_integer()));
+
+  const Csv csv = parse_csv(dir.read("c.csv"));
+  CHECK(csv.header == "repeat,seed,episode,cost,status");
+  REQUIRE(csv.rows.size() == 2 * 3);
+  for (std::size_t k = 0; k < 2; ++k)
+    for (std::size_t p = 0; p < 3; ++p) {
+      const auto& row = csv.rows[3 * k + p];
+      INFO("row " << 3 * k + p);
+      REQUIRE(row.size() == 5);
+      CHECK(row[0] == std::to_string(k));
+      CHECK(row[1] == std::to_string(runs[k].at("seed").get<std::uint64_t>()));
+      CHECK(row[2] == std::to_string(50 * p));
+      CHECK(num(row[3]) == runs[k].at("curve").at("cost").at(p).get<double>());
+      CHECK(row[4] == "ok");
+    }
+}
+
+TEST_CASE("cli: train results do not depend on the number of threads", "[cli]") {
+  TempDir dir;
+  const std::vector<std::string> base{"train", "--method", "vpg", "--update", "rprop", "--seeds", "3", "--episodes", "100"};
+  auto one = base, two = base;
+  one.insert(one.end(), {"--threads", "1", "-o", "r1.json", "--csv", "c1.csv"});
+  two.insert(two.end(), {"--threads", "2", "-o", "r2.json", "--csv", "c2.csv"});
+  run_ok(dir, one);
+  run_ok(dir, two);
+  json a = parse(dir.read("r1.json")), b = parse(dir.read("r2.json"));
+  CHECK(a.at("context").at("threads").get<int>() == 1);
+  CHECK(b.at("context").at("threads").get<int>() == 2);
+  a.erase("context");
+  b.erase("context");
+  CHECK(a == b);
+  CHECK(dir.read("c1.csv") == dir.read("c2.csv"));
+
+  // and they do depend on the seed
+  auto other = base;
+  other.insert(other.end(), {"--seed", "2", "-o", "r3.json"});
+  run_ok(dir, other);
+  json c = parse(dir.read("r3.json"));
+  CHECK(c.at("runs") != a.at("runs"));
+}
+
+// --- estimate --------------------------------------------------------------------------------
+
+TEST_CASE("cli: estimate writes mean, covariance, estimates and a rollout dump", "[cli]") {
+  TempDir dir;
+  const auto r = run_ok(dir, {"estimate", "--method", "vpg", "--gains", kGains, "--repeats", "5", "--dump", "d.json"});
+  const json j = parse(r.out);
+  CHECK(j.at("repeats").get<int>() == 5);
+  const json& est = j.at("estimates");
+  REQUIRE(est.size() == 5);
+  for (const auto& e : est) REQUIRE(e.size() == 4);
+  const json& mean = j.at("mean");
+  const json& cov = j.at("covariance");
+  REQUIRE(mean.size() == 4);
+  REQUIRE(cov.size() == 4);
+  for (std::size_t i = 0; i < 4; ++i) {
+    INFO("component " << i);
+    std::vector<double> col;
+    for (const auto& e : est) col.push_back(e.at(i).get<double>());
+    const double m = sum(col) / 5.0;
+    double var = 0.0;
+    for (double x : col) var += (x - m) * (x - m);
+    var /= 4.0;
+    CHECK(mean.at(i).get<double>() == Approx(m).epsilon(1e-9));
+    REQUIRE(cov.at(i).size() == 4);
+    CHECK(cov.at(i).at(i).get<double>() == Approx(var).epsilon(1e-9));
+    CHECK(var > 0.0);  // the estimates differ
+    for (std::size_t k = 0; k < 4; ++k) CHECK(cov.at(i).at(k).get<double>() == Approx(cov.at(k).at(i).get<double>()));
+  }
+
+  REQUIRE(dir.exists("d.json"));
+  const json d = parse(dir.read("d.json"));
+  const json& dumped = d.at("estimates");
+  REQUIRE(dumped.size() == 5);
+  for (std::size_t k = 0; k < 5; ++k) {
+    INFO("estimate " << k);
+    CHECK(dumped[k].at("estimate") == est[k]);
+    const json& eps = dumped[k].at("episodes");
+    REQUIRE(eps.size() == 10);  // protocol.episodes_per_update
+    for (const auto& ep : eps) {
+      const auto len = ep.at("length").get<std::size_t>();
+      REQUIRE(len > 0);
+      CHECK(ep.at("states").size() == len + 1);
+      CHECK(ep.at("states").at(0).size() == 4);
+      CHECK(ep.at("actions").size() == len);
+      const auto rewards = ep.at("rewards").get<std::vector<double>>();
+      CHECK(rewards.size() == len);
+      CHECK(ep.at("return").get<double>() == sum(rewards));
+      CHECK(ep.at("gains") == json::array({30.61, 7.77, 0.45, 1.72}));
+    }
+  }
+}
+
+// --- validate, config, list ------------------------------------------------------------------
+
+TEST_CASE("cli: validate accepts a good preset", "[cli]") {
+  TempDir dir;
+  dir.write("good.json", R"({
+  "description": "a small preset",
+  "plant": {"dt": 0.01, "noise_level": 0.02},
+  "updater": {"name": "irprop+", "rprop": {"delta0": 0.2}},
+  "protocol": {"episodes": 100, "seed": 7}
+})");
+  const auto r = run_ok(dir, {"validate", "good.json"});
+  CHECK(contains(r.out, "ok"));
+  const json cfg = parse(run_ok(dir, {"config", "--preset", "good.json"}).out);
+  CHECK(cfg.at("plant").at("dt").get<double>() == 0.01);
+  CHECK(cfg.at("plant").at("noise_level").get<double>() == 0.02);
+  CHECK(cfg.at("updater").at("name") == "irprop+");
+  CHECK(cfg.at("updater").at("rprop").at("delta0").get<double>() == 0.2);
+  CHECK(cfg.at("protocol").at("seed").get<int>() == 7);
+  CHECK(cfg.at("plant").at("mass_cart").get<double>() == 1.0);  // untouched defaults stay
+  // --set overrides the preset
+  const json over = parse(run_ok(dir, {"config", "--preset", "good.json", "--set", "plant.dt=0.005"}).out);
+  CHECK(over.at("plant").at("dt").get<double>() == 0.005);
+}
+
+TEST_CASE("cli: validate rejects bad presets naming the JSON pointer", "[cli]") {
+  TempDir dir;
+  dir.write("good.json", R"({"plant": {"dt": 0.01}})");
+  struct Case {
+    const char* name;
+    const char* text;
+    std::vector<const char*> expect;
+  };
+  const std::vector<Case> cases{
+      {"unknown key", R"({"plant": {"mas_cart": 1.0}})", {"/plant/mas_cart", "did you mean", "mass_cart"}},
+      {"unknown section", R"({"plnat": {"dt": 0.01}})", {"/plnat", "did you mean", "plant"}},
+      {"wrong type", R"({"plant": {"mass_cart": "heavy"}})", {"/plant/mass_cart", "number"}},
+      {"not an integer", R"({"protocol": {"episodes": 1.5}})", {"/protocol/episodes"}},
+      {"dt zero", R"({"plant": {"dt": 0}})", {"/plant/dt"}},
+      {"dt negative", R"({"plant": {"dt": -0.01}})", {"/plant/dt"}},
+      {"unknown choice", R"({"updater": {"name": "rpropp"}})", {"/updater/name", "rprop"}},
+  };
+  for (const auto& c : cases) {
+    SECTION(c.name) {
+      dir.write("bad.json", c.text);
+      const auto r = run_rejected(dir, {"validate", "bad.json"}, 3);
+      for (const char* e : c.expect) {
+        INFO(r.err);
+        CHECK(contains(r.err, e));
+      }
+    }
+  }
+  SECTION("malformed JSON names line and column") {
+    // the second comma on line 3 is at column 16
+    dir.write("bad.json", "{\n  \"plant\": {\n    \"dt\": 0.02,,\n  }\n}\n");
+    const auto r = run_rejected(dir, {"validate", "bad.json"}, 3);
+    INFO(r.err);
+    CHECK(contains(r.err, "bad.json:3:16"));
+  }
+  SECTION("--set with an out-of-range value") {
+    const auto r = run_rejected(dir, {"validate", "good.json", "--set", "plant.dt=0"}, 3);
+    INFO(r.err);
+    CHECK(contains(r.err, "/plant/dt"));
+  }
+  SECTION("--set with an unknown key") {
+    const auto r = run_rejected(dir, {"validate", "good.json", "--set", "plant.dtt=0.01"}, 3);
+    INFO(r.err);
+    CHECK(contains(r.err, "/plant/dtt"));
+    CHECK(contains(r.err, "did you mean \"/plant/dt\""));
+  }
+  SECTION("--set with a non-number") {
+    const auto r = run_rejected(dir, {"validate", "good.json", "--set", "plant.dt=nan"}, 3);
+    INFO(r.err);
+    CHECK(contains(r.err, "/plant/dt"));
+  }
+  SECTION("a missing preset is an I/O error") {
+    const auto r = run_rejected(dir, {"validate", "missing.json"}, 4);
+    INFO(r.err);
+    CHECK(contains(r.err, "missing.json"));
+  }
+}
+
+TEST_CASE("cli: non-finite numbers are config errors", "[cli]") {
+  TempDir dir;
+  dir.write("good.json", R"({"plant": {"dt": 0.01}})");
+  SECTION("--set plant.dt=1e999") {
+    const auto r = run_rejected(dir, {"validate", "good.json", "--set", "plant.dt=1e999"}, 3);
+    INFO(r.err);
+    CHECK(contains(r.err, "/plant/dt"));
+  }
+  SECTION("1e999 in a preset") {
+    dir.write("inf.json", R"({"plant": {"dt": 1e999}})");
+    const auto r = run_rejected(dir, {"validate", "inf.json"}, 3);
+    INFO(r.err);
+    CHECK(contains(r.err, "inf.json"));
+  }
+  SECTION("--set on a run command") {
+    run_rejected(dir, {"evaluate", "--gains", kGains, "--set", "plant.mass_cart=-1e999", "-o", "out.json"}, 3);
+  }
+}
+
+TEST_CASE("cli: config --reference prints the Markdown table of every key", "[cli]") {
+  TempDir dir;
+  const auto r = run_ok(dir, {"config", "--reference"});
+  CHECK(contains(r.out, "| key | type | unit | default | allowed | meaning |"));
+  CHECK(contains(r.out, "`/plant/mass_cart`"));
+  CHECK(contains(r.out, "`/updater/rprop/eta_plus`"));
+  CHECK(contains(r.out, "`/protocol/test_episodes`"));
+}
+
+TEST_CASE("cli: list prints every registered component", "[cli]") {
+  TempDir dir;
+  const auto r = run_ok(dir, {"list"});
+  std::set<std::string> names;
+  for (const auto& line : lines(r.out)) {
+    if (line.rfind("  ", 0) != 0) continue;  // entries are indented, headings are not
+    std::istringstream ss(line);
+    std::string first;
+    ss >> first;
+    names.insert(first);
+  }
+  for (const char* n : {"cartpole", "fd", "vpg", "enac", "gd", "rprop", "irprop-", "irprop+"}) {
+    INFO(n);
+    CHECK(names.count(n) == 1);
+  }
+}
+
+// --- rejected command lines ------------------------------------------------------------------
+
+TEST_CASE("cli: malformed --gains, --state and --starts are config errors", "[cli]") {
+  TempDir dir;
+  for (const char* gains : {"1,2,3", "1,2,3,4,5", "1,x,3,4", "1,2,3,inf", ""}) {
+    INFO("--gains '" << gains << "'");
+    const auto r = run_rejected(dir, {"evaluate", "--gains", gains, "-o", "out.json"}, 3);
+    CHECK(contains(r.err, "--gains"));
+  }
+  run_rejected(dir, {"simulate", "--gains", "1,2,3", "-o", "out.csv"}, 3);
+  run_rejected(dir, {"estimate", "--gains", "1,2,3", "-o", "out.json"}, 3);
+  run_rejected(dir, {"simulate", "--gains", kGains, "--state", "0.1,0,0.3", "-o", "out.csv"}, 3);
+
+  dir.write("header.csv", "a,b,c,d\n0.1,0,0,0\n");
+  dir.write("row.csv", "angle,angular_velocity,position,velocity\n0.1,0,0,0\n0.1,zero,0,0\n");
+  const auto h = run_rejected(dir, {"evaluate", "--gains", kGains, "--starts", "header.csv", "-o", "out.json"}, 3);
+  CHECK(contains(h.err, "header.csv:1"));
+  const auto w = run_rejected(dir, {"evaluate", "--gains", kGains, "--starts", "row.csv", "-o", "out.json"}, 3);
+  CHECK(contains(w.err, "row.csv:3"));
+  run_rejected(dir, {"evaluate", "--gains", kGains, "--starts", "missing.csv", "-o", "out.json"}, 4);
+}
+
+TEST_CASE("cli: command-line errors exit 2", "[cli]") {
+  TempDir dir;
+  run_rejected(dir, {"frobnicate"}, 2);
+  run_rejected(dir, {}, 2);
+  run_rejected(dir, {"train", "--bogus", "--episodes", "10", "-o", "r.json"}, 2);
+  run_rejected(dir, {"train", "--seeds", "many", "-o", "r.json"}, 2);
+  run_rejected(dir, {"evaluate", "-o", "out.json"}, 2);  // --gains is required
+  run_rejected(dir, {"simulate", "--gains", kGains, "--format", "xml", "-o", "out.txt"}, 2);
+  run_rejected(dir, {"list", "--bogus"}, 2);
+}
+
+TEST_CASE("cli: unknown component names exit 3 with a suggestion", "[cli]") {
+  TempDir dir;
+  SECTION("train --method") {
+    const auto r = run_rejected(dir, {"train", "--method", "vpgg", "--episodes", "10", "--seeds", "1", "-o", "r.json"}, 3);
+    INFO(r.err);
+    CHECK(contains(r.err, "vpgg"));
+    CHECK(contains(r.err, "did you mean \"vpg\""));
+  }
+  SECTION("estimate --method") {
+    const auto r = run_rejected(dir, {"estimate", "--method", "enak", "--gains", kGains, "-o", "e.json"}, 3);
+    INFO(r.err);
+    CHECK(contains(r.err, "did you mean \"enac\""));
+  }
+  SECTION("train --update") {
+    const auto r = run_rejected(dir, {"train", "--update", "irprop", "--episodes", "10", "--seeds", "1", "-o", "r.json"}, 3);
+    INFO(r.err);
+    CHECK(contains(r.err, "did you mean"));
+  }
+}
+
+TEST_CASE("cli: unwritable output paths exit 4 before any work", "[cli]") {
+  TempDir dir;
+  run_rejected(dir, {"train", "--seeds", "1", "--episodes", "10", "-o", "/nonexistent/dir/x.json"}, 4);
+  run_rejected(dir, {"evaluate", "--gains", kGains, "-o", "/nonexistent/dir/x.json"}, 4);
+  run_rejected(dir, {"simulate", "--gains", kGains, "-o", "/nonexistent/dir/x.csv"}, 4);
+  run_rejected(dir, {"estimate", "--gains", kGains, "--repeats", "2", "-o", "/nonexistent/dir/x.json"}, 4);
+  // a bad second output must not leave the first one behind
+  run_rejected(dir, {"train", "--seeds", "1", "--episodes", "10", "-o", "r.json", "--csv", "/nonexistent/dir/c.csv"}, 4);
+  run_rejected(dir, {"estimate", "--gains", kGains, "--repeats", "2", "-o", "e.json", "--dump", "/nonexistent/d.json"},
+               4);
+  // a directory is not a file
+  fs::create_directory(dir / "sub");
+  run_rejected(dir, {"evaluate", "--gains", kGains, "-o", "sub"}, 4);
+  CHECK(fs::is_empty(dir / "sub"));
+  CHECK(!fs::exists("/nonexistent/dir/x.json"));
+}

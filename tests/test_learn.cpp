@@ -1,0 +1,156 @@
+// The learning protocol: bookkeeping of episodes and evaluations, test-set reuse, initial
+// controllers, divergence handling, and determinism across thread counts.
+#include <catch2/catch.hpp>
+
+#include "config/load.hpp"
+#include "experiment/evaluate.hpp"
+#include "experiment/learn.hpp"
+#include "experiment/setup.hpp"
+#include "experiment/train.hpp"
+#include "io/results.hpp"
+#include "plant/cart_pole.hpp"
+#include "runner/thread_pool.hpp"
+
+using namespace pgbench;
+
+namespace {
+Config short_config(const std::string& method, const std::string& updater, int episodes) {
+  Config cfg;
+  cfg.estimator.method = method;
+  cfg.updater.name = updater;
+  cfg.protocol.episodes = episodes;
+  cfg.protocol.repeats = 3;
+  resolve(cfg);
+  validate(cfg);
+  return cfg;
+}
+std::string result_without_context(const Config& cfg, const TrainOutput& out) {
+  Json j = train_result_json(cfg, out, RunContext{});
+  j.erase("context");
+  return j.dump();
+}
+}  // namespace
+
+TEST_CASE("learn: evaluation points and episode bookkeeping", "[learn]") {
+  Config cfg = short_config("vpg", "rprop", 200);
+  CHECK(evaluation_points(cfg.protocol) == std::vector<int>{0, 50, 100, 150, 200});
+  const RunResult r = run_learning(cfg, 0);
+  CHECK(r.updates == 20);
+  CHECK(r.episodes_used == 200);
+  CHECK(r.eval_episodes == std::vector<int>{0, 50, 100, 150, 200});
+  CHECK(r.eval_costs.size() == 5);
+  CHECK_FALSE(r.diverged);
+  CHECK((r.final_params - r.initial_params).norm() > 0.0);
+}
+
+TEST_CASE("learn: FD's sequential variant spends 1 + 4K episodes per update", "[learn]") {
+  Config cfg = short_config("fd", "rprop", 100);
+  cfg.estimator.fd.variant = "sequential";
+  cfg.estimator.fd.perturbations_per_parameter = 2;
+  const RunResult r = run_learning(cfg, 0);
+  // evaluation at 50 sees the 5 updates that end by episode 45; at 100 the 11 ending by 99
+  CHECK(r.updates == 11);
+  CHECK(r.episodes_used == 99);
+}
+
+TEST_CASE("learn: the first evaluation is the initial controller on the repeat's fixed test set", "[learn]") {
+  Config cfg = short_config("enac", "gd", 100);
+  const RunResult r = run_learning(cfg, 1);
+  const TestSet test = make_test_set(cfg.protocol, 1);
+  const CartPole plant(cfg.plant);
+  const EvalResult ev = evaluate_controller(plant, r.initial_params.head<4>(), test.starts, test.noise_seeds, 500);
+  CHECK(r.eval_costs.front() == ev.mean_cost);
+  // the last evaluation reuses the same test set with the final controller
+  const EvalResult last = evaluate_controller(plant, r.final_params.head<4>(), test.starts, test.noise_seeds, 500);
+  CHECK(r.eval_costs.back() == last.mean_cost);
+  // test sets are fixed per repeat and differ between repeats
+  CHECK(make_test_set(cfg.protocol, 1).starts == test.starts);
+  CHECK(make_test_set(cfg.protocol, 2).starts != test.starts);
+  for (const auto& s : test.starts) {
+    CHECK(std::abs(s[0]) <= 0.2);
+    CHECK(std::abs(s[2]) <= 0.5);
+    CHECK(s[1] == 0.0);
+    CHECK(s[3] == 0.0);
+  }
+}
+
+TEST_CASE("learn: initial controllers", "[learn]") {
+  Config cfg;
+  Rng rng(5);
+  for (int i = 0; i < 50; ++i) {
+    const Vec4 g = draw_initial_gains(cfg, rng);
+    CHECK(is_stabilising(cfg.plant, g));
+    for (Eigen::Index k = 0; k < 4; ++k) {
+      CHECK(g(k) >= cfg.init.stab_low[static_cast<std::size_t>(k)]);
+      CHECK(g(k) <= cfg.init.stab_high[static_cast<std::size_t>(k)]);
+    }
+  }
+  CHECK(is_stabilising(cfg.plant, Vec4(30.61, 7.77, 0.45, 1.72)));
+  CHECK_FALSE(is_stabilising(cfg.plant, Vec4::Zero()));
+  CHECK_FALSE(is_stabilising(cfg.plant, Vec4(-30.61, -7.77, -0.45, -1.72)));
+  cfg.init.kind = "zero";
+  CHECK(draw_initial_gains(cfg, rng) == Vec4::Zero());
+  cfg.init.kind = "uniform";
+  const Vec4 u = draw_initial_gains(cfg, rng);
+  CHECK(u.cwiseAbs().maxCoeff() <= 50.0);
+  cfg.init.kind = "fixed";
+  CHECK(draw_initial_gains(cfg, rng) == Vec4(30.61, 7.77, 0.45, 1.72));
+}
+
+TEST_CASE("learn: the calibrated initial controllers cost about -245.7 on average", "[learn][slow]") {
+  // DEVELOPERS.md pins the draw so that the mean initial test cost is close to the paper's
+  Config cfg;
+  cfg.protocol.episodes = 0;
+  cfg.protocol.repeats = 400;
+  const TrainOutput out = train(cfg, hardware_threads());
+  INFO("mean initial test cost " << out.summary.initial);
+  CHECK(out.summary.initial > -265.0);
+  CHECK(out.summary.initial < -225.0);
+}
+
+TEST_CASE("learn: a run whose parameters blow up is recorded as diverged", "[learn]") {
+  Config cfg = short_config("vpg", "gd", 100);
+  cfg.updater.lr = 1e308;
+  const TrainOutput out = train(cfg, 1);
+  for (const auto& r : out.runs) {
+    CHECK(r.diverged);
+    CHECK(r.diverged_at_episode == 10);
+    // a non-finite controller fails at once on every test episode: -2 * 500
+    CHECK(r.eval_costs.back() == -1000.0);
+  }
+  const std::string text = dump_json(train_result_json(cfg, out, RunContext{}));
+  CHECK(text.find("\"diverged\"") != std::string::npos);
+  CHECK(text.find("NaN") == std::string::npos);
+  CHECK(text.find("nan") == std::string::npos);
+}
+
+TEST_CASE("runner: parallel_for runs every job once, whatever the thread count", "[runner]") {
+  for (int threads : {1, 2, 8}) {
+    std::vector<int> hits(100, 0);
+    parallel_for(hits.size(), threads, [&](std::size_t i) { hits[i] += 1; });
+    CHECK(std::all_of(hits.begin(), hits.end(), [](int h) { return h == 1; }));
+  }
+  CHECK_THROWS_AS(parallel_for(10, 2,
+                               [](std::size_t i) {
+                                 if (i == 3) throw std::runtime_error("job 3");
+                               }),
+                  std::runtime_error);
+}
+
+TEST_CASE("determinism: train gives identical results on 1, 2 and 8 threads and on rerun", "[determinism]") {
+  for (const char* method : {"fd", "vpg", "enac"}) {
+    Config cfg = short_config(method, "rprop", 150);
+    cfg.protocol.repeats = 5;
+    const std::string one = result_without_context(cfg, train(cfg, 1));
+    CHECK(result_without_context(cfg, train(cfg, 2)) == one);
+    CHECK(result_without_context(cfg, train(cfg, 8)) == one);
+    CHECK(result_without_context(cfg, train(cfg, 2)) == one);
+  }
+}
+
+TEST_CASE("determinism: the root seed changes the results", "[determinism]") {
+  Config cfg = short_config("vpg", "rprop", 100);
+  const std::string a = result_without_context(cfg, train(cfg, 2));
+  cfg.protocol.seed = 2;
+  CHECK(result_without_context(cfg, train(cfg, 2)) != a);
+}
