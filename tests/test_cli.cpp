@@ -554,6 +554,19 @@ TEST_CASE("cli: validate accepts a good preset", "[cli]") {
   CHECK(over.at("plant").at("dt").get<double>() == 0.005);
 }
 
+TEST_CASE("cli: every shipped preset validates", "[cli]") {
+  TempDir dir;
+  std::size_t count = 0;
+  for (const auto& e : fs::recursive_directory_iterator(PGBENCH_PRESETS_DIR)) {
+    if (!e.is_regular_file() || e.path().extension() != ".json") continue;
+    ++count;
+    const auto r = run(dir, {"validate", e.path().string()});
+    INFO(r.cmd << "\n" << r.err);
+    CHECK(r.code == 0);
+  }
+  CHECK(count > 0);
+}
+
 TEST_CASE("cli: validate rejects bad presets naming the JSON pointer", "[cli]") {
   TempDir dir;
   dir.write("good.json", R"({"plant": {"dt": 0.01}})");

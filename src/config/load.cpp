@@ -177,8 +177,11 @@ struct Validate {
   }
   void flag(const char*, bool&, const char*) {}
   void choice(const char* k, std::string& x, const std::vector<std::string>& choices, const char*) {
-    if (std::find(choices.begin(), choices.end(), x) == choices.end())
-      throw ConfigError(path + "/" + k + ": unknown value \"" + x + "\"; choose one of: " + join(choices));
+    if (std::find(choices.begin(), choices.end(), x) == choices.end()) {
+      const std::string hint = did_you_mean(x, choices);
+      throw ConfigError(path + "/" + k + ": unknown value \"" + x + "\"" +
+                        (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") + "; choose one of: " + join(choices));
+    }
   }
   void vec4(const char* k, std::array<double, 4>& x, const char*, const char*, const Range& r) {
     for (std::size_t i = 0; i < 4; ++i) check((std::string(k) + "/" + std::to_string(i)).c_str(), x[i], r);
@@ -217,8 +220,10 @@ struct DocWriter {
            const std::string& range) {
     const std::string ptr = path + "/" + k;
     const Json& d = defaults->at(Json::json_pointer(ptr));
-    *os << "| `" << ptr << "` | " << type << " | " << (unit.empty() ? "" : unit) << " | `" << d.dump()
-        << "` | " << (range.empty() ? "" : range) << " | " << doc << " |\n";
+    std::string cell;  // '|' would end a Markdown table cell
+    for (char ch : doc) cell += ch == '|' ? std::string("\\|") : std::string(1, ch);
+    *os << "| `" << ptr << "` | " << type << " | " << unit << " | `" << d.dump() << "` | " << range << " | " << cell
+        << " |\n";
   }
   template <class S> void section(const char* k, S& s, const char* doc) {
     *os << "\n### `" << path << "/" << k << "`: " << doc << "\n\n"
@@ -306,6 +311,9 @@ Json parse_json_text(const std::string& text, const std::string& source) {
     const auto pos = what.find("syntax error");
     throw ConfigError(source + ":" + std::to_string(line) + ":" + std::to_string(col) + ": malformed JSON: " +
                       (pos == std::string::npos ? what : what.substr(pos)));
+  } catch (const Json::exception& e) {
+    // e.g. out_of_range.406: a number too large to represent (1e999)
+    throw ConfigError(source + ": malformed JSON: " + e.what());
   }
 }
 
@@ -338,6 +346,8 @@ void apply_set(const std::string& assignment, Config& cfg) {
     v = Json::parse(value);
   } catch (const Json::parse_error&) {
     v = value;  // a bare word is a string
+  } catch (const Json::exception&) {
+    throw ConfigError(source + ": " + ptr + ": expected a finite number");
   }
   Json patch = Json::object();
   patch[Json::json_pointer(ptr)] = v;
