@@ -4,6 +4,7 @@
 
 #include "cli/common.hpp"
 #include "config/load.hpp"
+#include "experiment/sweep.hpp"
 #include "io/output.hpp"
 #include "registry.hpp"
 
@@ -14,6 +15,13 @@ void setup_validate(CLI::App& sub) {
   sub.add_option("preset", o->preset, "preset file to check")->required();
   sub.add_option("--set", o->sets, "override a key (repeatable)")->take_all()->expected(1);
   sub.callback([o] {
+    // a sweep file (base / set / experiments / axes) is checked by expanding every experiment
+    const Json j = read_json_file(o->preset);
+    if (j.is_object() && (j.contains("experiments") || j.contains("axes") || j.contains("base"))) {
+      const auto ex = expand_sweep(o->preset, "", o->sets, {}, {});
+      std::cout << o->preset << ": ok (sweep of " << ex.size() << " experiments)\n";
+      return;
+    }
     build_config(*o, {});
     std::cout << o->preset << ": ok\n";
   });

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Regenerates docs/reproduction.md and docs/figures/ from scratch: every experiment of the paper
+# (presets/paper/sweep.json, 20 repeats x 50,000 episodes), then the report. About 30 minutes
+# on 2 cores. Results go to results/paper/ (not committed).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh --report
+cmake --preset release >/dev/null
+cmake --build --preset release -j"$(nproc)"
+build/release/pgbench sweep presets/paper/sweep.json -o results/paper
+build/release/pgbench report results/paper -o docs/reproduction.md --figures docs/figures

@@ -1,0 +1,22 @@
+#pragma once
+// `pgbench report`: turns a sweep's result files into docs-ready Markdown. Per paper table, our
+// row beside the paper's (numbers from one data file with its source); learning-curve figures
+// (mean and 95% band over repeats) and Figure 2 through gnuplot to SVG, with their data and
+// script files beside them; and the paper's findings checked against our numbers.
+#include <string>
+
+namespace pgbench {
+
+struct ReportOptions {
+  std::string results_dir;   // a sweep's output folder (index.json)
+  std::string paper_file;    // docs/paper-numbers.json
+  std::string output;        // Markdown file
+  std::string figures_dir;   // where SVG, .dat and .gp files go
+  std::string command;       // the command that regenerates the report, quoted in it
+  bool use_gnuplot = true;
+};
+
+// Writes the report; returns the number of figures rendered. Throws ConfigError / IoError.
+int write_report(const ReportOptions& o);
+
+}  // namespace pgbench

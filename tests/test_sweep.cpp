@@ -1,0 +1,93 @@
+// Sweeps: expansion of sweep files and command-line axes, and the CI-sized sweep of every
+// method/updater pair against its committed golden summary (exact: the run is deterministic).
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "core/error.hpp"
+#include "experiment/sweep.hpp"
+
+using namespace pgbench;
+namespace fs = std::filesystem;
+
+namespace {
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+fs::path temp_dir(const std::string& tag) {
+  const fs::path d = fs::temp_directory_path() / ("pgbench-sweep-" + tag + "-" + std::to_string(getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+}  // namespace
+
+TEST_CASE("sweep: axes form a cartesian product in definition order", "[sweep]") {
+  std::vector<std::string> plain;
+  std::vector<SweepAxis> axes;
+  split_sets({"updater.lr=0.1,0.01", "protocol.episodes=100", "init.gains=[1,2,3,4]", "estimator.method=fd,vpg"}, plain,
+             axes);
+  REQUIRE(plain == std::vector<std::string>{"protocol.episodes=100", "init.gains=[1,2,3,4]"});
+  REQUIRE(axes.size() == 2);
+  const auto ex = expand_sweep("", "", plain, axes, {});
+  REQUIRE(ex.size() == 4);
+  CHECK(ex[0].name == "run_lr=0.1_method=fd");
+  CHECK(ex[1].name == "run_lr=0.1_method=vpg");
+  CHECK(ex[2].name == "run_lr=0.01_method=fd");
+  CHECK(ex[3].name == "run_lr=0.01_method=vpg");
+  CHECK(*ex[2].config.updater.lr == 0.01);
+  CHECK(ex[3].config.estimator.method == "vpg");
+  for (const auto& e : ex) CHECK(e.config.protocol.episodes == 100);
+}
+
+TEST_CASE("sweep: sweep files name experiments and reject unknown keys", "[sweep]") {
+  const fs::path d = temp_dir("file");
+  std::ofstream(d / "base.json") << R"({"protocol": {"repeats": 3}})";
+  std::ofstream(d / "s.json") << R"({"base": "base.json", "set": {"protocol.episodes": 50},
+    "experiments": [{"name": "a", "set": {"estimator.method": "fd"}}, {"name": "b", "preset": {"updater": {"name": "gd"}}}],
+    "axes": {"protocol.seed": [1, 2]}})";
+  const auto ex = expand_sweep((d / "s.json").string(), "", {}, {}, {});
+  REQUIRE(ex.size() == 4);
+  CHECK(ex[0].name == "a_seed=1");
+  CHECK(ex[3].name == "b_seed=2");
+  CHECK(ex[0].config.protocol.repeats == 3);
+  CHECK(ex[0].config.protocol.episodes == 50);
+  CHECK(ex[0].config.estimator.method == "fd");
+  CHECK(ex[2].config.updater.name == "gd");
+  CHECK(ex[3].config.protocol.seed == 2);
+
+  std::ofstream(d / "bad.json") << R"({"experiment": []})";
+  CHECK_THROWS_WITH(expand_sweep((d / "bad.json").string(), "", {}, {}, {}),
+                    Catch::Contains("/experiment") && Catch::Contains("did you mean \"experiments\""));
+  std::ofstream(d / "bad2.json") << R"({"experiments": [{"name": "x", "set": {"plant.dt": -1}}]})";
+  CHECK_THROWS_WITH(expand_sweep((d / "bad2.json").string(), "", {}, {}, {}),
+                    Catch::Contains("experiment x") && Catch::Contains("/plant/dt"));
+  std::ofstream(d / "dup.json") << R"({"experiments": [{"name": "x"}, {"name": "x"}]})";
+  CHECK_THROWS_AS(expand_sweep((d / "dup.json").string(), "", {}, {}, {}), ConfigError);
+  fs::remove_all(d);
+}
+
+TEST_CASE("sweep: the CI sweep of every method/updater pair matches its golden summary", "[sweep][golden]") {
+  const fs::path d = temp_dir("golden");
+  const std::string cmd = std::string(PGBENCH_EXE) + " -q sweep " + PGBENCH_PRESETS_DIR + "/ci-sweep.json -o " +
+                          d.string() + " --threads 2";
+  const int status = std::system(cmd.c_str());
+  REQUIRE(WIFEXITED(status));
+  REQUIRE(WEXITSTATUS(status) == 0);
+  const std::string got = slurp(d / "summary.csv");
+  const std::string want = slurp(fs::path(PGBENCH_TESTS_DIR) / "golden" / "ci-sweep-summary.csv");
+  // a deliberate change of results regenerates the golden file:
+  //   pgbench -q sweep presets/ci-sweep.json -o /tmp/ci && cp /tmp/ci/summary.csv tests/golden/ci-sweep-summary.csv
+  CHECK(got == want);
+  for (const char* f : {"index.json", "summary.md", "fd-gd.json", "vpg-irprop-plus.json", "fd-noisy.json"})
+    CHECK(fs::exists(d / f));
+  fs::remove_all(d);
+}
