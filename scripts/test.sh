@@ -8,6 +8,13 @@ bash scripts/install-deps.sh
 jobs=$(nproc)
 cmake --preset ci >/dev/null
 cmake --build --preset ci -j"$jobs"
+# CTest's discovery splits names at ';': every Catch2 case must reach CTest
+cases=$(build/ci/tests/pgbench_tests --list-test-names-only | grep -c .)
+registered=$(ctest --preset ci -N | sed -n 's/^Total Tests: //p')
+if [[ "$cases" != "$registered" ]]; then
+  echo "test.sh: $cases Catch2 test cases but $registered CTest tests (a ';' or an unbalanced bracket in a test name?)" >&2
+  exit 1
+fi
 ctest --preset ci -j"$jobs"
 if [[ "${PGBENCH_FAST:-0}" != 1 ]]; then
   cmake --preset debug >/dev/null

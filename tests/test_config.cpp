@@ -356,7 +356,7 @@ TEST_CASE("config: resolve fills the learning rate by method", "[config]") {
   CHECK(c.updater.lr == 0.3);
 }
 
-TEST_CASE("config: load_config applies preset then overrides; read_json_file errors", "[config]") {
+TEST_CASE("config: load_config applies preset then overrides, read_json_file errors", "[config]") {
   const auto path = std::filesystem::temp_directory_path() / "pgbench_test_config_preset.json";
   {
     std::ofstream out(path);

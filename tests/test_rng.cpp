@@ -154,7 +154,7 @@ TEST_CASE("rng: derive_seed depends on root, ids and their order", "[rng]") {
   CHECK(seen.size() == static_cast<std::size_t>(count));
 }
 
-TEST_CASE("rng: uniform() lies in [0,1) with mean 1/2 and variance 1/12", "[rng]") {
+TEST_CASE("rng: uniform() lies in the unit interval with mean 1/2 and variance 1/12", "[rng]") {
   Rng r(2024);
   std::vector<double> x(kSamples);
   double lo = 1.0, hi = 0.0;
@@ -183,7 +183,7 @@ TEST_CASE("rng: uniform() lies in [0,1) with mean 1/2 and variance 1/12", "[rng]
   CHECK(chi2 < 37.5);
 }
 
-TEST_CASE("rng: uniform(lo, hi) lies in [lo, hi)", "[rng]") {
+TEST_CASE("rng: uniform(lo, hi) lies between lo and hi", "[rng]") {
   Rng r(99);
   double sum = 0.0;
   const int n = 50000;
