@@ -11,7 +11,8 @@
 
 using namespace pgbench;
 
-template <class F> double seconds(F&& f) {
+template <class F>
+double seconds(F&& f) {
   const auto t0 = std::chrono::steady_clock::now();
   f();
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

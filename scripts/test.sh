@@ -6,10 +6,18 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 jobs=$(nproc)
+# formatting is part of the build: every C++ file must be as clang-format leaves it
+if command -v clang-format >/dev/null; then
+  unformatted=$(git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run -Werror 2>&1 | grep -c "error:" || true)
+  if [[ "$unformatted" != 0 ]]; then
+    echo "test.sh: clang-format would change $unformatted places; run: git ls-files '*.cpp' '*.hpp' | xargs clang-format -i" >&2
+    exit 1
+  fi
+fi
 cmake --preset ci >/dev/null
 cmake --build --preset ci -j"$jobs"
 # CTest's discovery splits names at ';': every Catch2 case must reach CTest
-cases=$(build/ci/tests/pgbench_tests --list-test-names-only | grep -c .)
+cases=$({ build/ci/tests/pgbench_tests --list-test-names-only || true; } | grep -c .)  # Catch2 v2 exits with the count
 registered=$(ctest --preset ci -N | sed -n 's/^Total Tests: //p')
 if [[ "$cases" != "$registered" ]]; then
   echo "test.sh: $cases Catch2 test cases but $registered CTest tests (a ';' or an unbalanced bracket in a test name?)" >&2

@@ -1,8 +1,9 @@
 // pgbench: the command line. Parsing and every error -> exit code mapping happen here.
-#include <CLI/CLI.hpp>
-#include <iostream>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <iostream>
 
 #include "cli/common.hpp"
 #include "core/error.hpp"

@@ -30,19 +30,22 @@ constexpr std::array kEstimators{
 constexpr std::array kUpdaters{
     UpdaterEntry{"gd", "gradient ascent with constant learning rate updater.lr", make_gd_updater},
     UpdaterEntry{"rprop", "Rprop of Section II-D (sign-based steps, no backtracking)", make_rprop},
-    UpdaterEntry{"irprop-", "iRprop- (Igel & Huesken): no step and no adaptation after a sign change", make_irprop_minus},
+    UpdaterEntry{"irprop-", "iRprop- (Igel & Huesken): no step and no adaptation after a sign change",
+                 make_irprop_minus},
     UpdaterEntry{"irprop+", "iRprop+ (Igel & Huesken): as iRprop-, and undo the last step if J got worse",
                  make_irprop_plus},
 };
 // ----------------------------------------------------------------------------------------------
 
-template <class Table> std::vector<std::string> names(const Table& t) {
+template <class Table>
+std::vector<std::string> names(const Table& t) {
   std::vector<std::string> v;
   for (const auto& e : t) v.emplace_back(e.name);
   return v;
 }
 
-template <class Table> const auto& find(const Table& t, const std::string& name, const char* what) {
+template <class Table>
+const auto& find(const Table& t, const std::string& name, const char* what) {
   for (const auto& e : t)
     if (name == e.name) return e;
   const std::string hint = did_you_mean(name, names(t));

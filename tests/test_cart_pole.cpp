@@ -1,9 +1,8 @@
 // Tests of plant/cart_pole: the Appendix VI dynamics, their RK4 integration, judging of states,
 // force clipping, step rewards and the noisy plant.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
 #include <array>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -326,7 +325,8 @@ TEST_CASE("cart_pole: step_reward values", "[cart_pole]") {
   CHECK(pgbench::step_reward(Region::kOther, n - 1, n) == -1.0);
   // failing at step t costs exactly as much as staying outside the target for all remaining
   // steps, plus the same again
-  CHECK(pgbench::step_reward(Region::kFailed, 10, 500) == 2.0 * (500 - 10) * pgbench::step_reward(Region::kOther, 10, 500));
+  CHECK(pgbench::step_reward(Region::kFailed, 10, 500) ==
+        2.0 * (500 - 10) * pgbench::step_reward(Region::kOther, 10, 500));
 }
 
 TEST_CASE("cart_pole: deterministic step equals cart_pole_interval", "[cart_pole]") {

@@ -1,23 +1,21 @@
 // End-to-end tests of the pgbench executable: each test runs the real binary (PGBENCH_EXE) in a
 // fresh temporary directory and checks its exit code, its stdout and the files it writes.
-#include <catch2/catch.hpp>
-
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace {
 
@@ -51,8 +49,8 @@ class TempDir {
   TempDir() {
     static std::atomic<unsigned> counter{0};
     const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-    root_ = fs::temp_directory_path() / ("pgbench_cli_" + std::to_string(getpid()) + "_" + std::to_string(stamp) +
-                                         "_" + std::to_string(counter++));
+    root_ = fs::temp_directory_path() /
+            ("pgbench_cli_" + std::to_string(getpid()) + "_" + std::to_string(stamp) + "_" + std::to_string(counter++));
     fs::create_directories(root_ / "work");
   }
   ~TempDir() {
@@ -315,7 +313,8 @@ TEST_CASE("cli: evaluate reports 50 test episodes from the start distribution", 
   CHECK(angles.size() > 40);  // random draws, not one state repeated
 
   const json& cfg = j.at("config");
-  for (const char* section : {"plant", "policy", "estimator", "updater", "init", "protocol"}) CHECK(cfg.contains(section));
+  for (const char* section : {"plant", "policy", "estimator", "updater", "init", "protocol"})
+    CHECK(cfg.contains(section));
   CHECK(cfg.at("protocol").at("test_episodes").get<int>() == 50);
   CHECK(cfg.at("protocol").at("test_steps").get<int>() == 500);
   CHECK(cfg.at("plant").at("mass_cart").get<double>() == 1.0);
@@ -425,8 +424,8 @@ TEST_CASE("cli: train writes the result JSON and the learning-curve CSV", "[cli]
     INFO("point " << p);
     CHECK(curve[p].at("episode").get<std::size_t>() == 50 * p);
     CHECK(curve[p].at("n").get<int>() == 2);
-    const double m = 0.5 * (runs[0].at("curve").at("cost").at(p).get<double>() +
-                            runs[1].at("curve").at("cost").at(p).get<double>());
+    const double m =
+        0.5 * (runs[0].at("curve").at("cost").at(p).get<double>() + runs[1].at("curve").at("cost").at(p).get<double>());
     CHECK(curve[p].at("mean").get<double>() == Approx(m).epsilon(1e-12));
   }
 
@@ -456,7 +455,8 @@ TEST_CASE("cli: train writes the result JSON and the learning-curve CSV", "[cli]
 
 TEST_CASE("cli: train results do not depend on the number of threads", "[cli]") {
   TempDir dir;
-  const std::vector<std::string> base{"train", "--method", "vpg", "--update", "rprop", "--seeds", "3", "--episodes", "100"};
+  const std::vector<std::string> base{"train",   "--method", "vpg",        "--update", "rprop",
+                                      "--seeds", "3",        "--episodes", "100"};
   auto one = base, two = base;
   one.insert(one.end(), {"--threads", "1", "-o", "r1.json", "--csv", "c1.csv"});
   two.insert(two.end(), {"--threads", "2", "-o", "r2.json", "--csv", "c2.csv"});
@@ -705,7 +705,8 @@ TEST_CASE("cli: command-line errors exit 2", "[cli]") {
 TEST_CASE("cli: unknown component names exit 3 with a suggestion", "[cli]") {
   TempDir dir;
   SECTION("train --method") {
-    const auto r = run_rejected(dir, {"train", "--method", "vpgg", "--episodes", "10", "--seeds", "1", "-o", "r.json"}, 3);
+    const auto r =
+        run_rejected(dir, {"train", "--method", "vpgg", "--episodes", "10", "--seeds", "1", "-o", "r.json"}, 3);
     INFO(r.err);
     CHECK(contains(r.err, "vpgg"));
     CHECK(contains(r.err, "did you mean \"vpg\""));
@@ -716,7 +717,8 @@ TEST_CASE("cli: unknown component names exit 3 with a suggestion", "[cli]") {
     CHECK(contains(r.err, "did you mean \"enac\""));
   }
   SECTION("train --update") {
-    const auto r = run_rejected(dir, {"train", "--update", "irprop", "--episodes", "10", "--seeds", "1", "-o", "r.json"}, 3);
+    const auto r =
+        run_rejected(dir, {"train", "--update", "irprop", "--episodes", "10", "--seeds", "1", "-o", "r.json"}, 3);
     INFO(r.err);
     CHECK(contains(r.err, "did you mean"));
   }
@@ -729,7 +731,8 @@ TEST_CASE("cli: unwritable output paths exit 4 before any work", "[cli]") {
   run_rejected(dir, {"simulate", "--gains", kGains, "-o", "/nonexistent/dir/x.csv"}, 4);
   run_rejected(dir, {"estimate", "--gains", kGains, "--repeats", "2", "-o", "/nonexistent/dir/x.json"}, 4);
   // a bad second output must not leave the first one behind
-  run_rejected(dir, {"train", "--seeds", "1", "--episodes", "10", "-o", "r.json", "--csv", "/nonexistent/dir/c.csv"}, 4);
+  run_rejected(dir, {"train", "--seeds", "1", "--episodes", "10", "-o", "r.json", "--csv", "/nonexistent/dir/c.csv"},
+               4);
   run_rejected(dir, {"estimate", "--gains", kGains, "--repeats", "2", "-o", "e.json", "--dump", "/nonexistent/d.json"},
                4);
   // a directory is not a file

@@ -1,7 +1,6 @@
 // Tests of config/load: strict JSON loading, --set overrides, validation, resolution and the
 // generated reference of the Config tree.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -286,8 +285,9 @@ TEST_CASE("config: apply_set with dotted and pointer paths", "[config]") {
 }
 
 TEST_CASE("config: apply_set rejects unknown keys and bad values", "[config]") {
-  CHECK_THAT(set_error("plant.noise_levl=0.1"),
-             Catch::Contains("/plant/noise_levl") && Catch::Contains("unknown key") && Catch::Contains("/plant/noise_level"));
+  CHECK_THAT(set_error("plant.noise_levl=0.1"), Catch::Contains("/plant/noise_levl") &&
+                                                    Catch::Contains("unknown key") &&
+                                                    Catch::Contains("/plant/noise_level"));
   CHECK_THAT(set_error("/plant/noise_levl=0.1"), Catch::Contains("/plant/noise_level"));
   CHECK_THAT(set_error("plant=1"), Catch::Contains("unknown key"));  // a section is not a leaf
   CHECK_THAT(set_error("plant.dt"), Catch::Contains("key=value"));
@@ -307,7 +307,8 @@ TEST_CASE("config: validate accepts the defaults and rejects out-of-range values
     Config changed = changed_config();
     CHECK_NOTHROW(pgbench::validate(changed));
   }
-  CHECK_THAT(validate_error([](Config& c) { c.plant.dt = 0.0; }), Catch::Contains("/plant/dt") && Catch::Contains("out of range"));
+  CHECK_THAT(validate_error([](Config& c) { c.plant.dt = 0.0; }),
+             Catch::Contains("/plant/dt") && Catch::Contains("out of range"));
   CHECK_THAT(validate_error([](Config& c) { c.plant.dt = -0.02; }), Catch::Contains("/plant/dt"));
   CHECK_THAT(validate_error([](Config& c) { c.plant.dt = std::numeric_limits<double>::quiet_NaN(); }),
              Catch::Contains("/plant/dt"));
@@ -325,7 +326,8 @@ TEST_CASE("config: validate accepts the defaults and rejects out-of-range values
   // cross-field checks
   CHECK_THAT(validate_error([](Config& c) { c.plant.target_angle = 0.7; }), Catch::Contains("/plant/target_angle"));
   CHECK_THAT(validate_error([](Config& c) { c.init.low[1] = 100.0; }), Catch::Contains("/init/low/1"));
-  CHECK_THAT(validate_error([](Config& c) { c.updater.rprop.delta0 = 10.0; }), Catch::Contains("/updater/rprop/delta0"));
+  CHECK_THAT(validate_error([](Config& c) { c.updater.rprop.delta0 = 10.0; }),
+             Catch::Contains("/updater/rprop/delta0"));
   // the bounds of closed ranges are allowed
   {
     Config c;

@@ -5,9 +5,8 @@
 // r_t = -(u_t - a_t)^2. Then J(theta) = -sum_t [(theta^T x_t - a_t)^2 + sigma^2], so
 //   grad J = -2 sum_t (theta^T x_t - a_t) x_t,   F = sum_t x_t x_t^T / sigma^2 (Fisher of the path)
 // and the natural gradient is F^-1 grad J.
-#include <catch2/catch.hpp>
-
 #include <Eigen/Dense>
+#include <catch2/catch.hpp>
 
 #include "config/config.hpp"
 #include "core/rng.hpp"
@@ -27,7 +26,7 @@ struct Bandit {
   double sigma = 1.0;
 
   Bandit() {
-    x = {{1.0, 0.2, -0.5, 0.1}, {0.3, -1.0, 0.4, 0.6}, {-0.6, 0.5, 1.0, -0.2},
+    x = {{1.0, 0.2, -0.5, 0.1}, {0.3, -1.0, 0.4, 0.6},  {-0.6, 0.5, 1.0, -0.2},
          {0.2, 0.7, -0.3, 1.0}, {0.9, -0.4, 0.2, -0.8}, {-0.1, 0.3, -0.9, 0.5}};
     a = {0.5, -0.3, 1.2, 0.1, -0.7, 0.4};
     theta = Vec4(0.4, -0.2, 0.3, 0.1);
@@ -309,8 +308,7 @@ TEST_CASE("estimators: VPG learns sigma as a fifth parameter when asked", "[esti
   CHECK(sum / reps == Approx(truth).epsilon(0.1));
 }
 
-TEST_CASE("estimators: VPG's leave-one-out optimal baseline is unbiased at the paper's batch size",
-          "[estimators]") {
+TEST_CASE("estimators: VPG's leave-one-out optimal baseline is unbiased at the paper's batch size", "[estimators]") {
   const Bandit b;
   const Vec4 truth = b.true_gradient();
   Config cfg = bandit_config("vpg", 10, b.steps());

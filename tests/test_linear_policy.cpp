@@ -1,6 +1,5 @@
 // Tests of policy/linear_policy: the Gaussian linear policy's likelihood and score functions.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <numbers>
 
@@ -57,8 +56,9 @@ TEST_CASE("linear_policy: grad_log_gains matches central finite differences", "[
       Vec4 plus = p.gains, minus = p.gains;
       plus[j] += h;
       minus[j] -= h;
-      const double fd = (pgbench::log_likelihood(plus, p.sigma, p.x, p.u) -
-                         pgbench::log_likelihood(minus, p.sigma, p.x, p.u)) / (2.0 * h);
+      const double fd =
+          (pgbench::log_likelihood(plus, p.sigma, p.x, p.u) - pgbench::log_likelihood(minus, p.sigma, p.x, p.u)) /
+          (2.0 * h);
       INFO("trial " << trial << ", gain " << j);
       CHECK(g[j] == Approx(fd).epsilon(1e-5).margin(1e-6));
     }
@@ -71,7 +71,8 @@ TEST_CASE("linear_policy: grad_log_sigma matches central finite differences", "[
     const Point p = random_point(r);
     const double h = 1e-6;
     const double fd = (pgbench::log_likelihood(p.gains, p.sigma + h, p.x, p.u) -
-                       pgbench::log_likelihood(p.gains, p.sigma - h, p.x, p.u)) / (2.0 * h);
+                       pgbench::log_likelihood(p.gains, p.sigma - h, p.x, p.u)) /
+                      (2.0 * h);
     INFO("trial " << trial);
     CHECK(pgbench::grad_log_sigma(p.gains, p.sigma, p.x, p.u) == Approx(fd).epsilon(1e-5).margin(1e-6));
   }

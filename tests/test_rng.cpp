@@ -1,7 +1,6 @@
 // Tests of core/rng: the xoshiro256** engine, its seeding, stream derivation and samplers.
-#include <catch2/catch.hpp>
-
 #include <array>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
 #include <set>

@@ -1,7 +1,6 @@
 // Tests of experiment/rollout: episode logic of Section III-A on batches run in lockstep.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <span>
 #include <vector>
@@ -198,7 +197,7 @@ TEST_CASE("rollout: episodes of a batch are independent of each other", "[rollou
     const State x{r.uniform(-0.2, 0.2), 0.0, r.uniform(-0.5, 0.5), 0.0};
     specs.push_back(spec(g, x, i % 3 == 0 ? 0.0 : 0.5 * static_cast<double>(i % 3), 100 + i, 200 + i));
   }
-  specs.push_back(spec(Vec4::Zero(), State{0.6, 0.0, 0.0, 0.0}, 1.0, 1, 2));  // fails early
+  specs.push_back(spec(Vec4::Zero(), State{0.6, 0.0, 0.0, 0.0}, 1.0, 1, 2));   // fails early
   specs.push_back(spec(kStabilising, State{0.1, 0.0, 0.3, 0.0}, 0.0, 3, 4));   // runs on
   specs.push_back(spec(kStabilising, State{-0.1, 0.0, 0.2, 0.0}, 0.3, 5, 6));  // runs on
 

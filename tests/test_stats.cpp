@@ -1,7 +1,6 @@
 // Tests of stats/: mean and standard deviation, the percentile bootstrap interval of the mean,
 // and the learning-curve statistics and summary (initial, best, episodes to -120 / -80).
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdint>
 #include <optional>

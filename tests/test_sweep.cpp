@@ -1,13 +1,13 @@
 // Sweeps: expansion of sweep files and command-line axes, and the CI-sized sweep of every
 // method/updater pair against its committed golden summary (exact: the run is deterministic).
-#include <catch2/catch.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "core/error.hpp"
 #include "experiment/sweep.hpp"
@@ -39,10 +39,10 @@ TEST_CASE("sweep: axes form a cartesian product in definition order", "[sweep]")
   REQUIRE(axes.size() == 2);
   const auto ex = expand_sweep("", "", plain, axes, {});
   REQUIRE(ex.size() == 4);
-  CHECK(ex[0].name == "run_lr=0.1_method=fd");
-  CHECK(ex[1].name == "run_lr=0.1_method=vpg");
-  CHECK(ex[2].name == "run_lr=0.01_method=fd");
-  CHECK(ex[3].name == "run_lr=0.01_method=vpg");
+  CHECK(ex[0].name == "run_updater.lr=0.1_estimator.method=fd");
+  CHECK(ex[1].name == "run_updater.lr=0.1_estimator.method=vpg");
+  CHECK(ex[2].name == "run_updater.lr=0.01_estimator.method=fd");
+  CHECK(ex[3].name == "run_updater.lr=0.01_estimator.method=vpg");
   CHECK(*ex[2].config.updater.lr == 0.01);
   CHECK(ex[3].config.estimator.method == "vpg");
   for (const auto& e : ex) CHECK(e.config.protocol.episodes == 100);
@@ -56,8 +56,8 @@ TEST_CASE("sweep: sweep files name experiments and reject unknown keys", "[sweep
     "axes": {"protocol.seed": [1, 2]}})";
   const auto ex = expand_sweep((d / "s.json").string(), "", {}, {}, {});
   REQUIRE(ex.size() == 4);
-  CHECK(ex[0].name == "a_seed=1");
-  CHECK(ex[3].name == "b_seed=2");
+  CHECK(ex[0].name == "a_protocol.seed=1");
+  CHECK(ex[3].name == "b_protocol.seed=2");
   CHECK(ex[0].config.protocol.repeats == 3);
   CHECK(ex[0].config.protocol.episodes == 50);
   CHECK(ex[0].config.estimator.method == "fd");

@@ -2,7 +2,6 @@
 // expected value is worked out by hand in the comments; the Rprop parameters are chosen as
 // powers of two (where possible) so that the arithmetic is exact in binary floating point.
 #include <catch2/catch.hpp>
-
 #include <memory>
 #include <string>
 #include <vector>
@@ -149,7 +148,7 @@ TEST_CASE("rprop: the step shrinks no further than delta_min", "[updaters]") {
   u->update(p, one(1.0), 0.0);   // +0.5 -> 0.5
   u->update(p, one(-1.0), 0.0);  // delta max(0.25, 0.2) = 0.25, step -0.25 -> 0.25
   CHECK(p(0) == 0.25);
-  u->update(p, one(1.0), 0.0);   // delta max(0.125, 0.2) = 0.2, step +0.2 -> 0.45
+  u->update(p, one(1.0), 0.0);  // delta max(0.125, 0.2) = 0.2, step +0.2 -> 0.45
   CHECK(p(0) == Approx(0.45).margin(1e-15));
   u->update(p, one(-1.0), 0.0);  // delta max(0.1, 0.2) = 0.2, step -0.2 -> 0.25
   CHECK(p(0) == Approx(0.25).margin(1e-15));
@@ -240,8 +239,8 @@ TEST_CASE("irprop-: a sign change right after a sign change", "[updaters]") {
 TEST_CASE("irprop-: never reverts a step, even when the value got worse", "[updaters]") {
   Vec p = vec({0.0});
   auto u = rprop("irprop-", p);
-  u->update(p, one(1.0), 10.0);   // +0.5 -> 0.5
-  u->update(p, one(1.0), 20.0);   // +1 -> 1.5
+  u->update(p, one(1.0), 10.0);    // +0.5 -> 0.5
+  u->update(p, one(1.0), 20.0);    // +1 -> 1.5
   u->update(p, one(-1.0), -50.0);  // sign change with a much worse value: no step, no revert
   CHECK(p(0) == 1.5);
 }
@@ -266,11 +265,11 @@ TEST_CASE("irprop+: a sign change with a better or equal value does not revert",
   INFO("value at the sign change: " << third);
   Vec p = vec({0.0});
   auto u = rprop("irprop+", p);
-  u->update(p, one(1.0), 0.0);    // +0.5 -> 0.5
-  u->update(p, one(1.0), 1.0);    // +1 -> 1.5
+  u->update(p, one(1.0), 0.0);     // +0.5 -> 0.5
+  u->update(p, one(1.0), 1.0);     // +1 -> 1.5
   u->update(p, one(-1.0), third);  // sign change, not worse: no step, no revert
   CHECK(p(0) == 1.5);
-  u->update(p, one(-1.0), 3.0);   // not adapted: step -0.5 -> 1.0
+  u->update(p, one(-1.0), 3.0);  // not adapted: step -0.5 -> 1.0
   CHECK(p(0) == 1.0);
 }
 

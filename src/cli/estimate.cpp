@@ -1,7 +1,8 @@
 // pgbench estimate: repeated gradient estimates at a fixed controller, with every rollout
 // available for checking an estimator against another implementation.
-#include <memory>
 #include <spdlog/spdlog.h>
+
+#include <memory>
 
 #include "cli/common.hpp"
 #include "config/load.hpp"
@@ -121,7 +122,8 @@ void setup_estimate(CLI::App& sub) {
   auto o = std::make_shared<EstimateOptions>();
   sub.add_option("--method", o->method, "gradient estimator: fd, vpg or enac (estimator.method)");
   sub.add_option("--gains", o->gains, "the controller at which to estimate")->required();
-  sub.add_option("--repeats", o->repeats, "number of independent estimates (default 100)");
+  sub.add_option("--repeats", o->repeats, "number of independent estimates (default 100)")
+      ->check(CLI::Range(1, 100000000));
   sub.add_option("--episodes-per-estimate", o->episodes, "episodes per estimate (protocol.episodes_per_update)");
   sub.add_option("--seed", o->seed, "root seed (protocol.seed)");
   sub.add_option("--noise", o->noise, "plant noise level (plant.noise_level)");

@@ -1,11 +1,13 @@
 // pgbench evaluate: the paper's test protocol for a fixed controller.
+#include "experiment/evaluate.hpp"
+
+#include <spdlog/spdlog.h>
+
 #include <chrono>
 #include <memory>
-#include <spdlog/spdlog.h>
 
 #include "cli/common.hpp"
 #include "config/load.hpp"
-#include "experiment/evaluate.hpp"
 #include "experiment/learn.hpp"
 #include "io/output.hpp"
 #include "registry.hpp"

@@ -1,9 +1,11 @@
 // pgbench report: docs-ready Markdown from a sweep's result files.
-#include <memory>
+#include "io/report.hpp"
+
 #include <spdlog/spdlog.h>
 
+#include <memory>
+
 #include "cli/common.hpp"
-#include "io/report.hpp"
 
 namespace pgbench::cli {
 
@@ -19,6 +21,7 @@ void setup_report(CLI::App& sub) {
   sub.add_option("-o,--output", o->output, "Markdown file (default docs/reproduction.md)");
   sub.add_option("--figures", o->figures_dir, "folder for SVG figures with their data and gnuplot scripts");
   sub.add_option("--command", o->command, "the regenerating command quoted in the report");
+  sub.add_option("--notes", o->notes_file, "hand-written Markdown appended to the report (the discussion)");
   sub.add_flag("--no-gnuplot", *no_gnuplot, "write data and scripts but do not call gnuplot");
   sub.callback([o, no_gnuplot] {
     o->use_gnuplot = !*no_gnuplot;

@@ -1,6 +1,7 @@
 // pgbench simulate: one episode of a fixed, noise-free controller from a given start state.
-#include <memory>
 #include <spdlog/spdlog.h>
+
+#include <memory>
 
 #include "cli/common.hpp"
 #include "config/load.hpp"
@@ -82,8 +83,9 @@ void run_simulate(const SimulateOptions& o, const CLI::App& sub) {
   }
   write_output(o.output, text);
   spdlog::info("simulate: {} steps, total cost {}, {}", tr.length, format_double(tr.ret),
-               tr.failed ? "failed" : (tr.rewards.empty() || tr.rewards.back() != 0.0 ? "not in the target at the end"
-                                                                                        : "in the target at the end"));
+               tr.failed ? "failed"
+                         : (tr.rewards.empty() || tr.rewards.back() != 0.0 ? "not in the target at the end"
+                                                                           : "in the target at the end"));
 }
 
 }  // namespace

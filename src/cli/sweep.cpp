@@ -1,11 +1,13 @@
 // pgbench sweep: many experiments as one job list on the thread pool.
+#include "experiment/sweep.hpp"
+
+#include <spdlog/spdlog.h>
+
 #include <filesystem>
 #include <memory>
-#include <spdlog/spdlog.h>
 
 #include "cli/common.hpp"
 #include "core/error.hpp"
-#include "experiment/sweep.hpp"
 #include "io/results.hpp"
 #include "runner/progress.hpp"
 #include "runner/thread_pool.hpp"
@@ -33,6 +35,12 @@ void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
   std::filesystem::create_directories(o.output, ec);
   if (ec || !std::filesystem::is_directory(o.output)) throw IoError("cannot create the output folder " + o.output);
   check_writable((std::filesystem::path(o.output) / "index.json").string());
+  for (const auto& e : experiments) {
+    // every result file must be writable before hours of work go into it
+    if (e.name.find('/') != std::string::npos || e.name.size() > 200)
+      throw ConfigError("experiment name \"" + e.name + "\" cannot be a file name (no '/', at most 200 bytes)");
+    check_writable((std::filesystem::path(o.output) / (e.name + ".json")).string());
+  }
 
   const int threads = o.threads > 0 ? o.threads : hardware_threads();
   std::size_t jobs = 0;

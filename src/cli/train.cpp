@@ -1,11 +1,13 @@
 // pgbench train: the paper's learning protocol over parallel repeats.
+#include "experiment/train.hpp"
+
+#include <spdlog/spdlog.h>
+
 #include <chrono>
 #include <memory>
-#include <spdlog/spdlog.h>
 
 #include "cli/common.hpp"
 #include "config/load.hpp"
-#include "experiment/train.hpp"
 #include "io/results.hpp"
 #include "runner/progress.hpp"
 #include "runner/thread_pool.hpp"

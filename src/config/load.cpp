@@ -40,7 +40,8 @@ std::string join(const std::vector<std::string>& v) {
 // --- to JSON -------------------------------------------------------------------------------
 struct ToJson {
   Json* out;
-  template <class T> void field(const char* k, T& x, const char*, const char*, const Range&) {
+  template <class T>
+  void field(const char* k, T& x, const char*, const char*, const Range&) {
     (*out)[k] = x;
   }
   void field(const char* k, std::optional<double>& x, const char*, const char*, const Range&) {
@@ -50,13 +51,10 @@ struct ToJson {
       (*out)[k] = nullptr;
   }
   void flag(const char* k, bool& x, const char*) { (*out)[k] = x; }
-  void choice(const char* k, std::string& x, const std::vector<std::string>&, const char*) {
-    (*out)[k] = x;
-  }
-  void vec4(const char* k, std::array<double, 4>& x, const char*, const char*, const Range&) {
-    (*out)[k] = x;
-  }
-  template <class S> void section(const char* k, S& s, const char*) {
+  void choice(const char* k, std::string& x, const std::vector<std::string>&, const char*) { (*out)[k] = x; }
+  void vec4(const char* k, std::array<double, 4>& x, const char*, const char*, const Range&) { (*out)[k] = x; }
+  template <class S>
+  void section(const char* k, S& s, const char*) {
     Json sub = Json::object();
     ToJson inner{&sub};
     describe(s, inner);
@@ -137,12 +135,14 @@ struct FromJson {
       for (std::size_t i = 0; i < 4; ++i) {
         const Json& e = (*j)[i];
         if (!e.is_number() || !std::isfinite(e.get<double>()))
-          throw ConfigError(source + ": " + path + "/" + k + "/" + std::to_string(i) + ": expected a finite number, got " + e.dump());
+          throw ConfigError(source + ": " + path + "/" + k + "/" + std::to_string(i) +
+                            ": expected a finite number, got " + e.dump());
         x[i] = e.get<double>();
       }
     }
   }
-  template <class S> void section(const char* k, S& s, const char*) {
+  template <class S>
+  void section(const char* k, S& s, const char*) {
     if (const Json* j = find(k)) {
       if (!j->is_object()) fail(k, std::string("expected an object, got ") + j->type_name());
       FromJson inner{j, path + "/" + k, source};
@@ -164,7 +164,8 @@ struct FromJson {
 // --- validation ----------------------------------------------------------------------------
 struct Validate {
   std::string path;
-  template <class T> void field(const char* k, T& x, const char*, const char*, const Range& r) {
+  template <class T>
+  void field(const char* k, T& x, const char*, const char*, const Range& r) {
     check(k, static_cast<double>(x), r);
   }
   void field(const char* k, std::optional<double>& x, const char*, const char*, const Range& r) {
@@ -180,13 +181,15 @@ struct Validate {
     if (std::find(choices.begin(), choices.end(), x) == choices.end()) {
       const std::string hint = did_you_mean(x, choices);
       throw ConfigError(path + "/" + k + ": unknown value \"" + x + "\"" +
-                        (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") + "; choose one of: " + join(choices));
+                        (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") +
+                        "; choose one of: " + join(choices));
     }
   }
   void vec4(const char* k, std::array<double, 4>& x, const char*, const char*, const Range& r) {
     for (std::size_t i = 0; i < 4; ++i) check((std::string(k) + "/" + std::to_string(i)).c_str(), x[i], r);
   }
-  template <class S> void section(const char* k, S& s, const char*) {
+  template <class S>
+  void section(const char* k, S& s, const char*) {
     Validate inner{path + "/" + k};
     describe(s, inner);
   }
@@ -197,7 +200,8 @@ struct DocWriter {
   std::string path;
   std::ostringstream* os;
   const Json* defaults;
-  template <class T> void field(const char* k, T&, const char* unit, const char* doc, const Range& r) {
+  template <class T>
+  void field(const char* k, T&, const char* unit, const char* doc, const Range& r) {
     row(k, "number", unit, doc, range_text(r));
   }
   void field(const char* k, int&, const char* unit, const char* doc, const Range& r) {
@@ -225,7 +229,8 @@ struct DocWriter {
     *os << "| `" << ptr << "` | " << type << " | " << unit << " | `" << d.dump() << "` | " << range << " | " << cell
         << " |\n";
   }
-  template <class S> void section(const char* k, S& s, const char* doc) {
+  template <class S>
+  void section(const char* k, S& s, const char* doc) {
     *os << "\n### `" << path << "/" << k << "`: " << doc << "\n\n"
         << "| key | type | unit | default | allowed | meaning |\n|---|---|---|---|---|---|\n";
     DocWriter inner{path + "/" + k, os, defaults};
@@ -237,12 +242,16 @@ struct DocWriter {
 struct Leaves {
   std::string path;
   std::vector<std::string>* out;
-  template <class T> void field(const char* k, T&, const char*, const char*, const Range&) { add(k); }
+  template <class T>
+  void field(const char* k, T&, const char*, const char*, const Range&) {
+    add(k);
+  }
   void flag(const char* k, bool&, const char*) { add(k); }
   void choice(const char* k, std::string&, const std::vector<std::string>&, const char*) { add(k); }
   void vec4(const char* k, std::array<double, 4>&, const char*, const char*, const Range&) { add(k); }
   void add(const char* k) { out->push_back(path + "/" + k); }
-  template <class S> void section(const char* k, S& s, const char*) {
+  template <class S>
+  void section(const char* k, S& s, const char*) {
     Leaves inner{path + "/" + k, out};
     describe(s, inner);
   }
@@ -309,8 +318,8 @@ Json parse_json_text(const std::string& text, const std::string& source) {
     }
     std::string what = e.what();
     const auto pos = what.find("syntax error");
-    throw ConfigError(source + ":" + std::to_string(line) + ":" + std::to_string(col) + ": malformed JSON: " +
-                      (pos == std::string::npos ? what : what.substr(pos)));
+    throw ConfigError(source + ":" + std::to_string(line) + ":" + std::to_string(col) +
+                      ": malformed JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
   } catch (const Json::exception& e) {
     // e.g. out_of_range.406: a number too large to represent (1e999)
     throw ConfigError(source + ": malformed JSON: " + e.what());
@@ -339,7 +348,8 @@ void apply_set(const std::string& assignment, Config& cfg) {
   describe(cfg, collect);
   if (std::find(leaves.begin(), leaves.end(), ptr) == leaves.end()) {
     const std::string hint = did_you_mean(ptr, leaves);
-    throw ConfigError(source + ": " + ptr + ": unknown key" + (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
+    throw ConfigError(source + ": " + ptr + ": unknown key" +
+                      (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
   }
   Json v;
   try {
@@ -373,9 +383,13 @@ void validate(Config& cfg) {
       throw ConfigError("/init/low/" + std::to_string(i) + ": must not exceed /init/high/" + std::to_string(i));
   for (std::size_t i = 0; i < 4; ++i)
     if (cfg.init.stab_low[i] > cfg.init.stab_high[i])
-      throw ConfigError("/init/stab_low/" + std::to_string(i) + ": must not exceed /init/stab_high/" + std::to_string(i));
+      throw ConfigError("/init/stab_low/" + std::to_string(i) + ": must not exceed /init/stab_high/" +
+                        std::to_string(i));
+  if (cfg.estimator.method == "fd" && cfg.estimator.fd.variant == "regression" && cfg.protocol.episodes_per_update < 2)
+    throw ConfigError("/protocol/episodes_per_update: FD's regression needs at least 2 rollouts per estimate");
   const auto& r = cfg.updater.rprop;
-  if (r.delta_min > r.delta_max) throw ConfigError("/updater/rprop/delta_min: must not exceed /updater/rprop/delta_max");
+  if (r.delta_min > r.delta_max)
+    throw ConfigError("/updater/rprop/delta_min: must not exceed /updater/rprop/delta_max");
   if (r.delta0 < r.delta_min || r.delta0 > r.delta_max)
     throw ConfigError("/updater/rprop/delta0: must lie in [delta_min, delta_max]");
   if (cfg.policy.sigma < cfg.policy.sigma_min && cfg.policy.learn_sigma)

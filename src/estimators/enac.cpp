@@ -57,8 +57,6 @@ class EnacEstimator final : public Estimator {
 
 }  // namespace
 
-std::unique_ptr<Estimator> make_enac_estimator(const Config& cfg) {
-  return std::make_unique<EnacEstimator>(cfg);
-}
+std::unique_ptr<Estimator> make_enac_estimator(const Config& cfg) { return std::make_unique<EnacEstimator>(cfg); }
 
 }  // namespace pgbench

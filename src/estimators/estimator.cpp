@@ -14,9 +14,7 @@ State EpisodeSource::start(std::size_t episode) const {
 }
 std::uint64_t EpisodeSource::policy_seed(std::size_t episode) const { return seed(episode, 1); }
 std::uint64_t EpisodeSource::plant_seed(std::size_t episode) const { return seed(episode, 2); }
-std::uint64_t EpisodeSource::estimator_seed() const {
-  return derive_seed(root_, {repeat_, kStreamEstimator, update_});
-}
+std::uint64_t EpisodeSource::estimator_seed() const { return derive_seed(root_, {repeat_, kStreamEstimator, update_}); }
 
 Vec episode_score(const Trajectory& tr, const Vec4& gains, double sigma, bool with_sigma) {
   Vec g = Vec::Zero(with_sigma ? 5 : 4);

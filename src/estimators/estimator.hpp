@@ -51,9 +51,7 @@ class Estimator {
 
 // Gains and sigma of a parameter vector (sigma is `fixed_sigma` when params has 4 entries).
 inline Vec4 gains_of(const Vec& params) { return params.head<4>(); }
-inline double sigma_of(const Vec& params, double fixed_sigma) {
-  return params.size() > 4 ? params[4] : fixed_sigma;
-}
+inline double sigma_of(const Vec& params, double fixed_sigma) { return params.size() > 4 ? params[4] : fixed_sigma; }
 
 // sum_t grad log pi(u_t | x_t) of one recorded episode, over gains (and sigma when learned).
 Vec episode_score(const Trajectory& tr, const Vec4& gains, double sigma, bool with_sigma);

@@ -24,7 +24,7 @@ TestSet make_test_set(const ProtocolConfig& protocol, std::uint64_t repeat) {
 
 std::vector<int> evaluation_points(const ProtocolConfig& p) {
   std::vector<int> v;
-  for (int e = 0; e <= p.episodes; e += p.eval_every) v.push_back(e);
+  for (std::int64_t e = 0; e <= p.episodes; e += p.eval_every) v.push_back(static_cast<int>(e));
   return v;
 }
 
@@ -56,7 +56,7 @@ RunResult run_learning(const Config& cfg, int repeat, std::atomic<std::int64_t>*
   int update = 0;
   for (int point : evaluation_points(cfg.protocol)) {
     // every update whose episodes end at or before this evaluation point
-    while (!r.diverged && used + per_update <= point) {
+    while (!r.diverged && static_cast<std::int64_t>(used) + per_update <= point) {
       const EpisodeSource source(cfg.protocol.start, root, rep, static_cast<std::uint64_t>(update));
       const auto specs = estimator->design(params, source);
       rollout(*plant, specs, cfg.protocol.train_steps, true, batch);

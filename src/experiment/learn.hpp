@@ -26,14 +26,14 @@ std::uint64_t repeat_seed(std::uint64_t root, std::uint64_t repeat);
 struct RunResult {
   int repeat = 0;
   std::uint64_t seed = 0;
-  Vec initial_params;          // gains (and sigma when learned)
+  Vec initial_params;  // gains (and sigma when learned)
   Vec final_params;
-  bool diverged = false;       // parameters became non-finite; learning stopped there
+  bool diverged = false;  // parameters became non-finite; learning stopped there
   int diverged_at_episode = -1;
   int updates = 0;
-  int episodes_used = 0;       // training episodes consumed
+  int episodes_used = 0;  // training episodes consumed
   std::vector<int> eval_episodes;
-  std::vector<double> eval_costs;   // mean test cost at each evaluation point
+  std::vector<double> eval_costs;  // mean test cost at each evaluation point
 };
 
 // Runs repeat `repeat`. If `episodes_done` is given it is advanced as training episodes finish

@@ -14,16 +14,16 @@ namespace pgbench {
 
 struct EpisodeSpec {
   Vec4 gains = Vec4::Zero();
-  double sigma = 0.0;            // N; 0: deterministic policy
-  State start{};                 // x_0
-  std::uint64_t policy_seed = 0; // exploration stream
-  std::uint64_t plant_seed = 0;  // plant-noise stream
+  double sigma = 0.0;             // N; 0: deterministic policy
+  State start{};                  // x_0
+  std::uint64_t policy_seed = 0;  // exploration stream
+  std::uint64_t plant_seed = 0;   // plant-noise stream
 };
 
 struct Trajectory {
-  int length = 0;        // steps taken: N, or t + 1 when the state after step t failed
+  int length = 0;  // steps taken: N, or t + 1 when the state after step t failed
   bool failed = false;
-  double ret = 0.0;      // sum of rewards (the paper's cumulated cost, <= 0)
+  double ret = 0.0;  // sum of rewards (the paper's cumulated cost, <= 0)
   // recorded only when requested:
   std::vector<State> states;    // length + 1 states; states[0] is the start
   std::vector<double> actions;  // sampled, unclipped u_t

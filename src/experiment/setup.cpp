@@ -42,9 +42,7 @@ double closed_loop_spectral_radius(const PlantConfig& p, const Vec4& gains) {
   return rho;
 }
 
-bool is_stabilising(const PlantConfig& p, const Vec4& gains) {
-  return closed_loop_spectral_radius(p, gains) < 1.0;
-}
+bool is_stabilising(const PlantConfig& p, const Vec4& gains) { return closed_loop_spectral_radius(p, gains) < 1.0; }
 
 Vec4 draw_initial_gains(const Config& cfg, Rng& rng) {
   const InitConfig& c = cfg.init;

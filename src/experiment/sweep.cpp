@@ -1,7 +1,9 @@
 #include "experiment/sweep.hpp"
 
-#include <filesystem>
 #include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <filesystem>
 
 #include "core/error.hpp"
 #include "io/output.hpp"
@@ -14,15 +16,17 @@ namespace {
 // JSON value -> the text that would follow `--set key=`
 std::string value_text(const Json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
 
+// "updater.lr" (or "/updater/lr") and "0.01" -> "updater.lr=0.01"
 std::string axis_label(const std::string& key, const std::string& value) {
-  const auto dot = key.find_last_of("./");
-  return (dot == std::string::npos ? key : key.substr(dot + 1)) + "=" + value;
+  std::string k = key[0] == '/' ? key.substr(1) : key;
+  std::replace(k.begin(), k.end(), '/', '.');
+  return k + "=" + value;
 }
 
 struct Definition {
   std::string name;
-  std::vector<Json> presets;       // applied in order (objects)
-  std::vector<std::string> sets;   // key=value
+  std::vector<Json> presets;      // applied in order (objects)
+  std::vector<std::string> sets;  // key=value
 };
 
 }  // namespace
@@ -59,7 +63,9 @@ std::vector<SweepExperiment> expand_sweep(const std::string& sweep_path, const s
   if (!sweep_path.empty()) {
     const Json j = read_json_file(sweep_path);
     const std::filesystem::path dir = std::filesystem::path(sweep_path).parent_path();
-    auto fail = [&](const std::string& ptr, const std::string& msg) { throw ConfigError(sweep_path + ": " + ptr + ": " + msg); };
+    auto fail = [&](const std::string& ptr, const std::string& msg) {
+      throw ConfigError(sweep_path + ": " + ptr + ": " + msg);
+    };
     auto load_preset = [&](const Json& v, const std::string& ptr) -> Json {
       if (v.is_object()) return v;
       if (!v.is_string()) fail(ptr, "expected a preset file name or an inline preset object");
@@ -86,7 +92,8 @@ std::vector<SweepExperiment> expand_sweep(const std::string& sweep_path, const s
           Definition d;
           for (auto f = e.begin(); f != e.end(); ++f) {
             if (f.key() == "name") {
-              if (!f.value().is_string() || f.value().get<std::string>().empty()) fail(ptr + "/name", "expected a non-empty string");
+              if (!f.value().is_string() || f.value().get<std::string>().empty())
+                fail(ptr + "/name", "expected a non-empty string");
               d.name = f.value().get<std::string>();
             } else if (f.key() == "preset") {
               d.presets.push_back(load_preset(f.value(), ptr + "/preset"));
@@ -103,7 +110,8 @@ std::vector<SweepExperiment> expand_sweep(const std::string& sweep_path, const s
       } else if (k == "axes") {
         if (!it.value().is_object()) fail("/axes", "expected an object of key: [values]");
         for (auto a = it.value().begin(); a != it.value().end(); ++a) {
-          if (!a.value().is_array() || a.value().empty()) fail("/axes/" + a.key(), "expected a non-empty array of values");
+          if (!a.value().is_array() || a.value().empty())
+            fail("/axes/" + a.key(), "expected a non-empty array of values");
           SweepAxis ax{a.key(), {}};
           for (const auto& v : a.value()) ax.values.push_back(value_text(v));
           axes.push_back(ax);
@@ -186,7 +194,8 @@ std::vector<TrainOutput> run_sweep(const std::vector<SweepExperiment>& experimen
   if (progress) progress->finish();
   std::vector<TrainOutput> out;
   out.reserve(experiments.size());
-  for (std::size_t e = 0; e < experiments.size(); ++e) out.push_back(aggregate_runs(experiments[e].config, std::move(runs[e])));
+  for (std::size_t e = 0; e < experiments.size(); ++e)
+    out.push_back(aggregate_runs(experiments[e].config, std::move(runs[e])));
   return out;
 }
 
@@ -202,18 +211,28 @@ int diverged_count(const TrainOutput& o) {
   for (const auto& r : o.runs) n += r.diverged ? 1 : 0;
   return n;
 }
+// a CSV field, quoted when it holds a comma or a quote (names from array-valued axes)
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return q + "\"";
+}
 std::string lr_text(const Config& c) { return c.updater.name == "gd" ? format_double(c.updater.lr.value_or(0.0)) : ""; }
 }  // namespace
 
 std::string sweep_summary_csv(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out) {
-  std::string s = "name,method,updater,lr,repeats,episodes,initial,episodes_to_120,episodes_to_80,best,best_episode,final,diverged\n";
+  std::string s =
+      "name,method,updater,lr,repeats,episodes,initial,episodes_to_120,episodes_to_80,best,best_episode,final,"
+      "diverged\n";
   for (std::size_t i = 0; i < ex.size(); ++i) {
     const Config& c = ex[i].config;
     const CurveSummary& m = out[i].summary;
-    s += ex[i].name + "," + c.estimator.method + "," + c.updater.name + "," + lr_text(c) + "," +
-         std::to_string(c.protocol.repeats) + "," + std::to_string(c.protocol.episodes) + "," + format_double(m.initial) +
-         "," + opt(m.to_120) + "," + opt(m.to_80) + "," + format_double(m.best) + "," + std::to_string(m.best_episode) +
-         "," + format_double(out[i].curve.back().mean) + "," + std::to_string(diverged_count(out[i])) + "\n";
+    s += csv_field(ex[i].name) + "," + c.estimator.method + "," + c.updater.name + "," + lr_text(c) + "," +
+         std::to_string(c.protocol.repeats) + "," + std::to_string(c.protocol.episodes) + "," +
+         format_double(m.initial) + "," + opt(m.to_120) + "," + opt(m.to_80) + "," + format_double(m.best) + "," +
+         std::to_string(m.best_episode) + "," + format_double(out[i].curve.back().mean) + "," +
+         std::to_string(diverged_count(out[i])) + "\n";
   }
   return s;
 }
@@ -227,8 +246,9 @@ std::string sweep_summary_markdown(const std::vector<SweepExperiment>& ex, const
     const CurveSummary& m = out[i].summary;
     s += "| " + ex[i].name + " | " + c.estimator.method + " | " + c.updater.name + " | " + lr_text(c) + " | " +
          fixed1(m.initial) + " | " + (m.to_120 ? std::to_string(*m.to_120) : "-") + " | " +
-         (m.to_80 ? std::to_string(*m.to_80) : "-") + " | " + fixed1(m.best) + " | " + fixed1(out[i].curve.back().mean) +
-         " | " + std::to_string(diverged_count(out[i])) + "/" + std::to_string(c.protocol.repeats) + " |\n";
+         (m.to_80 ? std::to_string(*m.to_80) : "-") + " | " + fixed1(m.best) + " | " +
+         fixed1(out[i].curve.back().mean) + " | " + std::to_string(diverged_count(out[i])) + "/" +
+         std::to_string(c.protocol.repeats) + " |\n";
   }
   return s;
 }

@@ -12,8 +12,8 @@ namespace pgbench {
 class Progress;
 
 struct TrainOutput {
-  std::vector<RunResult> runs;       // in repeat order
-  std::vector<CurvePoint> curve;     // statistics over repeats per evaluation point
+  std::vector<RunResult> runs;    // in repeat order
+  std::vector<CurvePoint> curve;  // statistics over repeats per evaluation point
   CurveSummary summary;
 };
 

@@ -1,7 +1,8 @@
 #include "io/context.hpp"
 
-#include <ctime>
 #include <unistd.h>
+
+#include <ctime>
 
 #include "pgbench/build_info.hpp"
 

@@ -11,7 +11,7 @@ namespace pgbench {
 struct RunContext {
   std::vector<std::string> argv;
   int threads = 1;
-  std::string started_utc;   // ISO 8601
+  std::string started_utc;  // ISO 8601
   double wall_time_s = 0.0;
 };
 

@@ -1,12 +1,13 @@
 #include "io/output.hpp"
 
+#include <unistd.h>
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <unistd.h>
 
 #include "core/error.hpp"
 
@@ -17,7 +18,8 @@ void check_writable(const std::string& path) {
   const std::filesystem::path p(path);
   const auto dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
   std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) throw IoError("cannot write " + path + ": no such directory " + dir.string());
+  if (!std::filesystem::is_directory(dir, ec))
+    throw IoError("cannot write " + path + ": no such directory " + dir.string());
   if (std::filesystem::is_directory(p, ec)) throw IoError("cannot write " + path + ": it is a directory");
   if (access(dir.c_str(), W_OK) != 0) throw IoError("cannot write " + path + ": directory not writable");
 }
@@ -30,6 +32,21 @@ void write_output(const std::string& path, const std::string& content) {
     return;
   }
   check_writable(path);
+  std::error_code ec;
+  const auto st = std::filesystem::symlink_status(path, ec);
+  if (!ec && std::filesystem::is_symlink(st)) {
+    // write through the link: replace its target, not the link
+    const auto target = std::filesystem::weakly_canonical(path, ec);
+    if (!ec) return write_output(target.string(), content);
+  }
+  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    // a device or a pipe (e.g. /dev/null): write to it directly, never rename over it
+    std::ofstream out(path, std::ios::binary);
+    out << content;
+    out.flush();
+    if (!out) throw IoError("cannot write " + path);
+    return;
+  }
   const std::string tmp = path + ".tmp." + std::to_string(getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -41,7 +58,6 @@ void write_output(const std::string& path, const std::string& content) {
       throw IoError("cannot write " + tmp);
     }
   }
-  std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     std::remove(tmp.c_str());

@@ -1,10 +1,9 @@
 #pragma once
 // Writing result files: atomically (a temporary file in the same folder, then rename), or to
 // stdout for "-". Numbers are printed in their shortest exact (round-trip) form.
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace pgbench {
 
@@ -15,7 +14,7 @@ void write_output(const std::string& path, const std::string& content);
 // Fails early (IoError) when `path` cannot be written, before any work is done.
 void check_writable(const std::string& path);
 
-std::string format_double(double x);  // shortest round-trip decimal; "nan"/"inf" spelled out
+std::string format_double(double x);   // shortest round-trip decimal; "nan"/"inf" spelled out
 std::string dump_json(const Json& j);  // two-space indent, trailing newline
 
 // A JSON number, or null when x is not finite.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <optional>
@@ -54,6 +55,9 @@ class Report {
 
   int run() {
     load();
+    std::error_code ec;
+    fs::create_directories(o_.figures_dir, ec);
+    if (ec) throw IoError("cannot create " + o_.figures_dir);
     std::ostringstream md;
     header(md);
     for (const auto& t : paper_.at("tables")) table(md, t);
@@ -62,12 +66,20 @@ class Report {
     figure2(md);
     findings(md);
     readings(md);
+    md << notes_;
     write_output(o_.output, md.str());
     return figures_;
   }
 
  private:
   void load() {
+    if (!o_.notes_file.empty()) {
+      std::ifstream in(o_.notes_file);
+      if (!in) throw IoError("cannot read " + o_.notes_file);
+      std::ostringstream ss;
+      ss << in.rdbuf();
+      notes_ = ss.str();
+    }
     paper_ = read_json_file(o_.paper_file);
     index_ = read_json_file((fs::path(o_.results_dir) / "index.json").string());
     for (const auto& e : index_.at("experiments")) {
@@ -148,8 +160,8 @@ class Report {
       std::string paper_best = p.at("best").is_null() ? "" : f1(p.at("best").get<double>());
       if (r.contains("paper_text")) paper_best = r.at("paper_text").get<std::string>();
       md << " " << paper_best << " | " << (x ? f1(x->best) : "") << " | " << (x ? f1(x->final_cost) : "") << " | "
-         << (x ? f1(x->initial) : "") << " | " << (x ? std::to_string(x->diverged) + "/" + std::to_string(x->repeats) : "")
-         << " |\n";
+         << (x ? f1(x->initial) : "") << " | "
+         << (x ? std::to_string(x->diverged) + "/" + std::to_string(x->repeats) : "") << " |\n";
     }
     md << "\n";
   }
@@ -183,14 +195,17 @@ class Report {
       }
       dat += "\n\n";
     }
-    std::string gp = "set terminal svg size 900,520 dynamic font 'sans,12'\nset output '" + (dir / (id + ".svg")).string() +
-                     "'\nset title \"" + f.at("title").get<std::string>() + "\"\nset xlabel 'training episodes'\n"
+    std::string gp = "set terminal svg size 900,520 dynamic font 'sans,12'\nset output '" +
+                     (dir / (id + ".svg")).string() + "'\nset title \"" + f.at("title").get<std::string>() +
+                     "\"\nset xlabel 'training episodes'\n"
                      "set ylabel 'mean test cost'\nset key bottom right\nset grid\n" +
-                     std::string(logx ? "set logscale x\n" : "") + "set style fill transparent solid 0.2 noborder\nplot ";
+                     std::string(logx ? "set logscale x\n" : "") +
+                     "set style fill transparent solid 0.2 noborder\nplot ";
     for (std::size_t k = 0; k < xs.size(); ++k) {
       const std::string src = "'" + (dir / (id + ".dat")).string() + "' index " + std::to_string(k);
       gp += std::string(k ? ", \\\n     " : "") + src + " using 1:3:4 with filledcurves lc " + std::to_string(k + 1) +
-            " notitle, " + src + " using 1:2 with lines lw 2 lc " + std::to_string(k + 1) + " title '" + xs[k]->name + "'";
+            " notitle, " + src + " using 1:2 with lines lw 2 lc " + std::to_string(k + 1) + " title '" + xs[k]->name +
+            "'";
     }
     gp += "\n";
     write_output((dir / (id + ".dat")).string(), dat);
@@ -200,7 +215,8 @@ class Report {
       md << "![" << f.at("title").get<std::string>() << "](" << rel_figure(id + ".svg") << ")\n\n";
     } else {
       md << "*Figure not rendered: gnuplot is not installed (`apt-get install gnuplot-nox`). Its data and script are "
-            "in `" << rel_figure(id + ".dat") << "` and `" << rel_figure(id + ".gp") << "`.*\n\n";
+            "in `"
+         << rel_figure(id + ".dat") << "` and `" << rel_figure(id + ".gp") << "`.*\n\n";
     }
   }
 
@@ -216,6 +232,7 @@ class Report {
     std::size_t pick = 0;
     double dist = 1e300;
     for (std::size_t i = 0; i < runs.size(); ++i) {
+      if (runs[i].at("status") != "ok") continue;
       const double c = runs[i].at("curve").at("cost").at(0).get<double>();
       if (std::abs(c + 384.0) < dist) {
         dist = std::abs(c + 384.0);
@@ -226,7 +243,9 @@ class Report {
     Config cfg;
     apply_json(x->result.at("config"), cfg, "figure2 config");
     const CartPole plant(cfg.plant);
-    auto gains = [](const Json& g) { return Vec4(g[0].get<double>(), g[1].get<double>(), g[2].get<double>(), g[3].get<double>()); };
+    auto gains = [](const Json& g) {
+      return Vec4(g[0].get<double>(), g[1].get<double>(), g[2].get<double>(), g[3].get<double>());
+    };
     std::vector<EpisodeSpec> specs(2);
     specs[0].gains = gains(run.at("initial").at("gains"));
     specs[1].gains = gains(run.at("final").at("gains"));
@@ -234,7 +253,8 @@ class Report {
     const int steps = 1000;
     std::vector<Trajectory> tr;
     rollout(plant, specs, steps, true, tr);
-    const double c0 = run.at("curve").at("cost").front().get<double>(), c1 = run.at("curve").at("cost").back().get<double>();
+    const double c0 = run.at("curve").at("cost").front().get<double>(),
+                 c1 = run.at("curve").at("cost").back().get<double>();
     const fs::path dir(o_.figures_dir);
     std::string dat = "# step position_initial position_learned\n";
     for (int t = 0; t <= steps; ++t) {
@@ -242,12 +262,14 @@ class Report {
       dat += std::to_string(t) + " " + (ti < tr[0].states.size() ? format_double(tr[0].states[ti][2]) : "NaN") + " " +
              (ti < tr[1].states.size() ? format_double(tr[1].states[ti][2]) : "NaN") + "\n";
     }
-    const std::string gp = "set terminal svg size 900,420 dynamic font 'sans,12'\nset output '" +
-                           (dir / "figure2.svg").string() +
-                           "'\nset title 'Cart position from (0, 0, 0.5 m, 0)'\nset xlabel 'time steps (0.02 s)'\n"
-                           "set ylabel 'position [m]'\nset grid\nplot '" + (dir / "figure2.dat").string() +
-                           "' using 1:2 with lines lw 2 title 'initial (test cost " + f1(c0) + ")', '' using 1:3 with lines lw 2 "
-                           "title 'after 1,500 episodes of VPG-Rprop (test cost " + f1(c1) + ")'\n";
+    const std::string gp =
+        "set terminal svg size 900,420 dynamic font 'sans,12'\nset output '" + (dir / "figure2.svg").string() +
+        "'\nset title 'Cart position from (0, 0, 0.5 m, 0)'\nset xlabel 'time steps (0.02 s)'\n"
+        "set ylabel 'position [m]'\nset grid\nplot '" +
+        (dir / "figure2.dat").string() + "' using 1:2 with lines lw 2 title 'initial (test cost " + f1(c0) +
+        ")', '' using 1:3 with lines lw 2 "
+        "title 'after 1,500 episodes of VPG-Rprop (test cost " +
+        f1(c1) + ")'\n";
     write_output((dir / "figure2.dat").string(), dat);
     write_output((dir / "figure2.gp").string(), gp);
     auto settle = [&](const Trajectory& t) {
@@ -277,8 +299,11 @@ class Report {
   }
   static std::string ep(double v) { return std::isfinite(v) ? episodes_text(static_cast<int>(v)) : "never"; }
   void verdict(std::ostringstream& md, const std::string& claim, bool ok, const std::string& evidence, bool ran) const {
-    md << "- **" << claim << "** " << (!ran ? "*Not run.*" : ok ? "*Reproduced.*" : "*Not reproduced.*") << " "
-       << evidence << "\n";
+    md << "- **" << claim << "** "
+       << (!ran ? "*Not run.*"
+           : ok ? "*Reproduced.*"
+                : "*Not reproduced.*")
+       << " " << evidence << "\n";
   }
 
   void findings(std::ostringstream& md) const {
@@ -287,22 +312,29 @@ class Report {
     auto X = [this](const char* n) { return find(n); };
     // 1. Rprop speeds FD and VPG up
     {
-      const double fd_gd = std::min({reach_or_inf(X("table1-fd-gd-0.01"), -120), reach_or_inf(X("table1-fd-gd-0.001"), -120),
-                                     reach_or_inf(X("table1-fd-gd-0.0001"), -120), reach_or_inf(X("table1-fd-gd-0.00001"), -120)});
+      const double fd_gd =
+          std::min({reach_or_inf(X("table1-fd-gd-0.01"), -120), reach_or_inf(X("table1-fd-gd-0.001"), -120),
+                    reach_or_inf(X("table1-fd-gd-0.0001"), -120), reach_or_inf(X("table1-fd-gd-0.00001"), -120)});
       const double fd_rp = reach_or_inf(X("table1-fd-rprop"), -120);
       verdict(md, "Rprop speeds FD up, with its standard parameters.", fd_rp < fd_gd,
               "Rule: FD-Rprop reaches -120 before the best FD-GD row. Ours: FD-Rprop " + ep(fd_rp) +
-                  " episodes, best FD-GD " + ep(fd_gd) + " (paper: 7,450 against 12,300).",
-              X("table1-fd-rprop") != nullptr);
+                  " episodes, best FD-GD " + ep(fd_gd) + "; FD-GD at the paper's tuned alpha = 0.001: " +
+                  ep(reach_or_inf(X("table1-fd-gd-0.001"), -120)) + " (paper: 7,450 against 12,300 at alpha = 0.001).",
+              X("table1-fd-rprop") && X("table1-fd-gd-0.01") && X("table1-fd-gd-0.001") && X("table1-fd-gd-0.0001") &&
+                  X("table1-fd-gd-0.00001"));
       double vpg_gd = INFINITY, vpg_gd_m = INFINITY;
-      for (const char* n : {"table2-vpg-gd-0.02", "table2-vpg-gd-0.2", "table2-vpg-gd-2.0"}) vpg_gd = std::min(vpg_gd, reach_or_inf(X(n), -120));
+      for (const char* n : {"table2-vpg-gd-0.02", "table2-vpg-gd-0.2", "table2-vpg-gd-2.0"})
+        vpg_gd = std::min(vpg_gd, reach_or_inf(X(n), -120));
       for (const char* n : {"table2-vpg-gd-0.02-matched", "table2-vpg-gd-0.2-matched", "table2-vpg-gd-2.0-matched"})
         vpg_gd_m = std::min(vpg_gd_m, reach_or_inf(X(n), -120));
       const double vpg_rp = reach_or_inf(X("table2-vpg-rprop"), -120);
       verdict(md, "Rprop speeds VPG up, with its standard parameters.", vpg_rp < std::min(vpg_gd, vpg_gd_m),
-              "Rule: VPG-Rprop reaches -120 before every VPG-GD row, as printed and matched. Ours: VPG-Rprop " + ep(vpg_rp) +
-                  ", best VPG-GD " + ep(vpg_gd) + " as printed and " + ep(vpg_gd_m) + " matched (paper: 450 against 1,200).",
-              X("table2-vpg-rprop") != nullptr);
+              "Rule: VPG-Rprop reaches -120 before every VPG-GD row, as printed and matched. Ours: VPG-Rprop " +
+                  ep(vpg_rp) + ", best VPG-GD " + ep(vpg_gd) + " as printed and " + ep(vpg_gd_m) +
+                  " matched; matched VPG-GD at the paper's tuned alpha = 0.2: " +
+                  ep(reach_or_inf(X("table2-vpg-gd-0.2-matched"), -120)) +
+                  " (paper: 450 against 1,200 at alpha = 0.2).",
+              X("table2-vpg-rprop") && X("table2-vpg-gd-0.2") && X("table2-vpg-gd-0.2-matched"));
     }
     // 2. no baseline
     {
@@ -313,13 +345,14 @@ class Report {
                             "table2-vpg-gd-nobaseline-0.3-matched"})
         if (X(n)) without = std::max(without, X(n)->best);
       verdict(md, "VPG-GD without a baseline is much worse.", without < with - 10.0,
-              "Rule: the best no-baseline VPG-GD row (matched) ends more than 10 below the best row with the baseline. Ours: " +
+              "Rule: with the matched scaling, the best value of the best no-baseline VPG-GD row is more than 10 below "
+              "that of the best row with the baseline. Ours: " +
                   f1(without) + " against " + f1(with) + " (paper: -102.4 against -75.8).",
               std::isfinite(with) && std::isfinite(without));
       const Experiment* r = X("table2-vpg-rprop-nobaseline");
       verdict(md, "VPG-Rprop without a baseline does not learn.", r && r->best < r->initial + 20.0,
-              r ? "Rule: its best mean cost is within 20 of the initial one. Ours: from " + f1(r->initial) + " to a best of " +
-                      f1(r->best) + " (paper: -245.7, no improvement)."
+              r ? "Rule: its best mean cost is within 20 of the initial one. Ours: from " + f1(r->initial) +
+                      " to a best of " + f1(r->best) + " (paper: -245.7, no improvement)."
                 : "",
               r != nullptr);
     }
@@ -346,13 +379,16 @@ class Report {
     {
       const Experiment* c = X("table3-enac-gd-0.01");
       const Experiment* u = X("figure5-enac-gd-unbounded");
-      const bool ok = c && u && c->final_cost < c->best - 5.0 && u->final_cost > u->best - 5.0 && u->final_cost > c->final_cost;
-      verdict(md, "NG-GD's performance falls after a while because of the force limit, and keeps improving without it.", ok,
-              c && u ? "Rule: with the limit the final mean is more than 5 below the best; without it the final mean is within 5 "
+      const bool ok =
+          c && u && c->final_cost < c->best - 5.0 && u->final_cost > u->best - 5.0 && u->final_cost > c->final_cost;
+      verdict(md, "NG-GD's performance falls after a while because of the force limit, and keeps improving without it.",
+              ok,
+              c && u ? "Rule: with the limit the final mean is more than 5 below the best; without it the final mean "
+                       "is within 5 "
                        "of the best and above the clipped run's. Ours: clipped best " +
-                           f1(c->best) + " at episode " + episodes_text(c->best_episode) + ", final " + f1(c->final_cost) +
-                           "; unbounded best " + f1(u->best) + " at episode " + episodes_text(u->best_episode) + ", final " +
-                           f1(u->final_cost) + "."
+                           f1(c->best) + " at episode " + episodes_text(c->best_episode) + ", final " +
+                           f1(c->final_cost) + "; unbounded best " + f1(u->best) + " at episode " +
+                           episodes_text(u->best_episode) + ", final " + f1(u->final_cost) + "."
                      : "",
               c && u);
     }
@@ -360,17 +396,21 @@ class Report {
     {
       std::string ev;
       bool all = true, any = false;
-      for (const char* n : {"table4-fd-gd", "table4-fd-rprop", "table4-vpg-gd", "table4-vpg-rprop", "table4-enac-gd", "table4-enac-rprop"}) {
+      // VPG-GD in its matched reading, as in the findings above (as printed it diverges, see Table IV)
+      for (const char* n : {"table4-fd-gd", "table4-fd-rprop", "table4-vpg-gd-matched", "table4-vpg-rprop",
+                            "table4-enac-gd", "table4-enac-rprop"}) {
         const Experiment* x = X(n);
         if (!x) continue;
         any = true;
         all = all && x->best > x->initial + 10.0;
         ev += std::string(ev.empty() ? "" : "; ") + n + " " + f1(x->initial) + " to " + f1(x->best);
       }
+      const bool complete =
+          ev.find("table4-enac-rprop") != std::string::npos && ev.find("table4-fd-gd") != std::string::npos;
       verdict(md, "On the noisy plant all methods improve on the initial controllers.", all && any,
               "Rule: every row's best is more than 10 above its initial cost. Ours: " + ev +
                   " (paper: initial -809.7; bests from -758.0 to -528.2).",
-              any);
+              any && complete);
     }
     // 6. zero gains
     for (const char* tag : {"zero", "uniform50"}) {
@@ -390,11 +430,12 @@ class Report {
               t == "zero" ? "Only FD-Rprop learns from zero initial gains."
                           : "Only FD-Rprop learns from random initial gains in [-50, 50].",
               ok,
-              fd ? "Rule: a method 'learns' when its best mean cost rises above -400 (a controller that balances for most "
-                   "of the test). Ours: FD-Rprop (delta_max 50, Delta_min 0.1) from " +
+              fd ? "Rule: a method 'learns' when its best mean cost rises above -400, which needs a controller that "
+                   "reaches and holds the target for part of the test (one that only balances scores -500). Ours: "
+                   "FD-Rprop (delta_max 50, Delta_min 0.1) from " +
                        f1(fd->initial) + " to a best of " + f1(fd->best) + ev + "."
                  : "",
-              fd != nullptr);
+              fd != nullptr && any_other);
     }
     md << "\n";
   }
@@ -404,7 +445,8 @@ class Report {
        << "The paper's learning rates mean something only with its gradient's scale (docs/methods.md, "
           "*Gradient scaling*). For each GD row, the table gives the episodes to -120 and the best value of the paper, "
           "of our run with the gradient as printed (`episode_mean`), and with it divided by N = 200 (`step_mean`).\n\n"
-       << "| row | paper > -120 | best | as printed > -120 | best | step_mean > -120 | best |\n|---|---:|---:|---:|---:|---:|---:|\n";
+       << "| row | paper > -120 | best | as printed > -120 | best | step_mean > -120 | best "
+          "|\n|---|---:|---:|---:|---:|---:|---:|\n";
     struct Pair {
       const char* label;
       const char* printed;
@@ -415,9 +457,12 @@ class Report {
         {"VPG-GD, baseline, α = 0.02", "table2-vpg-gd-0.02", "table2-vpg-gd-0.02-matched", "table2-vpg-gd-0.02"},
         {"VPG-GD, baseline, α = 0.2", "table2-vpg-gd-0.2", "table2-vpg-gd-0.2-matched", "table2-vpg-gd-0.2"},
         {"VPG-GD, baseline, α = 2.0", "table2-vpg-gd-2.0", "table2-vpg-gd-2.0-matched", "table2-vpg-gd-2.0"},
-        {"VPG-GD, no baseline, α = 0.003", "table2-vpg-gd-nobaseline-0.003", "table2-vpg-gd-nobaseline-0.003-matched", "table2-vpg-gd-nobaseline-0.003"},
-        {"VPG-GD, no baseline, α = 0.03", "table2-vpg-gd-nobaseline-0.03", "table2-vpg-gd-nobaseline-0.03-matched", "table2-vpg-gd-nobaseline-0.03"},
-        {"VPG-GD, no baseline, α = 0.3", "table2-vpg-gd-nobaseline-0.3", "table2-vpg-gd-nobaseline-0.3-matched", "table2-vpg-gd-nobaseline-0.3"},
+        {"VPG-GD, no baseline, α = 0.003", "table2-vpg-gd-nobaseline-0.003", "table2-vpg-gd-nobaseline-0.003-matched",
+         "table2-vpg-gd-nobaseline-0.003"},
+        {"VPG-GD, no baseline, α = 0.03", "table2-vpg-gd-nobaseline-0.03", "table2-vpg-gd-nobaseline-0.03-matched",
+         "table2-vpg-gd-nobaseline-0.03"},
+        {"VPG-GD, no baseline, α = 0.3", "table2-vpg-gd-nobaseline-0.3", "table2-vpg-gd-nobaseline-0.3-matched",
+         "table2-vpg-gd-nobaseline-0.3"},
         {"FD-GD, α = 0.01", "table1-fd-gd-0.01", "question-fd-gd-0.01-step-mean", "table1-fd-gd-0.01"},
         {"NG-GD, α = 0.1", "table3-enac-gd-0.1", "question-enac-gd-0.1-step-mean", "table3-enac-gd-0.1"},
     };
@@ -442,6 +487,7 @@ class Report {
 
   ReportOptions o_;
   Json paper_, index_;
+  std::string notes_;
   std::map<std::string, Experiment> ex_;
   int figures_ = 0;
 };
@@ -449,9 +495,6 @@ class Report {
 }  // namespace
 
 int write_report(const ReportOptions& o) {
-  std::error_code ec;
-  fs::create_directories(o.figures_dir, ec);
-  if (ec) throw IoError("cannot create " + o.figures_dir);
   check_writable(o.output);
   return Report(o).run();
 }

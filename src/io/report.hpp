@@ -8,11 +8,12 @@
 namespace pgbench {
 
 struct ReportOptions {
-  std::string results_dir;   // a sweep's output folder (index.json)
-  std::string paper_file;    // docs/paper-numbers.json
-  std::string output;        // Markdown file
-  std::string figures_dir;   // where SVG, .dat and .gp files go
-  std::string command;       // the command that regenerates the report, quoted in it
+  std::string results_dir;  // a sweep's output folder (index.json)
+  std::string paper_file;   // docs/paper-numbers.json
+  std::string output;       // Markdown file
+  std::string figures_dir;  // where SVG, .dat and .gp files go
+  std::string command;      // the command that regenerates the report, quoted in it
+  std::string notes_file;   // optional hand-written discussion, appended verbatim
   bool use_gnuplot = true;
 };
 

@@ -10,8 +10,7 @@ State cart_pole_derivative(const PlantConfig& p, const State& x, double f) {
   const double s = std::sin(th), c = std::cos(th);
   const double m = p.mass_cart + p.mass_pole, ml = p.mass_pole * p.half_length;
   // angular acceleration (Appendix VI, with the appendix's 'ms' read as the pole mass)
-  const double ddth = (p.gravity * s * m - (f + ml * dth * dth * s) * c) /
-                      (4.0 / 3.0 * p.half_length * m - ml * c * c);
+  const double ddth = (p.gravity * s * m - (f + ml * dth * dth * s) * c) / (4.0 / 3.0 * p.half_length * m - ml * c * c);
   // cart acceleration
   const double ddx = (f - ml * (ddth * c - dth * dth * s)) / m;
   return {dth, ddth, dx, ddx};

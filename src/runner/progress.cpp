@@ -1,7 +1,8 @@
 #include "runner/progress.hpp"
 
-#include <cstdio>
 #include <unistd.h>
+
+#include <cstdio>
 
 namespace pgbench {
 

@@ -16,7 +16,8 @@ int hardware_threads() { return std::max(1, static_cast<int>(std::thread::hardwa
 void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& job,
                   const std::function<void()>& tick, int tick_ms) {
   if (n == 0) return;
-  const auto workers = static_cast<std::size_t>(std::clamp<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), 1, n));
+  const auto workers =
+      static_cast<std::size_t>(std::clamp<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), 1, n));
   std::atomic<std::size_t> next{0};
   std::size_t finished_workers = 0;
   std::mutex mu;

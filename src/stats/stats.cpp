@@ -44,8 +44,8 @@ Interval bootstrap_mean_ci(std::span<const double> x, double level, int resample
   return {quantile(a), quantile(1.0 - a)};
 }
 
-std::vector<CurvePoint> curve_statistics(const std::vector<int>& episodes, const std::vector<std::vector<double>>& values,
-                                         std::uint64_t seed) {
+std::vector<CurvePoint> curve_statistics(const std::vector<int>& episodes,
+                                         const std::vector<std::vector<double>>& values, std::uint64_t seed) {
   std::vector<CurvePoint> curve;
   curve.reserve(episodes.size());
   std::vector<double> column;

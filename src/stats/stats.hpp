@@ -27,16 +27,16 @@ struct CurvePoint {
 };
 
 struct CurveSummary {
-  double initial = 0.0;       // mean cost at the first evaluation point
-  double best = 0.0;          // best (highest) value of the mean curve
+  double initial = 0.0;  // mean cost at the first evaluation point
+  double best = 0.0;     // best (highest) value of the mean curve
   int best_episode = 0;
   std::optional<int> to_120;  // first evaluation episode with mean >= -120
   std::optional<int> to_80;   // first evaluation episode with mean >= -80
 };
 
 // values[k][p]: cost of repeat k at evaluation point p.
-std::vector<CurvePoint> curve_statistics(const std::vector<int>& episodes, const std::vector<std::vector<double>>& values,
-                                         std::uint64_t seed);
+std::vector<CurvePoint> curve_statistics(const std::vector<int>& episodes,
+                                         const std::vector<std::vector<double>>& values, std::uint64_t seed);
 std::optional<int> first_reaching(const std::vector<CurvePoint>& curve, double level);
 CurveSummary summarize(const std::vector<CurvePoint>& curve);
 

@@ -21,7 +21,9 @@ inline double sign(double x) { return x > 0.0 ? 1.0 : x < 0.0 ? -1.0 : 0.0; }
 class RpropUpdater final : public Updater {
  public:
   enum class Kind { kRprop, kIRpropMinus, kIRpropPlus };
-  RpropUpdater(const RpropConfig& c, Kind kind) : c_(c), kind_(kind) {}
+  // sigma_min bounds a learned sigma (parameter 4); the step recorded for backtracking is the
+  // one actually taken after that bound
+  RpropUpdater(const RpropConfig& c, Kind kind, double sigma_min) : c_(c), kind_(kind), sigma_min_(sigma_min) {}
 
   void reset(const Vec& params) override {
     delta_ = Vec::Constant(params.size(), c_.delta0);
@@ -48,8 +50,10 @@ class RpropUpdater final : public Updater {
         }
       }
       const double step = sign(g) * delta_(i);
+      const double before = params(i);
       params(i) += step;
-      prev_step_(i) = step;
+      if (i == 4) params(i) = std::max(params(i), sigma_min_);
+      prev_step_(i) = params(i) - before;
       prev_grad_(i) = g;
     }
     prev_value_ = value;
@@ -58,6 +62,7 @@ class RpropUpdater final : public Updater {
  private:
   RpropConfig c_;
   Kind kind_;
+  double sigma_min_;
   Vec delta_, prev_grad_, prev_step_;
   double prev_value_ = 0.0;
 };
@@ -68,7 +73,7 @@ std::unique_ptr<Updater> make_rprop_updater(const Config& cfg, const std::string
   const auto kind = variant == "irprop-"   ? RpropUpdater::Kind::kIRpropMinus
                     : variant == "irprop+" ? RpropUpdater::Kind::kIRpropPlus
                                            : RpropUpdater::Kind::kRprop;
-  return std::make_unique<RpropUpdater>(cfg.updater.rprop, kind);
+  return std::make_unique<RpropUpdater>(cfg.updater.rprop, kind, cfg.policy.sigma_min);
 }
 
 }  // namespace pgbench

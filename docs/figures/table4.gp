@@ -1,0 +1,15 @@
+set terminal svg size 900,520 dynamic font 'sans,12'
+set output 'docs/figures/table4.svg'
+set title "The noisy plant (Table IV)"
+set xlabel 'training episodes'
+set ylabel 'mean test cost'
+set key bottom right
+set grid
+set logscale x
+set style fill transparent solid 0.2 noborder
+plot 'docs/figures/table4.dat' index 0 using 1:3:4 with filledcurves lc 1 notitle, 'docs/figures/table4.dat' index 0 using 1:2 with lines lw 2 lc 1 title 'table4-fd-gd', \
+     'docs/figures/table4.dat' index 1 using 1:3:4 with filledcurves lc 2 notitle, 'docs/figures/table4.dat' index 1 using 1:2 with lines lw 2 lc 2 title 'table4-fd-rprop', \
+     'docs/figures/table4.dat' index 2 using 1:3:4 with filledcurves lc 3 notitle, 'docs/figures/table4.dat' index 2 using 1:2 with lines lw 2 lc 3 title 'table4-vpg-gd-matched', \
+     'docs/figures/table4.dat' index 3 using 1:3:4 with filledcurves lc 4 notitle, 'docs/figures/table4.dat' index 3 using 1:2 with lines lw 2 lc 4 title 'table4-vpg-rprop', \
+     'docs/figures/table4.dat' index 4 using 1:3:4 with filledcurves lc 5 notitle, 'docs/figures/table4.dat' index 4 using 1:2 with lines lw 2 lc 5 title 'table4-enac-gd', \
+     'docs/figures/table4.dat' index 5 using 1:3:4 with filledcurves lc 6 notitle, 'docs/figures/table4.dat' index 5 using 1:2 with lines lw 2 lc 6 title 'table4-enac-rprop'
