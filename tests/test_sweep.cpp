@@ -91,3 +91,34 @@ TEST_CASE("sweep: the CI sweep of every method/updater pair matches its golden s
     CHECK(fs::exists(d / f));
   fs::remove_all(d);
 }
+
+TEST_CASE("sweep: report writes Markdown and figure data, with a note in place of figures without gnuplot",
+          "[sweep][report]") {
+  const fs::path d = temp_dir("report");
+  const std::string exe = std::string(PGBENCH_EXE);
+  // two of the paper's experiments, cut short
+  std::ofstream(d / "s.json") << R"({"set": {"protocol.repeats": 2, "protocol.episodes": 200},
+    "experiments": [{"name": "table3-enac-gd-0.01", "set": {"estimator.method": "enac", "updater.name": "gd"}},
+                    {"name": "figure5-enac-gd-unbounded", "set": {"estimator.method": "enac", "updater.name": "gd",
+                                                                  "plant.clip_force": false}}]})";
+  const std::string sweep = exe + " -q sweep " + (d / "s.json").string() + " -o " + (d / "runs").string();
+  REQUIRE(std::system(sweep.c_str()) == 0);
+  const std::string report_base = exe + " -q report " + (d / "runs").string() + " --paper " + PGBENCH_SOURCE_DIR +
+                                  "/docs/paper-numbers.json --figures " + (d / "fig").string() + " --no-gnuplot";
+  const std::string report = report_base + " -o " + (d / "r.md").string();
+  REQUIRE(std::system(report.c_str()) == 0);
+  const std::string md = slurp(d / "r.md");
+  CHECK(md.find("## Table I: finite differences (FD)") != std::string::npos);
+  CHECK(md.find("not run") != std::string::npos);  // the paper's rows are not in this small sweep
+  CHECK(md.find("*Figure not rendered: gnuplot is not installed") != std::string::npos);
+  CHECK(fs::exists(d / "fig" / "figure5.dat"));
+  CHECK(fs::exists(d / "fig" / "figure5.gp"));
+  CHECK_FALSE(fs::exists(d / "fig" / "figure5.svg"));
+  CHECK(md.find("## The paper's findings, checked") != std::string::npos);
+  // a missing notes file is an I/O error and leaves no report behind
+  const std::string bad = report_base + " --notes " + (d / "missing.md").string() + " -o " + (d / "r2.md").string();
+  const int status = std::system(bad.c_str());
+  CHECK(WEXITSTATUS(status) == 4);
+  CHECK_FALSE(fs::exists(d / "r2.md"));
+  fs::remove_all(d);
+}
