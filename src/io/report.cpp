@@ -116,8 +116,10 @@ class Report {
   void header(std::ostringstream& md) const {
     const Json& ctx = index_.at("context");
     int repeats = 0, episodes = 0;
-    if (!ex_.empty()) {
-      const Json& c = ex_.begin()->second.result.at("config").at("protocol");
+    if (!index_.at("experiments").empty()) {
+      // the protocol of the first experiment in sweep order
+      const Json& c =
+          ex_.at(index_.at("experiments").at(0).at("name").get<std::string>()).result.at("config").at("protocol");
       repeats = c.at("repeats").get<int>();
       episodes = c.at("episodes").get<int>();
     }
