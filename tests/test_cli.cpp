@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "test_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -35,12 +37,7 @@ std::string shell_quote(const std::string& s) {
   return q + "'";
 }
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using pgbench::testing::read_text;
 
 // A fresh directory per test: `work()` is the working directory of the runs, captured output
 // goes beside it so that `entries()` lists only what the tool (or the test) put there.

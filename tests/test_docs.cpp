@@ -5,25 +5,19 @@
 
 #include "config/load.hpp"
 #include "registry.hpp"
+#include "test_support.hpp"
 
-namespace {
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-}  // namespace
+using pgbench::testing::read_text;
 
 TEST_CASE("docs: presets.md holds the current output of pgbench config --reference", "[docs]") {
-  const std::string doc = slurp(std::string(PGBENCH_SOURCE_DIR) + "/docs/presets.md");
+  const std::string doc = read_text(std::string(PGBENCH_SOURCE_DIR) + "/docs/presets.md");
   REQUIRE_FALSE(doc.empty());
   // regenerate: see the comment at the top of docs/presets.md
   CHECK(doc.find(pgbench::config_reference_markdown()) != std::string::npos);
 }
 
 TEST_CASE("docs: the README mentions every registered component and subcommand", "[docs]") {
-  const std::string readme = slurp(std::string(PGBENCH_SOURCE_DIR) + "/README.md");
+  const std::string readme = read_text(std::string(PGBENCH_SOURCE_DIR) + "/README.md");
   for (const auto& e : pgbench::estimator_table())
     CHECK(readme.find(std::string("`") + e.name + "`") != std::string::npos);
   for (const auto& e : pgbench::updater_table())

@@ -11,17 +11,13 @@
 
 #include "core/error.hpp"
 #include "experiment/sweep.hpp"
+#include "test_support.hpp"
 
 using namespace pgbench;
 namespace fs = std::filesystem;
+using pgbench::testing::read_text;
 
 namespace {
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 fs::path temp_dir(const std::string& tag) {
   const fs::path d = fs::temp_directory_path() / ("pgbench-sweep-" + tag + "-" + std::to_string(getpid()));
   fs::remove_all(d);
@@ -82,8 +78,8 @@ TEST_CASE("sweep: the CI sweep of every method/updater pair matches its golden s
   const int status = std::system(cmd.c_str());
   REQUIRE(WIFEXITED(status));
   REQUIRE(WEXITSTATUS(status) == 0);
-  const std::string got = slurp(d / "summary.csv");
-  const std::string want = slurp(fs::path(PGBENCH_TESTS_DIR) / "golden" / "ci-sweep-summary.csv");
+  const std::string got = read_text(d / "summary.csv");
+  const std::string want = read_text(fs::path(PGBENCH_TESTS_DIR) / "golden" / "ci-sweep-summary.csv");
   // a deliberate change of results regenerates the golden file:
   //   pgbench -q sweep presets/ci-sweep.json -o /tmp/ci && cp /tmp/ci/summary.csv tests/golden/ci-sweep-summary.csv
   CHECK(got == want);
@@ -107,7 +103,7 @@ TEST_CASE("sweep: report writes Markdown and figure data, with a note in place o
                                   "/docs/paper-numbers.json --figures " + (d / "fig").string() + " --no-gnuplot";
   const std::string report = report_base + " -o " + (d / "r.md").string();
   REQUIRE(std::system(report.c_str()) == 0);
-  const std::string md = slurp(d / "r.md");
+  const std::string md = read_text(d / "r.md");
   CHECK(md.find("## Table I: finite differences (FD)") != std::string::npos);
   CHECK(md.find("not run") != std::string::npos);  // the paper's rows are not in this small sweep
   CHECK(md.find("*Figure not rendered: gnuplot is not installed") != std::string::npos);
