@@ -38,15 +38,27 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return kExitUsage;
+  } catch (const UsageError& e) {
+    spdlog::error("{}", e.what());
+    return kExitUsage;
   } catch (const ConfigError& e) {
     spdlog::error("{}", e.what());
-    return kExitConfig;
-  } catch (const IoError& e) {
+    return kExitDataErr;
+  } catch (const InputError& e) {
     spdlog::error("{}", e.what());
-    return kExitIo;
+    return kExitNoInput;
+  } catch (const OutputError& e) {
+    spdlog::error("{}", e.what());
+    return kExitCantCreate;
+  } catch (const Interrupted& e) {
+    spdlog::warn("{}", e.what());
+    return kExitInterrupted;
+  } catch (const std::bad_alloc&) {
+    spdlog::error("out of memory (a protocol or sweep too large for this machine?)");
+    return kExitSoftware;
   } catch (const std::exception& e) {
     spdlog::error("internal error: {}", e.what());
-    return kExitFailure;
+    return kExitSoftware;
   }
   return kExitOk;
 }

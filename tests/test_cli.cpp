@@ -584,7 +584,7 @@ TEST_CASE("cli: validate rejects bad presets naming the JSON pointer", "[cli]") 
   for (const auto& c : cases) {
     SECTION(c.name) {
       dir.write("bad.json", c.text);
-      const auto r = run_rejected(dir, {"validate", "bad.json"}, 3);
+      const auto r = run_rejected(dir, {"validate", "bad.json"}, 65);
       for (const char* e : c.expect) {
         INFO(r.err);
         CHECK(contains(r.err, e));
@@ -594,28 +594,28 @@ TEST_CASE("cli: validate rejects bad presets naming the JSON pointer", "[cli]") 
   SECTION("malformed JSON names line and column") {
     // the second comma on line 3 is at column 16
     dir.write("bad.json", "{\n  \"plant\": {\n    \"dt\": 0.02,,\n  }\n}\n");
-    const auto r = run_rejected(dir, {"validate", "bad.json"}, 3);
+    const auto r = run_rejected(dir, {"validate", "bad.json"}, 65);
     INFO(r.err);
     CHECK(contains(r.err, "bad.json:3:16"));
   }
   SECTION("--set with an out-of-range value") {
-    const auto r = run_rejected(dir, {"validate", "good.json", "--set", "plant.dt=0"}, 3);
+    const auto r = run_rejected(dir, {"validate", "good.json", "--set", "plant.dt=0"}, 65);
     INFO(r.err);
     CHECK(contains(r.err, "/plant/dt"));
   }
   SECTION("--set with an unknown key") {
-    const auto r = run_rejected(dir, {"validate", "good.json", "--set", "plant.dtt=0.01"}, 3);
+    const auto r = run_rejected(dir, {"validate", "good.json", "--set", "plant.dtt=0.01"}, 65);
     INFO(r.err);
     CHECK(contains(r.err, "/plant/dtt"));
     CHECK(contains(r.err, "did you mean \"/plant/dt\""));
   }
   SECTION("--set with a non-number") {
-    const auto r = run_rejected(dir, {"validate", "good.json", "--set", "plant.dt=nan"}, 3);
+    const auto r = run_rejected(dir, {"validate", "good.json", "--set", "plant.dt=nan"}, 65);
     INFO(r.err);
     CHECK(contains(r.err, "/plant/dt"));
   }
   SECTION("a missing preset is an I/O error") {
-    const auto r = run_rejected(dir, {"validate", "missing.json"}, 4);
+    const auto r = run_rejected(dir, {"validate", "missing.json"}, 66);
     INFO(r.err);
     CHECK(contains(r.err, "missing.json"));
   }
@@ -625,18 +625,18 @@ TEST_CASE("cli: non-finite numbers are config errors", "[cli]") {
   TempDir dir;
   dir.write("good.json", R"({"plant": {"dt": 0.01}})");
   SECTION("--set plant.dt=1e999") {
-    const auto r = run_rejected(dir, {"validate", "good.json", "--set", "plant.dt=1e999"}, 3);
+    const auto r = run_rejected(dir, {"validate", "good.json", "--set", "plant.dt=1e999"}, 65);
     INFO(r.err);
     CHECK(contains(r.err, "/plant/dt"));
   }
   SECTION("1e999 in a preset") {
     dir.write("inf.json", R"({"plant": {"dt": 1e999}})");
-    const auto r = run_rejected(dir, {"validate", "inf.json"}, 3);
+    const auto r = run_rejected(dir, {"validate", "inf.json"}, 65);
     INFO(r.err);
     CHECK(contains(r.err, "inf.json"));
   }
   SECTION("--set on a run command") {
-    run_rejected(dir, {"evaluate", "--gains", kGains, "--set", "plant.mass_cart=-1e999", "-o", "out.json"}, 3);
+    run_rejected(dir, {"evaluate", "--gains", kGains, "--set", "plant.mass_cart=-1e999", "-o", "out.json"}, 65);
   }
 }
 
@@ -672,20 +672,20 @@ TEST_CASE("cli: malformed --gains, --state and --starts are config errors", "[cl
   TempDir dir;
   for (const char* gains : {"1,2,3", "1,2,3,4,5", "1,x,3,4", "1,2,3,inf", ""}) {
     INFO("--gains '" << gains << "'");
-    const auto r = run_rejected(dir, {"evaluate", "--gains", gains, "-o", "out.json"}, 3);
+    const auto r = run_rejected(dir, {"evaluate", "--gains", gains, "-o", "out.json"}, 65);
     CHECK(contains(r.err, "--gains"));
   }
-  run_rejected(dir, {"simulate", "--gains", "1,2,3", "-o", "out.csv"}, 3);
-  run_rejected(dir, {"estimate", "--gains", "1,2,3", "-o", "out.json"}, 3);
-  run_rejected(dir, {"simulate", "--gains", kGains, "--state", "0.1,0,0.3", "-o", "out.csv"}, 3);
+  run_rejected(dir, {"simulate", "--gains", "1,2,3", "-o", "out.csv"}, 65);
+  run_rejected(dir, {"estimate", "--gains", "1,2,3", "-o", "out.json"}, 65);
+  run_rejected(dir, {"simulate", "--gains", kGains, "--state", "0.1,0,0.3", "-o", "out.csv"}, 65);
 
   dir.write("header.csv", "a,b,c,d\n0.1,0,0,0\n");
   dir.write("row.csv", "angle,angular_velocity,position,velocity\n0.1,0,0,0\n0.1,zero,0,0\n");
-  const auto h = run_rejected(dir, {"evaluate", "--gains", kGains, "--starts", "header.csv", "-o", "out.json"}, 3);
+  const auto h = run_rejected(dir, {"evaluate", "--gains", kGains, "--starts", "header.csv", "-o", "out.json"}, 65);
   CHECK(contains(h.err, "header.csv:1"));
-  const auto w = run_rejected(dir, {"evaluate", "--gains", kGains, "--starts", "row.csv", "-o", "out.json"}, 3);
+  const auto w = run_rejected(dir, {"evaluate", "--gains", kGains, "--starts", "row.csv", "-o", "out.json"}, 65);
   CHECK(contains(w.err, "row.csv:3"));
-  run_rejected(dir, {"evaluate", "--gains", kGains, "--starts", "missing.csv", "-o", "out.json"}, 4);
+  run_rejected(dir, {"evaluate", "--gains", kGains, "--starts", "missing.csv", "-o", "out.json"}, 66);
 }
 
 TEST_CASE("cli: command-line errors exit 2", "[cli]") {
@@ -699,42 +699,42 @@ TEST_CASE("cli: command-line errors exit 2", "[cli]") {
   run_rejected(dir, {"list", "--bogus"}, 2);
 }
 
-TEST_CASE("cli: unknown component names exit 3 with a suggestion", "[cli]") {
+TEST_CASE("cli: unknown component names exit 65 with a suggestion", "[cli]") {
   TempDir dir;
   SECTION("train --method") {
     const auto r =
-        run_rejected(dir, {"train", "--method", "vpgg", "--episodes", "10", "--seeds", "1", "-o", "r.json"}, 3);
+        run_rejected(dir, {"train", "--method", "vpgg", "--episodes", "10", "--seeds", "1", "-o", "r.json"}, 65);
     INFO(r.err);
     CHECK(contains(r.err, "vpgg"));
     CHECK(contains(r.err, "did you mean \"vpg\""));
   }
   SECTION("estimate --method") {
-    const auto r = run_rejected(dir, {"estimate", "--method", "enak", "--gains", kGains, "-o", "e.json"}, 3);
+    const auto r = run_rejected(dir, {"estimate", "--method", "enak", "--gains", kGains, "-o", "e.json"}, 65);
     INFO(r.err);
     CHECK(contains(r.err, "did you mean \"enac\""));
   }
   SECTION("train --update") {
     const auto r =
-        run_rejected(dir, {"train", "--update", "irprop", "--episodes", "10", "--seeds", "1", "-o", "r.json"}, 3);
+        run_rejected(dir, {"train", "--update", "irprop", "--episodes", "10", "--seeds", "1", "-o", "r.json"}, 65);
     INFO(r.err);
     CHECK(contains(r.err, "did you mean"));
   }
 }
 
-TEST_CASE("cli: unwritable output paths exit 4 before any work", "[cli]") {
+TEST_CASE("cli: unwritable output paths exit 73 before any work", "[cli]") {
   TempDir dir;
-  run_rejected(dir, {"train", "--seeds", "1", "--episodes", "10", "-o", "/nonexistent/dir/x.json"}, 4);
-  run_rejected(dir, {"evaluate", "--gains", kGains, "-o", "/nonexistent/dir/x.json"}, 4);
-  run_rejected(dir, {"simulate", "--gains", kGains, "-o", "/nonexistent/dir/x.csv"}, 4);
-  run_rejected(dir, {"estimate", "--gains", kGains, "--repeats", "2", "-o", "/nonexistent/dir/x.json"}, 4);
+  run_rejected(dir, {"train", "--seeds", "1", "--episodes", "10", "-o", "/nonexistent/dir/x.json"}, 73);
+  run_rejected(dir, {"evaluate", "--gains", kGains, "-o", "/nonexistent/dir/x.json"}, 73);
+  run_rejected(dir, {"simulate", "--gains", kGains, "-o", "/nonexistent/dir/x.csv"}, 73);
+  run_rejected(dir, {"estimate", "--gains", kGains, "--repeats", "2", "-o", "/nonexistent/dir/x.json"}, 73);
   // a bad second output must not leave the first one behind
   run_rejected(dir, {"train", "--seeds", "1", "--episodes", "10", "-o", "r.json", "--csv", "/nonexistent/dir/c.csv"},
-               4);
+               73);
   run_rejected(dir, {"estimate", "--gains", kGains, "--repeats", "2", "-o", "e.json", "--dump", "/nonexistent/d.json"},
-               4);
+               73);
   // a directory is not a file
   fs::create_directory(dir / "sub");
-  run_rejected(dir, {"evaluate", "--gains", kGains, "-o", "sub"}, 4);
+  run_rejected(dir, {"evaluate", "--gains", kGains, "-o", "sub"}, 73);
   CHECK(fs::is_empty(dir / "sub"));
   CHECK(!fs::exists("/nonexistent/dir/x.json"));
 }

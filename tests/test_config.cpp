@@ -378,7 +378,7 @@ TEST_CASE("config: load_config applies preset then overrides, read_json_file err
   }
   CHECK_THAT(config_error([&] { pgbench::load_config(path.string(), {}); }), Catch::StartsWith(path.string() + ":1:"));
   std::filesystem::remove(path);
-  CHECK_THROWS_AS(pgbench::read_json_file(path.string()), pgbench::IoError);
+  CHECK_THROWS_AS(pgbench::read_json_file(path.string()), pgbench::InputError);
 }
 
 TEST_CASE("config: config_reference_markdown documents every key", "[config]") {

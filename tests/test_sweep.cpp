@@ -114,7 +114,7 @@ TEST_CASE("sweep: report writes Markdown and figure data, with a note in place o
   // a missing notes file is an I/O error and leaves no report behind
   const std::string bad = report_base + " --notes " + (d / "missing.md").string() + " -o " + (d / "r2.md").string();
   const int status = std::system(bad.c_str());
-  CHECK(WEXITSTATUS(status) == 4);
+  CHECK(WEXITSTATUS(status) == 66);
   CHECK_FALSE(fs::exists(d / "r2.md"));
   fs::remove_all(d);
 }

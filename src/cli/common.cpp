@@ -8,6 +8,7 @@
 
 #include "config/load.hpp"
 #include "core/error.hpp"
+#include "io/input.hpp"
 
 namespace pgbench::cli {
 namespace {
@@ -70,13 +71,12 @@ Vec4 parse_gains(const std::string& text) {
 }
 
 std::vector<State> read_starts_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw IoError("cannot read " + path);
+  std::istringstream in(read_input_file(path));
   std::string line;
   if (!std::getline(in, line)) throw ConfigError(path + ": empty file (expected a header)");
   if (!line.empty() && line.back() == '\r') line.pop_back();
   if (line != "angle,angular_velocity,position,velocity")
-    throw ConfigError(path + ":1: expected the header angle,angular_velocity,position,velocity");
+    throw ConfigError(path + ":1: expected the header angle,angular_velocity,position,velocity, got \"" + line + "\"");
   std::vector<State> starts;
   int lineno = 1;
   while (std::getline(in, line)) {

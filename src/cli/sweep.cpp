@@ -33,7 +33,7 @@ void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
   });
   std::error_code ec;
   std::filesystem::create_directories(o.output, ec);
-  if (ec || !std::filesystem::is_directory(o.output)) throw IoError("cannot create the output folder " + o.output);
+  if (ec || !std::filesystem::is_directory(o.output)) throw OutputError("cannot create the output folder " + o.output);
   check_writable((std::filesystem::path(o.output) / "index.json").string());
   for (const auto& e : experiments) {
     // every result file must be writable before hours of work go into it

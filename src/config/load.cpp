@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "io/input.hpp"
 
 namespace pgbench {
 namespace {
@@ -302,8 +303,42 @@ void apply_json(const Json& j, Config& cfg, const std::string& source) {
 }
 
 Json parse_json_text(const std::string& text, const std::string& source) {
+  // Duplicate keys are an error (nlohmann keeps the last one silently). One frame per open
+  // object or array holds the token of its current member, so the message names the duplicate
+  // by its JSON pointer.
+  struct Frame {
+    bool array = false;
+    std::size_t index = 0;          // arrays: position of the current element
+    std::string key;                // objects: the current member
+    std::vector<std::string> keys;  // objects: members seen so far
+  };
+  std::vector<Frame> open;
+  std::string duplicate;
+  const auto element_done = [&open] {
+    if (!open.empty() && open.back().array) ++open.back().index;
+  };
+  const auto callback = [&](int /*depth*/, Json::parse_event_t event, Json& parsed) {
+    using E = Json::parse_event_t;
+    if (event == E::object_start || event == E::array_start) {
+      open.push_back(Frame{event == E::array_start, 0, {}, {}});
+    } else if (event == E::object_end || event == E::array_end) {
+      if (!open.empty()) open.pop_back();
+      element_done();
+    } else if (event == E::value) {
+      element_done();
+    } else if (event == E::key && !open.empty()) {
+      Frame& f = open.back();
+      f.key = parsed.get<std::string>();
+      if (duplicate.empty() && std::find(f.keys.begin(), f.keys.end(), f.key) != f.keys.end())
+        for (const Frame& g : open) duplicate += "/" + (g.array ? std::to_string(g.index) : g.key);
+      f.keys.push_back(f.key);
+    }
+    return true;
+  };
   try {
-    return Json::parse(text);
+    Json j = Json::parse(text, callback);
+    if (!duplicate.empty()) throw ConfigError(source + ": " + duplicate + ": duplicate key");
+    return j;
   } catch (const Json::parse_error& e) {
     // locate the byte offset as line:column
     std::size_t line = 1, col = 1;
@@ -326,13 +361,7 @@ Json parse_json_text(const std::string& text, const std::string& source) {
   }
 }
 
-Json read_json_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError("cannot read " + path);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_json_text(ss.str(), path);
-}
+Json read_json_file(const std::string& path) { return parse_json_text(read_input_file(path), path); }
 
 void apply_set(const std::string& assignment, Config& cfg) {
   const auto eq = assignment.find('=');

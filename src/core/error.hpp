@@ -6,22 +6,46 @@
 
 namespace pgbench {
 
-// Documented exit codes (docs/usage.md#exit-codes).
+// Documented exit codes (docs/cli.md#exit-codes); 65, 66, 70 and 73 follow BSD sysexits.h.
 enum ExitCode : int {
   kExitOk = 0,
-  kExitFailure = 1,  // internal error: a bug, please report
-  kExitUsage = 2,    // bad command line (CLI11)
-  kExitConfig = 3,   // invalid preset, --set override, flag value or component name
-  kExitIo = 4,       // a file could not be read or written
+  kExitFailure = 1,       // the command ran and found a failure (compare: a regression)
+  kExitUsage = 2,         // bad command line (unknown flag or subcommand, missing or malformed value)
+  kExitDataErr = 65,      // invalid input data: preset, sweep file, --set, flag value, names, CSV
+  kExitNoInput = 66,      // an input file does not exist or cannot be read
+  kExitSoftware = 70,     // internal error: a bug, please report it
+  kExitCantCreate = 73,   // an output file or folder cannot be created or written (incl. a full disk)
+  kExitInterrupted = 130  // stopped by SIGINT or SIGTERM; finished work is kept
 };
 
+// Invalid content: exit code 65.
 class ConfigError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
-class IoError : public std::runtime_error {
+// A missing or unreadable input file: exit code 66.
+class InputError : public std::runtime_error {
  public:
+  using std::runtime_error::runtime_error;
+};
+
+// An output that cannot be created or written: exit code 73.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A command-line error found after parsing (e.g. flags that exclude each other): exit code 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The run was stopped by a signal: exit code 130.
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted() : std::runtime_error("interrupted") {}
   using std::runtime_error::runtime_error;
 };
 

@@ -19,16 +19,16 @@ void check_writable(const std::string& path) {
   const auto dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec))
-    throw IoError("cannot write " + path + ": no such directory " + dir.string());
-  if (std::filesystem::is_directory(p, ec)) throw IoError("cannot write " + path + ": it is a directory");
-  if (access(dir.c_str(), W_OK) != 0) throw IoError("cannot write " + path + ": directory not writable");
+    throw OutputError("cannot write " + path + ": no such directory " + dir.string());
+  if (std::filesystem::is_directory(p, ec)) throw OutputError("cannot write " + path + ": it is a directory");
+  if (access(dir.c_str(), W_OK) != 0) throw OutputError("cannot write " + path + ": directory not writable");
 }
 
 void write_output(const std::string& path, const std::string& content) {
   if (path == "-") {
     std::cout << content;
     std::cout.flush();
-    if (!std::cout) throw IoError("cannot write to stdout");
+    if (!std::cout) throw OutputError("cannot write to stdout");
     return;
   }
   check_writable(path);
@@ -44,24 +44,24 @@ void write_output(const std::string& path, const std::string& content) {
     std::ofstream out(path, std::ios::binary);
     out << content;
     out.flush();
-    if (!out) throw IoError("cannot write " + path);
+    if (!out) throw OutputError("cannot write " + path);
     return;
   }
   const std::string tmp = path + ".tmp." + std::to_string(getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError("cannot write " + tmp);
+    if (!out) throw OutputError("cannot write " + tmp);
     out << content;
     out.flush();
     if (!out) {
       std::remove(tmp.c_str());
-      throw IoError("cannot write " + tmp);
+      throw OutputError("cannot write " + tmp);
     }
   }
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     std::remove(tmp.c_str());
-    throw IoError("cannot write " + path + ": " + ec.message());
+    throw OutputError("cannot write " + path + ": " + ec.message());
   }
 }
 

@@ -9,9 +9,9 @@ namespace pgbench {
 
 using Json = nlohmann::ordered_json;
 
-// Writes `content` to `path` ("-" is stdout). Throws IoError.
+// Writes `content` to `path` ("-" is stdout). Throws OutputError.
 void write_output(const std::string& path, const std::string& content);
-// Fails early (IoError) when `path` cannot be written, before any work is done.
+// Fails early (OutputError) when `path` cannot be written, before any work is done.
 void check_writable(const std::string& path);
 
 std::string format_double(double x);   // shortest round-trip decimal; "nan"/"inf" spelled out

@@ -12,6 +12,7 @@
 #include "config/load.hpp"
 #include "core/error.hpp"
 #include "experiment/rollout.hpp"
+#include "io/input.hpp"
 #include "io/output.hpp"
 #include "plant/cart_pole.hpp"
 
@@ -57,7 +58,7 @@ class Report {
     load();
     std::error_code ec;
     fs::create_directories(o_.figures_dir, ec);
-    if (ec) throw IoError("cannot create " + o_.figures_dir);
+    if (ec) throw OutputError("cannot create " + o_.figures_dir);
     std::ostringstream md;
     header(md);
     for (const auto& t : paper_.at("tables")) table(md, t);
@@ -73,13 +74,7 @@ class Report {
 
  private:
   void load() {
-    if (!o_.notes_file.empty()) {
-      std::ifstream in(o_.notes_file);
-      if (!in) throw IoError("cannot read " + o_.notes_file);
-      std::ostringstream ss;
-      ss << in.rdbuf();
-      notes_ = ss.str();
-    }
+    if (!o_.notes_file.empty()) notes_ = read_input_file(o_.notes_file);
     paper_ = read_json_file(o_.paper_file);
     index_ = read_json_file((fs::path(o_.results_dir) / "index.json").string());
     for (const auto& e : index_.at("experiments")) {

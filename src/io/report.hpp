@@ -17,7 +17,7 @@ struct ReportOptions {
   bool use_gnuplot = true;
 };
 
-// Writes the report; returns the number of figures rendered. Throws ConfigError / IoError.
+// Writes the report; returns the number of figures rendered. Throws ConfigError / OutputError.
 int write_report(const ReportOptions& o);
 
 }  // namespace pgbench
