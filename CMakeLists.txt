@@ -51,7 +51,7 @@ configure_file(src/core/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/pgbench/
 file(GLOB PGBENCH_CORE_SOURCES CONFIGURE_DEPENDS
      src/core/*.cpp src/config/*.cpp src/plant/*.cpp src/policy/*.cpp src/estimators/*.cpp
      src/updaters/*.cpp src/experiment/*.cpp src/runner/*.cpp src/stats/*.cpp src/io/*.cpp
-     src/cli/*.cpp src/registry.cpp)
+     src/cli/*.cpp src/compare/*.cpp src/registry.cpp)
 add_library(pgbench_core STATIC ${PGBENCH_CORE_SOURCES})
 target_include_directories(pgbench_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(pgbench_core PRIVATE ${PGBENCH_WARNINGS})

@@ -38,6 +38,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return kExitUsage;
+  } catch (const RegressionFound& e) {
+    spdlog::warn("{}", e.what());
+    return kExitFailure;
   } catch (const UsageError& e) {
     spdlog::error("{}", e.what());
     return kExitUsage;

@@ -23,6 +23,7 @@ constexpr std::array kCommands{
     Command{"sweep", "run many experiments (a sweep file and/or --set axes) as one job list", setup_sweep},
     Command{"report", "turn a sweep's result files into Markdown with tables, figures and checked findings",
             setup_report},
+    Command{"compare", "compare result files for regressions: exact numbers or tests across repeats", setup_compare},
     Command{"validate", "check a preset (and --set overrides) without running it", setup_validate},
     Command{"config", "print the resolved configuration, or the reference of every key", setup_config},
     Command{"list", "list the registered plants, estimators and updaters", setup_list},

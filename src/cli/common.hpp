@@ -47,6 +47,7 @@ void setup_train(CLI::App& sub);
 void setup_estimate(CLI::App& sub);
 void setup_sweep(CLI::App& sub);
 void setup_report(CLI::App& sub);
+void setup_compare(CLI::App& sub);
 void setup_validate(CLI::App& sub);
 void setup_config(CLI::App& sub);
 void setup_list(CLI::App& sub);

@@ -42,6 +42,12 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The command ran and found what it checks for (compare: a regression): exit code 1.
+class RegressionFound : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // The run was stopped by a signal: exit code 130.
 class Interrupted : public std::runtime_error {
  public:

@@ -22,26 +22,33 @@ double stddev(std::span<const double> x) {
   return std::sqrt(s / static_cast<double>(x.size() - 1));
 }
 
+double resampled_mean(std::span<const double> x, Rng& rng) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) s += x[rng.below(x.size())];
+  return s / static_cast<double>(x.size());
+}
+
+Interval percentile_interval(std::vector<double> values, double level) {
+  if (values.empty()) return {};
+  std::sort(values.begin(), values.end());
+  // linear interpolation between order statistics
+  auto quantile = [&values](double q) {
+    const double pos = q * static_cast<double>(values.size() - 1);
+    const auto i = static_cast<std::size_t>(std::floor(pos));
+    const std::size_t j = std::min(i + 1, values.size() - 1);
+    return values[i] + (pos - static_cast<double>(i)) * (values[j] - values[i]);
+  };
+  const double a = 0.5 * (1.0 - level);
+  return {quantile(a), quantile(1.0 - a)};
+}
+
 Interval bootstrap_mean_ci(std::span<const double> x, double level, int resamples, std::uint64_t seed) {
   if (x.empty()) return {};
   if (x.size() == 1) return {x[0], x[0]};
   Rng rng(seed);
   std::vector<double> means(static_cast<std::size_t>(resamples));
-  for (auto& m : means) {
-    double s = 0.0;
-    for (std::size_t i = 0; i < x.size(); ++i) s += x[rng.below(x.size())];
-    m = s / static_cast<double>(x.size());
-  }
-  std::sort(means.begin(), means.end());
-  // percentile interval with linear interpolation between order statistics
-  auto quantile = [&means](double q) {
-    const double pos = q * static_cast<double>(means.size() - 1);
-    const auto i = static_cast<std::size_t>(std::floor(pos));
-    const std::size_t j = std::min(i + 1, means.size() - 1);
-    return means[i] + (pos - static_cast<double>(i)) * (means[j] - means[i]);
-  };
-  const double a = 0.5 * (1.0 - level);
-  return {quantile(a), quantile(1.0 - a)};
+  for (auto& m : means) m = resampled_mean(x, rng);
+  return percentile_interval(std::move(means), level);
 }
 
 std::vector<CurvePoint> curve_statistics(const std::vector<int>& episodes,

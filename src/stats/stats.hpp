@@ -15,6 +15,11 @@ double stddev(std::span<const double> x);
 struct Interval {
   double lo = 0.0, hi = 0.0;
 };
+class Rng;
+// The mean of one bootstrap resample of x (x.size() draws with replacement).
+double resampled_mean(std::span<const double> x, Rng& rng);
+// The central `level` interval of `values` (percentiles, linear interpolation).
+Interval percentile_interval(std::vector<double> values, double level);
 // Percentile bootstrap confidence interval of the mean, `resamples` resamples from a stream
 // seeded by `seed` (deterministic).
 Interval bootstrap_mean_ci(std::span<const double> x, double level, int resamples, std::uint64_t seed);

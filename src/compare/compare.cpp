@@ -1,0 +1,496 @@
+#include "compare/compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "config/load.hpp"
+#include "core/error.hpp"
+#include "core/rng.hpp"
+
+namespace pgbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string escape_token(const std::string& key) {
+  std::string t;
+  for (char c : key) {
+    if (c == '~')
+      t += "~0";
+    else if (c == '/')
+      t += "~1";
+    else
+      t += c;
+  }
+  return t;
+}
+
+void require_result(const Json& doc, const std::string& source) {
+  if (!doc.is_object() || !doc.contains("config") || !doc.contains("runs") || !doc.at("runs").is_array())
+    throw ConfigError(source + ": not a pgbench result file (expected \"config\" and \"runs\")");
+}
+
+// --- configs ---------------------------------------------------------------------------------
+
+void flatten(const Json& j, const std::string& pointer, std::map<std::string, Json>& out) {
+  if (j.is_object() && !j.empty()) {
+    for (auto it = j.begin(); it != j.end(); ++it) flatten(it.value(), pointer + "/" + escape_token(it.key()), out);
+  } else {
+    out[pointer] = j;  // arrays (e.g. gains) are compared as one value
+  }
+}
+
+std::string as_pointer(const std::string& key) {
+  if (!key.empty() && key[0] == '/') return key;
+  std::string p = "/" + key;
+  std::replace(p.begin(), p.end(), '.', '/');
+  return p;
+}
+
+bool allowed(const std::string& pointer, const std::vector<std::string>& allow) {
+  for (const auto& a : allow) {
+    const std::string k = as_pointer(a);
+    if (pointer == k || (pointer.size() > k.size() && pointer.compare(0, k.size(), k) == 0 && pointer[k.size()] == '/'))
+      return true;
+  }
+  return false;
+}
+
+std::vector<ConfigDifference> config_differences(const Json& a, const Json& b, const std::vector<std::string>& allow) {
+  std::map<std::string, Json> fa, fb;
+  flatten(a, "", fa);
+  flatten(b, "", fb);
+  std::vector<ConfigDifference> d;
+  for (const auto& [k, v] : fa) {
+    const auto it = fb.find(k);
+    const Json other = it == fb.end() ? Json() : it->second;
+    if (it == fb.end() || v != other) d.push_back({k, v, other, allowed(k, allow)});
+  }
+  for (const auto& [k, v] : fb)
+    if (!fa.count(k)) d.push_back({k, Json(), v, allowed(k, allow)});
+  std::sort(d.begin(), d.end(), [](const auto& x, const auto& y) { return x.pointer < y.pointer; });
+  return d;
+}
+
+// --- exact -----------------------------------------------------------------------------------
+
+bool integral(const Json& j) { return j.is_number_integer() || j.is_number_unsigned(); }
+
+void diff_values(const Json& a, const Json& b, const std::string& pointer, const CompareOptions& o,
+                 ExperimentComparison& out) {
+  auto record = [&](double abs_diff) {
+    ++out.values_differing;
+    if (std::isfinite(abs_diff)) out.max_abs_diff = std::max(out.max_abs_diff, abs_diff);
+    if (out.listed.size() < o.max_listed) out.listed.push_back({pointer.empty() ? "/" : pointer, a, b, abs_diff});
+  };
+  if (a.is_object() && b.is_object()) {
+    for (auto it = a.begin(); it != a.end(); ++it) {
+      if (pointer.empty() && (it.key() == "context" || it.key() == "config")) continue;
+      const std::string p = pointer + "/" + escape_token(it.key());
+      if (!b.contains(it.key())) {
+        ++out.values_compared;
+        out.values_differing++;
+        if (out.listed.size() < o.max_listed) out.listed.push_back({p, it.value(), Json(), std::nan("")});
+        continue;
+      }
+      diff_values(it.value(), b.at(it.key()), p, o, out);
+    }
+    for (auto it = b.begin(); it != b.end(); ++it) {
+      if (pointer.empty() && (it.key() == "context" || it.key() == "config")) continue;
+      if (a.contains(it.key())) continue;
+      ++out.values_compared;
+      ++out.values_differing;
+      if (out.listed.size() < o.max_listed)
+        out.listed.push_back({pointer + "/" + escape_token(it.key()), Json(), it.value(), std::nan("")});
+    }
+    return;
+  }
+  if (a.is_array() && b.is_array()) {
+    if (a.size() != b.size()) {
+      ++out.values_compared;
+      record(std::nan(""));
+      return;
+    }
+    for (std::size_t i = 0; i < a.size(); ++i) diff_values(a[i], b[i], pointer + "/" + std::to_string(i), o, out);
+    return;
+  }
+  ++out.values_compared;
+  if (a.is_number() && b.is_number()) {
+    if (integral(a) && integral(b)) {
+      if (a != b) record(std::fabs(a.get<double>() - b.get<double>()));
+      return;
+    }
+    const double x = a.get<double>(), y = b.get<double>();
+    const double d = std::fabs(x - y);
+    if (!(d <= o.tolerance)) record(d);
+    return;
+  }
+  if (a != b) record(std::nan(""));
+}
+
+// --- stat ------------------------------------------------------------------------------------
+
+constexpr double kNoLevel = std::numeric_limits<double>::quiet_NaN();
+
+double metric_level(const std::string& metric) {
+  if (metric.rfind("to_", 0) == 0) return std::stod(metric.substr(3));
+  return kNoLevel;
+}
+
+struct Curve {
+  std::vector<double> episodes, costs;
+};
+
+std::vector<Curve> run_curves(const ResultDoc& d) {
+  std::vector<Curve> v;
+  for (const auto& run : d.doc.at("runs")) {
+    Curve c;
+    const Json& curve = run.at("curve");
+    for (const auto& e : curve.at("episode")) c.episodes.push_back(e.get<double>());
+    // a cost written as null (non-finite) is the worst possible
+    for (const auto& e : curve.at("cost"))
+      c.costs.push_back(e.is_number() ? e.get<double>() : -std::numeric_limits<double>::infinity());
+    if (c.episodes.size() != c.costs.size() || c.costs.empty())
+      throw ConfigError(d.source + ": a run's curve has mismatched or empty episode/cost arrays");
+    v.push_back(std::move(c));
+  }
+  return v;
+}
+
+// Per-repeat values of a metric. Level metrics of a repeat that never reaches the level count
+// as one evaluation interval past the end of the run (a censored value, ranked last).
+std::vector<double> metric_values(const ResultDoc& d, const std::string& metric, int& unreached) {
+  const auto curves = run_curves(d);
+  const Json& protocol = d.doc.at("config").at("protocol");
+  const double beyond = protocol.at("episodes").get<double>() + protocol.at("eval_every").get<double>();
+  const double level = metric_level(metric);
+  std::vector<double> v;
+  unreached = 0;
+  for (const auto& c : curves) {
+    if (metric == "best") {
+      v.push_back(*std::max_element(c.costs.begin(), c.costs.end()));
+    } else if (metric == "final") {
+      v.push_back(c.costs.back());
+    } else {
+      double at = beyond;
+      for (std::size_t i = 0; i < c.costs.size(); ++i)
+        if (c.costs[i] >= level) {
+          at = c.episodes[i];
+          break;
+        }
+      if (at == beyond) ++unreached;
+      v.push_back(at);
+    }
+  }
+  return v;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return kNoLevel;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string fmt(double x, int precision = 4) {
+  if (std::isnan(x)) return "-";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  std::ostringstream os;
+  os.precision(precision);
+  os << x;
+  return os.str();
+}
+
+std::string json_text(const Json& j) { return j.is_null() ? "(missing)" : j.dump(); }
+
+std::string pad(const std::string& s, std::size_t w) { return s.size() >= w ? s : s + std::string(w - s.size(), ' '); }
+
+// Rows of cells as an aligned text table.
+std::string table(const std::vector<std::vector<std::string>>& rows) {
+  std::vector<std::size_t> width;
+  for (const auto& r : rows)
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      if (width.size() <= i) width.push_back(0);
+      width[i] = std::max(width[i], r[i].size());
+    }
+  std::string out;
+  for (const auto& r : rows) {
+    std::string line;
+    for (std::size_t i = 0; i < r.size(); ++i)
+      line += (i ? "  " : "") + (i + 1 < r.size() ? pad(r[i], width[i]) : r[i]);
+    out += line + "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> compare_metrics() {
+  return {{"best", "best test cost of each repeat's curve (higher is better)"},
+          {"final", "test cost at the last evaluation (higher is better)"},
+          {"to_-120", "first evaluation episode with test cost >= -120 (lower is better)"},
+          {"to_-80", "first evaluation episode with test cost >= -80 (lower is better)"},
+          {"to_LEVEL", "the same for any LEVEL, e.g. to_-600 for the noisy plant"}};
+}
+
+ResultSet load_results(const std::string& path) {
+  ResultSet s;
+  s.source = path;
+  std::error_code ec;
+  fs::path file(path);
+  if (fs::is_directory(file, ec)) file /= "index.json";
+  const Json j = read_json_file(file.string());
+  if (j.is_object() && j.contains("experiments") && j.at("experiments").is_array()) {
+    s.sweep = true;
+    const fs::path dir = file.parent_path();
+    for (const auto& e : j.at("experiments")) {
+      if (!e.is_object() || !e.contains("name") || !e.contains("file") || !e.at("name").is_string() ||
+          !e.at("file").is_string())
+        throw ConfigError(file.string() + ": /experiments: every entry needs a name and a file");
+      ResultDoc d;
+      d.name = e.at("name").get<std::string>();
+      d.source = (dir / e.at("file").get<std::string>()).string();
+      d.doc = read_json_file(d.source);
+      require_result(d.doc, d.source);
+      s.experiments.push_back(std::move(d));
+    }
+    return s;
+  }
+  require_result(j, file.string());
+  s.experiments.push_back({"run", file.string(), j});
+  return s;
+}
+
+CompareReport compare_results(const ResultSet& news, const ResultSet& refs, const CompareOptions& o) {
+  CompareReport r;
+  r.mode = o.mode;
+  r.new_source = news.source;
+  r.ref_source = refs.source;
+  if (news.sweep != refs.sweep)
+    throw UsageError("cannot compare a " + std::string(news.sweep ? "sweep" : "single run") + " (" + news.source +
+                     ") with a " + (refs.sweep ? "sweep" : "single run") + " (" + refs.source + ")");
+  // experiments are matched by name; every one must be on both sides
+  std::vector<std::string> only_new, only_ref;
+  for (const auto& e : news.experiments)
+    if (std::none_of(refs.experiments.begin(), refs.experiments.end(), [&](const auto& x) { return x.name == e.name; }))
+      only_new.push_back(e.name);
+  for (const auto& e : refs.experiments)
+    if (std::none_of(news.experiments.begin(), news.experiments.end(), [&](const auto& x) { return x.name == e.name; }))
+      only_ref.push_back(e.name);
+  if (!only_new.empty() || !only_ref.empty()) {
+    std::string msg = "the sweeps hold different experiments:";
+    for (const auto& n : only_new) msg += " " + n + " (only in " + news.source + ")";
+    for (const auto& n : only_ref) msg += " " + n + " (only in " + refs.source + ")";
+    throw UsageError(msg);
+  }
+  std::string refused;
+  for (const auto& e : news.experiments) {
+    const auto& ref = *std::find_if(refs.experiments.begin(), refs.experiments.end(),
+                                    [&](const auto& x) { return x.name == e.name; });
+    ExperimentComparison c;
+    c.name = e.name;
+    c.config = config_differences(e.doc.at("config"), ref.doc.at("config"), o.allow_diff);
+    for (const auto& d : c.config)
+      if (!d.allowed && refused.size() < 2000)
+        refused += std::string(refused.empty() ? "" : "; ") + e.name + " " + d.pointer + " (new " +
+                   json_text(d.new_value) + ", reference " + json_text(d.ref_value) + ")";
+    if (o.mode == "exact") diff_values(e.doc, ref.doc, "", o, c);
+    if (o.mode == "exact" && c.values_differing > 0) r.regression = true;
+    if (o.mode == "stat") {
+      for (const auto& m : o.metrics) {
+        MetricTest t;
+        t.experiment = e.name;
+        t.metric = m;
+        t.higher_is_better = !std::isfinite(metric_level(m));
+        t.new_values = metric_values(e, m, t.new_unreached);
+        t.ref_values = metric_values(ref, m, t.ref_unreached);
+        r.tests.push_back(std::move(t));
+      }
+    }
+    r.experiments.push_back(std::move(c));
+  }
+  if (!refused.empty())
+    throw UsageError("the configs differ: " + refused + "; name each key that may differ with --allow-diff KEY");
+  if (o.mode != "stat") return r;
+
+  // stat: every (experiment, metric) test, then the family-wise adjustment and the verdicts
+  std::size_t smallest = std::numeric_limits<std::size_t>::max();
+  for (auto& t : r.tests) {
+    smallest = std::min({smallest, t.new_values.size(), t.ref_values.size()});
+    t.new_median = median(t.new_values);
+    t.ref_median = median(t.ref_values);
+    t.mean_diff = mean(t.new_values) - mean(t.ref_values);
+    t.mw = mann_whitney(t.new_values, t.ref_values);
+    t.p_worse = t.higher_is_better ? t.mw.p_less : t.mw.p_greater;
+    t.p_better = t.higher_is_better ? t.mw.p_greater : t.mw.p_less;
+  }
+  const std::size_t m = r.tests.size();
+  std::vector<double> pw, pb;
+  for (const auto& t : r.tests) {
+    pw.push_back(t.p_worse);
+    pb.push_back(t.p_better);
+  }
+  if (o.correction == "holm") {
+    pw = holm_adjust(pw);
+    pb = holm_adjust(pb);
+  }
+  // the bootstrap interval is two-sided at 1 - 2 alpha (a one-sided decision at alpha),
+  // Bonferroni-corrected when a correction is asked for
+  const double alpha_each = o.correction == "holm" && m > 0 ? o.alpha / static_cast<double>(m) : o.alpha;
+  const double level = std::max(0.0, 1.0 - 2.0 * alpha_each);
+  for (std::size_t i = 0; i < m; ++i) {
+    MetricTest& t = r.tests[i];
+    t.p_worse_adj = pw[i];
+    t.p_better_adj = pb[i];
+    t.ci_level = level;
+    const bool finite =
+        std::all_of(t.new_values.begin(), t.new_values.end(), [](double v) { return std::isfinite(v); }) &&
+        std::all_of(t.ref_values.begin(), t.ref_values.end(), [](double v) { return std::isfinite(v); });
+    t.ci = finite ? bootstrap_mean_difference_ci(t.new_values, t.ref_values, level, o.resamples,
+                                                 derive_seed(o.seed, {static_cast<std::uint64_t>(i)}))
+                  : Interval{kNoLevel, kNoLevel};
+    // worsening of the mean in metric units (positive = worse)
+    const double worsening = t.higher_is_better ? -t.mean_diff : t.mean_diff;
+    bool worse = false, better = false;
+    if (o.test == "bootstrap") {
+      // oriented interval of the improvement: entirely below 0 = worse, above 0 = better
+      const double lo = t.higher_is_better ? t.ci.lo : -t.ci.hi, hi = t.higher_is_better ? t.ci.hi : -t.ci.lo;
+      worse = finite && hi < 0.0;
+      better = finite && lo > 0.0;
+    } else {
+      worse = t.p_worse_adj < o.alpha;
+      better = t.p_better_adj < o.alpha;
+    }
+    if (worse && worsening >= o.min_effect) {
+      t.verdict = "regression";
+      r.regression = true;
+    } else if (better) {
+      t.verdict = "improvement";
+    } else {
+      t.verdict = "no change";
+    }
+  }
+  if (smallest < 9)
+    r.warnings.push_back("only " + std::to_string(smallest) +
+                         " repeats on one side: with fewer than 9 the tests have little power, and a regression "
+                         "can pass unnoticed; use protocol.repeats >= 9 (20 is the paper's)");
+  return r;
+}
+
+std::string format_compare_report(const CompareReport& r, const CompareOptions& o) {
+  std::ostringstream os;
+  os << "compare (" << r.mode << "): " << r.new_source << " against " << r.ref_source << "\n";
+  for (const auto& e : r.experiments)
+    for (const auto& d : e.config)
+      if (d.allowed)
+        os << "  config " << e.name << ": " << d.pointer << " differs as allowed: new " << json_text(d.new_value)
+           << ", reference " << json_text(d.ref_value) << "\n";
+  if (r.mode == "exact") {
+    std::vector<std::vector<std::string>> rows{{"experiment", "values", "differing", "max |diff|", "verdict"}};
+    for (const auto& e : r.experiments)
+      rows.push_back({e.name, std::to_string(e.values_compared), std::to_string(e.values_differing),
+                      fmt(e.max_abs_diff, 6), e.values_differing ? "DIFFERENT" : "same"});
+    os << "\n" << table(rows);
+    bool header = false;
+    for (const auto& e : r.experiments) {
+      if (e.listed.empty()) continue;
+      if (!header)
+        os << "\ndifferences (tolerance " << fmt(o.tolerance, 6) << "; at most " << o.max_listed
+           << " listed per experiment):\n";
+      header = true;
+      for (const auto& d : e.listed)
+        os << "  " << e.name << " " << d.pointer << ": new " << json_text(d.new_value) << ", reference "
+           << json_text(d.ref_value) << (std::isfinite(d.abs_diff) ? " (|diff| " + fmt(d.abs_diff, 6) + ")" : "")
+           << "\n";
+    }
+  } else {
+    std::vector<std::vector<std::string>> rows{
+        {"experiment", "metric", "n new/ref", "median new", "median ref", "mean diff",
+         "CI " + fmt(100.0 * (r.tests.empty() ? 0.95 : r.tests[0].ci_level), 3) + "%", "p worse", "p better",
+         "verdict"}};
+    for (const auto& t : r.tests) {
+      std::string n = std::to_string(t.new_values.size()) + "/" + std::to_string(t.ref_values.size());
+      if (t.new_unreached || t.ref_unreached)
+        n += " (unreached " + std::to_string(t.new_unreached) + "/" + std::to_string(t.ref_unreached) + ")";
+      rows.push_back({t.experiment, t.metric, n, fmt(t.new_median), fmt(t.ref_median), fmt(t.mean_diff),
+                      "[" + fmt(t.ci.lo) + ", " + fmt(t.ci.hi) + "]", fmt(t.p_worse_adj, 3), fmt(t.p_better_adj, 3),
+                      t.verdict == "regression" ? "REGRESSION" : t.verdict});
+    }
+    os << "\n" << table(rows);
+    os << "\ntest: " << (o.test == "mwu" ? "one-sided Mann-Whitney U" : "bootstrap CI of the mean difference")
+       << ", alpha " << fmt(o.alpha) << ", correction " << o.correction << " over " << r.tests.size()
+       << " tests, min effect " << fmt(o.min_effect) << "\n";
+  }
+  for (const auto& w : r.warnings) os << "warning: " << w << "\n";
+  os << "result: " << (r.regression ? (r.mode == "exact" ? "DIFFERENT (regression)" : "REGRESSION") : "no regression")
+     << "\n";
+  return os.str();
+}
+
+Json compare_report_json(const CompareReport& r, const CompareOptions& o) {
+  Json j;
+  j["mode"] = r.mode;
+  j["new"] = r.new_source;
+  j["reference"] = r.ref_source;
+  j["regression"] = r.regression;
+  j["warnings"] = r.warnings;
+  Json ex = Json::array();
+  for (const auto& e : r.experiments) {
+    Json x;
+    x["name"] = e.name;
+    Json cfg = Json::array();
+    for (const auto& d : e.config)
+      cfg.push_back({{"pointer", d.pointer}, {"new", d.new_value}, {"reference", d.ref_value}});
+    x["config_differences"] = cfg;
+    if (r.mode == "exact") {
+      x["values_compared"] = e.values_compared;
+      x["values_differing"] = e.values_differing;
+      x["max_abs_diff"] = e.max_abs_diff;
+      Json l = Json::array();
+      for (const auto& d : e.listed)
+        l.push_back({{"pointer", d.pointer},
+                     {"new", d.new_value},
+                     {"reference", d.ref_value},
+                     {"abs_diff", finite_or_null(d.abs_diff)}});
+      x["differences"] = l;
+    }
+    ex.push_back(x);
+  }
+  j["experiments"] = ex;
+  if (r.mode == "stat") {
+    j["test"] = o.test;
+    j["alpha"] = o.alpha;
+    j["correction"] = o.correction;
+    j["min_effect"] = o.min_effect;
+    Json ts = Json::array();
+    for (const auto& t : r.tests) {
+      Json x;
+      x["experiment"] = t.experiment;
+      x["metric"] = t.metric;
+      x["higher_is_better"] = t.higher_is_better;
+      x["new"] = t.new_values;
+      x["reference"] = t.ref_values;
+      x["unreached"] = {t.new_unreached, t.ref_unreached};
+      x["median"] = {finite_or_null(t.new_median), finite_or_null(t.ref_median)};
+      x["mean_diff"] = finite_or_null(t.mean_diff);
+      x["ci"] = {finite_or_null(t.ci.lo), finite_or_null(t.ci.hi)};
+      x["ci_level"] = t.ci_level;
+      x["u"] = t.mw.u;
+      x["exact"] = t.mw.exact;
+      x["p_worse"] = t.p_worse;
+      x["p_better"] = t.p_better;
+      x["p_worse_adjusted"] = t.p_worse_adj;
+      x["p_better_adjusted"] = t.p_better_adj;
+      x["verdict"] = t.verdict;
+      ts.push_back(x);
+    }
+    j["tests"] = ts;
+  }
+  return j;
+}
+
+}  // namespace pgbench

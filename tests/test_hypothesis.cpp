@@ -1,0 +1,136 @@
+// The two-sample tests behind `pgbench compare --mode stat`: exact values, agreement of the
+// exact and approximate Mann-Whitney p-values, calibration under the null, power, Holm.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "core/rng.hpp"
+#include "stats/hypothesis.hpp"
+
+using Catch::Detail::Approx;
+
+TEST_CASE("hypothesis: Mann-Whitney exact p-values of separated samples", "[hypothesis]") {
+  const std::vector<double> x{1, 2, 3}, y{4, 5, 6};
+  const auto r = pgbench::mann_whitney(x, y);
+  CHECK(r.exact);
+  CHECK(r.u == 0.0);
+  // one of C(6, 3) = 20 equally likely arrangements has U = 0
+  CHECK(r.p_less == Approx(1.0 / 20.0));
+  CHECK(r.p_greater == Approx(1.0));
+  CHECK(r.p_two_sided == Approx(0.1));
+  // U = 1: arrangements with U <= 1 are 2 of 20
+  const std::vector<double> x2{1, 2, 4.5}, y2{4, 5, 6};
+  CHECK(pgbench::mann_whitney(x2, y2).u == 1.0);
+  CHECK(pgbench::mann_whitney(x2, y2).p_less == Approx(2.0 / 20.0));
+}
+
+TEST_CASE("hypothesis: Mann-Whitney is antisymmetric in its samples", "[hypothesis]") {
+  pgbench::Rng rng(7);
+  std::vector<double> x, y;
+  for (int i = 0; i < 12; ++i) x.push_back(rng.normal());
+  for (int i = 0; i < 9; ++i) y.push_back(rng.normal() + 0.5);
+  const auto a = pgbench::mann_whitney(x, y), b = pgbench::mann_whitney(y, x);
+  CHECK(a.u + b.u == Approx(12.0 * 9.0));
+  CHECK(a.p_less == Approx(b.p_greater));
+  CHECK(a.p_greater == Approx(b.p_less));
+}
+
+TEST_CASE("hypothesis: the normal approximation agrees with the exact distribution at n = 20", "[hypothesis]") {
+  pgbench::Rng rng(3);
+  for (int trial = 0; trial < 5; ++trial) {
+    std::vector<double> x, y;
+    for (int i = 0; i < 20; ++i) x.push_back(rng.normal());
+    for (int i = 0; i < 20; ++i) y.push_back(rng.normal() + 0.4);
+    const auto exact = pgbench::mann_whitney(x, y);
+    REQUIRE(exact.exact);
+    // a tie inside x between two neighbours in the pooled order leaves U unchanged but forces
+    // the normal approximation; its p-value must be close to the exact one
+    std::vector<std::pair<double, int>> pooled;
+    for (std::size_t i = 0; i < x.size(); ++i) pooled.emplace_back(x[i], static_cast<int>(i));
+    for (double v : y) pooled.emplace_back(v, -1);
+    std::sort(pooled.begin(), pooled.end());
+    std::vector<double> xt = x;
+    for (std::size_t k = 0; k + 1 < pooled.size(); ++k)
+      if (pooled[k].second >= 0 && pooled[k + 1].second >= 0) {
+        xt[static_cast<std::size_t>(pooled[k + 1].second)] = pooled[k].first;
+        break;
+      }
+    const auto approx = pgbench::mann_whitney(xt, y);
+    REQUIRE_FALSE(approx.exact);
+    CHECK(approx.u == exact.u);
+    CHECK(std::abs(approx.p_less - exact.p_less) < 0.01);
+  }
+}
+
+TEST_CASE("hypothesis: all values tied give no evidence", "[hypothesis]") {
+  const std::vector<double> x(10, 350.0), y(10, 350.0);
+  const auto r = pgbench::mann_whitney(x, y);
+  CHECK(r.p_less == 1.0);
+  CHECK(r.p_greater == 1.0);
+}
+
+TEST_CASE("hypothesis: infinite values rank as extremes", "[hypothesis]") {
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<double> x{-inf, -inf, -inf, -inf, -inf}, y{-1, -2, -3, -4, -5};
+  CHECK(pgbench::mann_whitney(x, y).p_less < 0.01);
+}
+
+TEST_CASE("hypothesis: one-sided Mann-Whitney holds its level under the null", "[hypothesis]") {
+  pgbench::Rng rng(11);
+  int rejections = 0;
+  const int trials = 2000;
+  for (int t = 0; t < trials; ++t) {
+    std::vector<double> x, y;
+    for (int i = 0; i < 10; ++i) x.push_back(rng.normal());
+    for (int i = 0; i < 10; ++i) y.push_back(rng.normal());
+    rejections += pgbench::mann_whitney(x, y).p_less < 0.05 ? 1 : 0;
+  }
+  const double rate = static_cast<double>(rejections) / trials;
+  // the exact test is conservative (discrete): its size is at most 0.05, here about 0.043
+  CHECK(rate <= 0.06);
+  CHECK(rate >= 0.03);
+}
+
+TEST_CASE("hypothesis: Mann-Whitney detects a shift of one standard deviation at n = 20", "[hypothesis]") {
+  pgbench::Rng rng(5);
+  int detected = 0;
+  for (int t = 0; t < 500; ++t) {
+    std::vector<double> x, y;
+    for (int i = 0; i < 20; ++i) x.push_back(rng.normal() - 1.0);
+    for (int i = 0; i < 20; ++i) y.push_back(rng.normal());
+    detected += pgbench::mann_whitney(x, y).p_less < 0.05 ? 1 : 0;
+  }
+  // the power of the t-test here is about 0.93; Mann-Whitney's efficiency is 0.955
+  CHECK(detected > 0.85 * 500);
+}
+
+TEST_CASE("hypothesis: Holm's adjustment by hand", "[hypothesis]") {
+  const std::vector<double> p{0.01, 0.04, 0.03, 0.005};
+  const auto a = pgbench::holm_adjust(p);
+  // sorted: 0.005 * 4 = 0.02, 0.01 * 3 = 0.03, 0.03 * 2 = 0.06, then max(0.06, 0.04 * 1)
+  CHECK(a[3] == Approx(0.02));
+  CHECK(a[0] == Approx(0.03));
+  CHECK(a[2] == Approx(0.06));
+  CHECK(a[1] == Approx(0.06));
+  const std::vector<double> big{0.9, 0.8};
+  CHECK(pgbench::holm_adjust(big)[0] == 1.0);
+}
+
+TEST_CASE("hypothesis: bootstrap interval of a mean difference", "[hypothesis]") {
+  const std::vector<double> two(5, 2.0), one(7, 1.0);
+  const auto c = pgbench::bootstrap_mean_difference_ci(two, one, 0.95, 1000, 1);
+  CHECK(c.lo == 1.0);
+  CHECK(c.hi == 1.0);
+  pgbench::Rng rng(9);
+  std::vector<double> x, y;
+  for (int i = 0; i < 40; ++i) x.push_back(rng.normal() + 3.0);
+  for (int i = 0; i < 40; ++i) y.push_back(rng.normal());
+  const auto d = pgbench::bootstrap_mean_difference_ci(x, y, 0.95, 4000, 2);
+  CHECK(d.lo < 3.0);
+  CHECK(d.hi > 3.0);
+  // width about 2 * 1.96 * sqrt(2 / 40) = 0.88
+  CHECK(d.hi - d.lo == Approx(0.88).epsilon(0.25));
+  CHECK(pgbench::bootstrap_mean_difference_ci(x, y, 0.95, 4000, 2).lo == d.lo);  // deterministic
+}
