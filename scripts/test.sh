@@ -24,6 +24,8 @@ if [[ "$cases" != "$registered" ]]; then
   exit 1
 fi
 ctest --preset ci -j"$jobs"
+# the CI-sized paper sweep must reproduce the committed golden results number for number
+bash scripts/regression-check.sh build/ci/pgbench
 if [[ "${PGBENCH_FAST:-0}" != 1 ]]; then
   cmake --preset debug >/dev/null
   cmake --build --preset debug -j"$jobs"

@@ -3,9 +3,13 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "cli/common.hpp"
+#include "config/load.hpp"
 #include "core/error.hpp"
 #include "pgbench/build_info.hpp"
 
@@ -25,7 +29,25 @@ int main(int argc, char** argv) {
   app.parse_complete_callback([&quiet] {
     if (quiet) spdlog::set_level(spdlog::level::warn);
   });
-  for (const auto& c : cli::commands()) c.setup(*app.add_subcommand(c.name, c.description));
+  for (const auto& c : cli::commands()) {
+    CLI::App& sub = *app.add_subcommand(c.name, c.description);
+    c.setup(sub);
+    // one bound for every command's thread count (0: all cores)
+    if (auto* threads = sub.get_option_no_throw("--threads")) threads->check(CLI::Range(0, 1024));
+  }
+
+  // an unknown subcommand: name it and suggest the nearest (CLI11 only says one is required)
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.empty() || a[0] == '-') continue;
+    std::vector<std::string> names;
+    for (const auto& c : cli::commands()) names.emplace_back(c.name);
+    if (std::find(names.begin(), names.end(), a) != names.end()) break;
+    const std::string hint = did_you_mean(a, names);
+    std::cerr << "unknown subcommand \"" << a << "\"" << (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)")
+              << "\nRun with --help for the list of subcommands.\n";
+    return kExitUsage;
+  }
 
   try {
     app.parse(argc, argv);

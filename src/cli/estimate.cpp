@@ -104,14 +104,15 @@ void run_estimate(const EstimateOptions& o, const CLI::App& sub) {
   j["covariance"] = c;
   j["trace_covariance"] = finite_or_null(cov.trace());
   j["estimates"] = estimates;
-  write_output(o.output, dump_json(j));
+  std::vector<std::pair<std::string, std::string>> outputs{{o.output, dump_json(j)}};
   if (!o.dump.empty()) {
     Json d;
     d["config"] = to_json(cfg);
     d["params"] = params_json(params);
     d["estimates"] = dump;
-    write_output(o.dump, dump_json(d));
+    outputs.emplace_back(o.dump, dump_json(d));
   }
+  write_outputs(outputs);
   spdlog::info("estimate: {} x {} at ({}), mean ({}), trace of covariance {:.4g}", o.repeats, cfg.estimator.method,
                o.gains, fmt::join(std::vector<double>(mean.data(), mean.data() + mean.size()), ", "), cov.trace());
 }

@@ -49,8 +49,9 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
   const TrainOutput out = train(cfg, threads, &progress);
   ctx.wall_time_s = progress.elapsed_s();
 
-  write_output(o.output, dump_json(train_result_json(cfg, out, ctx)));
-  if (!o.csv.empty()) write_output(o.csv, train_curves_csv(out));
+  std::vector<std::pair<std::string, std::string>> outputs{{o.output, dump_json(train_result_json(cfg, out, ctx))}};
+  if (!o.csv.empty()) outputs.emplace_back(o.csv, train_curves_csv(out));
+  write_outputs(outputs);  // both or neither
   int diverged = 0;
   for (const auto& r : out.runs) diverged += r.diverged ? 1 : 0;
   const auto& s = out.summary;

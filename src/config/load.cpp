@@ -423,6 +423,40 @@ void validate(Config& cfg) {
     throw ConfigError("/updater/rprop/delta0: must lie in [delta_min, delta_max]");
   if (cfg.policy.sigma < cfg.policy.sigma_min && cfg.policy.learn_sigma)
     throw ConfigError("/policy/sigma: must not be below /policy/sigma_min when learn_sigma is true");
+
+  // the protocol must be able to honour its evaluation points: each one falls on an update
+  // boundary, so the curve at episode e is the controller after exactly e training episodes
+  const auto& pr = cfg.protocol;
+  const int per = episodes_per_estimate(cfg);
+  const std::string per_key =
+      cfg.estimator.method == "fd" && cfg.estimator.fd.variant == "sequential"
+          ? "/estimator/fd/perturbations_per_parameter (1 + 4K = " + std::to_string(per) + " episodes per update)"
+          : "/protocol/episodes_per_update (" + std::to_string(per) + ")";
+  if (pr.eval_every % per != 0)
+    throw ConfigError("/protocol/eval_every: " + std::to_string(pr.eval_every) + " is not a multiple of " + per_key +
+                      ", so evaluations would fall inside an update");
+  if (pr.episodes % per != 0)
+    throw ConfigError("/protocol/episodes: " + std::to_string(pr.episodes) + " is not a multiple of " + per_key +
+                      ", so the last update would not fit");
+  // sizes: refuse what cannot be held in memory rather than allocate blindly
+  const double points = std::floor(static_cast<double>(pr.episodes) / pr.eval_every) + 2.0;
+  const double values = points * pr.repeats;
+  if (values > kMaxCurveValues)
+    throw ConfigError("/protocol: too large: " + format_number(pr.repeats) + " repeats x " + format_number(points) +
+                      " evaluation points = " + format_number(values) + " curve values (at most " +
+                      format_number(kMaxCurveValues) + "); raise /protocol/eval_every or lower /protocol/repeats");
+  const double bytes = static_cast<double>(per) * (pr.train_steps + 1.0) * 7.0 * sizeof(double);
+  if (bytes > kMaxRecordedBytes)
+    throw ConfigError("/protocol/episodes_per_update: too large: a recorded batch of " + format_number(per) +
+                      " episodes x " + format_number(pr.train_steps) + " steps needs " +
+                      format_number(bytes / (1u << 30)) + " GiB (at most " +
+                      format_number(kMaxRecordedBytes / (1u << 30)) + " GiB); lower it or /protocol/train_steps");
+}
+
+int episodes_per_estimate(const Config& cfg) {
+  if (cfg.estimator.method == "fd" && cfg.estimator.fd.variant == "sequential")
+    return 1 + 4 * cfg.estimator.fd.perturbations_per_parameter;
+  return cfg.protocol.episodes_per_update;
 }
 
 Config load_config(const std::string& preset_path, const std::vector<std::string>& sets) {

@@ -31,6 +31,14 @@ void apply_set(const std::string& assignment, Config& cfg);
 // Range checks and cross-field checks; throws ConfigError.
 void validate(Config& cfg);
 
+// Training episodes one gradient estimate consumes: protocol.episodes_per_update, or 1 + 4K for
+// FD's sequential variant.
+int episodes_per_estimate(const Config& cfg);
+
+// Limits that keep a config from allocating blindly (validate() enforces them).
+inline constexpr double kMaxCurveValues = 5e7;                 // repeats x evaluation points
+inline constexpr double kMaxRecordedBytes = 2.0 * (1u << 30);  // one recorded training batch
+
 // Fills fields whose default depends on others (updater.lr from the method).
 void resolve(Config& cfg);
 

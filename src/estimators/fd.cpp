@@ -10,6 +10,7 @@
 // the same plant noise (the paper's "set seed of random generator to fixed value").
 #include <Eigen/QR>
 
+#include "config/load.hpp"
 #include "estimators/factories.hpp"
 
 namespace pgbench {
@@ -19,8 +20,7 @@ class FdEstimator final : public Estimator {
  public:
   explicit FdEstimator(const Config& cfg)
       : c_(cfg.estimator.fd),
-        n_episodes_(c_.variant == "sequential" ? 1 + 4 * c_.perturbations_per_parameter
-                                               : cfg.protocol.episodes_per_update),
+        n_episodes_(episodes_per_estimate(cfg)),
         scale_(gradient_scale(cfg.estimator.scale, n_episodes_, cfg.protocol.train_steps, false)) {}
 
   int episodes() const override { return n_episodes_; }

@@ -25,6 +25,7 @@ TestSet make_test_set(const ProtocolConfig& protocol, std::uint64_t repeat) {
 std::vector<int> evaluation_points(const ProtocolConfig& p) {
   std::vector<int> v;
   for (std::int64_t e = 0; e <= p.episodes; e += p.eval_every) v.push_back(static_cast<int>(e));
+  if (v.back() != p.episodes) v.push_back(p.episodes);  // the end of the run is always evaluated
   return v;
 }
 

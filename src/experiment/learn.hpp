@@ -40,7 +40,8 @@ struct RunResult {
 // (for progress displays only; it does not influence the run).
 RunResult run_learning(const Config& cfg, int repeat, std::atomic<std::int64_t>* episodes_done = nullptr);
 
-// The evaluation points of the protocol: 0, eval_every, 2 eval_every, ... <= episodes.
+// The evaluation points of the protocol: 0, eval_every, 2 eval_every, ... <= episodes, and
+// episodes itself when it is not a multiple of eval_every.
 std::vector<int> evaluation_points(const ProtocolConfig& p);
 
 }  // namespace pgbench

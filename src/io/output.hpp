@@ -11,6 +11,10 @@ using Json = nlohmann::ordered_json;
 
 // Writes `content` to `path` ("-" is stdout). Throws OutputError.
 void write_output(const std::string& path, const std::string& content);
+// Writes several outputs as one: every regular file goes to a temporary file first, devices
+// and pipes are written next, and only then are the temporary files renamed into place. If
+// any write fails, no regular file is replaced. Throws OutputError.
+void write_outputs(const std::vector<std::pair<std::string, std::string>>& outputs);
 // Fails early (OutputError) when `path` cannot be written, before any work is done.
 void check_writable(const std::string& path);
 

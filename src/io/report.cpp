@@ -74,9 +74,13 @@ class Report {
 
  private:
   void load() {
+    // the results first: a wrong folder is the likeliest mistake
+    std::error_code ec;
+    if (!fs::is_directory(o_.results_dir, ec))
+      throw InputError("cannot read " + o_.results_dir + ": not a folder of sweep results");
+    index_ = read_json_file((fs::path(o_.results_dir) / "index.json").string());
     if (!o_.notes_file.empty()) notes_ = read_input_file(o_.notes_file);
     paper_ = read_json_file(o_.paper_file);
-    index_ = read_json_file((fs::path(o_.results_dir) / "index.json").string());
     for (const auto& e : index_.at("experiments")) {
       Experiment x;
       x.name = e.at("name").get<std::string>();

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Regression check: run the CI-sized paper sweep and compare its results, number by number,
+# with the committed golden results (pgbench compare --mode exact). Exit 0: identical;
+# 1: the results changed; 2: they could not be compared.
+#   scripts/regression-check.sh [PGBENCH] [GOLDEN_DIR] [SWEEP_FILE]
+#   scripts/regression-check.sh --update [PGBENCH]   # after a deliberate change of results
+set -euo pipefail
+cd "$(dirname "$0")/.."
+update=0
+if [[ "${1:-}" == --update ]]; then
+  update=1
+  shift
+fi
+exe=${1:-build/ci/pgbench}
+golden=${2:-tests/golden/ci-sweep}
+sweep=${3:-presets/ci-sweep.json}
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+"$exe" -q sweep "$sweep" -o "$out/run" --threads 2
+if [[ $update == 1 ]]; then
+  rm -rf "$golden"
+  mkdir -p "$golden"
+  # the index and one result file per experiment: what compare reads
+  cp "$out/run/index.json" "$golden/"
+  for f in $(sed -n 's/^ *"file": "\(.*\)",\{0,1\}$/\1/p' "$out/run/index.json"); do cp "$out/run/$f" "$golden/"; done
+  cp "$out/run/summary.csv" tests/golden/ci-sweep-summary.csv
+  echo "regression-check: golden results in $golden updated from $sweep"
+  exit 0
+fi
+"$exe" compare "$out/run" "$golden" --mode exact
