@@ -11,6 +11,7 @@ endif()
 
 option(PGBENCH_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(PGBENCH_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(PGBENCH_FUZZ "Build the libFuzzer targets of the config loader (needs clang)" OFF)
 set(PGBENCH_SANITIZE "" CACHE STRING "Sanitizers: '', 'address;undefined' or 'thread'")
 
 # Every dependency comes from a Debian 12 package; name the package when one is missing.
@@ -28,8 +29,10 @@ pgbench_require(spdlog libspdlog-dev)
 find_package(Threads REQUIRED)
 
 set(PGBENCH_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
-                     -Wnon-virtual-dtor -Wold-style-cast
-                     -Wno-restrict)  # GCC 12 false positive in std::string (GCC bug 105651)
+                     -Wnon-virtual-dtor -Wold-style-cast)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND PGBENCH_WARNINGS -Wno-restrict)  # GCC 12 false positive in std::string (GCC bug 105651)
+endif()
 if(PGBENCH_WERROR)
   list(APPEND PGBENCH_WARNINGS -Werror)
 endif()
@@ -37,6 +40,9 @@ if(PGBENCH_SANITIZE)
   string(REPLACE ";" "," _san "${PGBENCH_SANITIZE}")
   add_compile_options(-fsanitize=${_san} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${_san})
+endif()
+if(PGBENCH_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage feedback from the whole core
 endif()
 
 # Build provenance for the result files' `context` block.
@@ -71,4 +77,14 @@ if(PGBENCH_BUILD_TESTS)
   pgbench_require(Catch2 catch2 2.13)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# libFuzzer targets for the config loader (clang only): cmake --preset fuzz; see docs/cli.md.
+if(PGBENCH_FUZZ)
+  foreach(target fuzz_preset fuzz_set)
+    add_executable(${target} fuzz/${target}.cpp)
+    target_compile_options(${target} PRIVATE ${PGBENCH_WARNINGS} -fsanitize=fuzzer)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(${target} PRIVATE pgbench_core)
+  endforeach()
 endif()

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Quick start, command 2: install what is missing, build with warnings as errors, and run the
 # whole test suite through CTest; then the same suite under AddressSanitizer+UBSan and the
-# thread-pool tests under ThreadSanitizer (skip those with PGBENCH_FAST=1).
+# thread-pool tests under ThreadSanitizer, and the fuzz targets briefly (skip those with
+# PGBENCH_FAST=1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh
+bash scripts/install-deps.sh --test
 jobs=$(nproc)
 # formatting is part of the build: every C++ file must be as clang-format leaves it
 if command -v clang-format >/dev/null; then
@@ -33,4 +34,8 @@ if [[ "${PGBENCH_FAST:-0}" != 1 ]]; then
   cmake --preset tsan >/dev/null
   cmake --build --preset tsan -j"$jobs"
   ctest --preset tsan -j"$jobs" -R "runner|determinism"
+  # libFuzzer on the preset loader and the --set parser, briefly (docs/cli.md#fuzzing)
+  cmake --preset fuzz >/dev/null
+  cmake --build --preset fuzz -j"$jobs"
+  bash scripts/fuzz.sh "${PGBENCH_FUZZ_SECONDS:-20}"
 fi

@@ -407,3 +407,14 @@ TEST_CASE("config: edit_distance and did_you_mean", "[config]") {
   CHECK(pgbench::did_you_mean("zzzzzzzz", {"mass_pole", "mass_cart"}).empty());
   CHECK(pgbench::did_you_mean("x", {}).empty());
 }
+
+TEST_CASE("config: invalid UTF-8 in a value is rejected with a ConfigError, not a crash", "[config]") {
+  // found by fuzz_set: the message quoted the value with nlohmann's dump(), which throws on
+  // invalid UTF-8; messages now replace such bytes
+  pgbench::Config cfg;
+  CHECK_THROWS_AS(pgbench::apply_set("init.gains=[\xc6,2,3,4]", cfg), pgbench::ConfigError);
+  CHECK_THROWS_AS(pgbench::apply_set("estimator.method=\xff\xfe", cfg), pgbench::ConfigError);
+  CHECK_THROWS_AS(
+      pgbench::apply_json(pgbench::Json::parse("{\"init\": {\"gains\": [\"\\u00ff\", 1, 2, 3]}}"), cfg, "t"),
+      pgbench::ConfigError);
+}

@@ -205,7 +205,7 @@ std::string fmt(double x, int precision = 4) {
   return os.str();
 }
 
-std::string json_text(const Json& j) { return j.is_null() ? "(missing)" : j.dump(); }
+std::string json_text(const Json& j) { return j.is_null() ? "(missing)" : compact_json(j); }
 
 std::string pad(const std::string& s, std::size_t w) { return s.size() >= w ? s : s + std::string(w - s.size(), ' '); }
 

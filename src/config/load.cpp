@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "io/input.hpp"
+#include "io/output.hpp"
 
 namespace pgbench {
 namespace {
@@ -98,7 +99,7 @@ struct FromJson {
   void field(const char* k, int& x, const char*, const char*, const Range&) {
     if (const Json* j = find(k)) {
       const double d = number(k, *j);
-      if (d != std::floor(d) || std::abs(d) > 2147483647.0) fail(k, "expected an integer, got " + j->dump());
+      if (d != std::floor(d) || std::abs(d) > 2147483647.0) fail(k, "expected an integer, got " + compact_json(*j));
       x = static_cast<int>(d);
     }
   }
@@ -109,12 +110,12 @@ struct FromJson {
       else if (j->is_number_integer() && j->get<std::int64_t>() >= 0)
         x = static_cast<std::uint64_t>(j->get<std::int64_t>());
       else
-        fail(k, "expected a non-negative integer, got " + j->dump());
+        fail(k, "expected a non-negative integer, got " + compact_json(*j));
     }
   }
   void flag(const char* k, bool& x, const char*) {
     if (const Json* j = find(k)) {
-      if (!j->is_boolean()) fail(k, std::string("expected true or false, got ") + j->dump());
+      if (!j->is_boolean()) fail(k, std::string("expected true or false, got ") + compact_json(*j));
       x = j->get<bool>();
     }
   }
@@ -132,12 +133,12 @@ struct FromJson {
   }
   void vec4(const char* k, std::array<double, 4>& x, const char*, const char*, const Range&) {
     if (const Json* j = find(k)) {
-      if (!j->is_array() || j->size() != 4) fail(k, "expected an array of 4 numbers, got " + j->dump());
+      if (!j->is_array() || j->size() != 4) fail(k, "expected an array of 4 numbers, got " + compact_json(*j));
       for (std::size_t i = 0; i < 4; ++i) {
         const Json& e = (*j)[i];
         if (!e.is_number() || !std::isfinite(e.get<double>()))
           throw ConfigError(source + ": " + path + "/" + k + "/" + std::to_string(i) +
-                            ": expected a finite number, got " + e.dump());
+                            ": expected a finite number, got " + compact_json(e));
         x[i] = e.get<double>();
       }
     }
@@ -227,8 +228,8 @@ struct DocWriter {
     const Json& d = defaults->at(Json::json_pointer(ptr));
     std::string cell;  // '|' would end a Markdown table cell
     for (char ch : doc) cell += ch == '|' ? std::string("\\|") : std::string(1, ch);
-    *os << "| `" << ptr << "` | " << type << " | " << unit << " | `" << d.dump() << "` | " << range << " | " << cell
-        << " |\n";
+    *os << "| `" << ptr << "` | " << type << " | " << unit << " | `" << compact_json(d) << "` | " << range << " | "
+        << cell << " |\n";
   }
   template <class S>
   void section(const char* k, S& s, const char* doc) {

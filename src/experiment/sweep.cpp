@@ -14,7 +14,7 @@ namespace pgbench {
 namespace {
 
 // JSON value -> the text that would follow `--set key=`
-std::string value_text(const Json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
+std::string value_text(const Json& v) { return v.is_string() ? v.get<std::string>() : compact_json(v); }
 
 // "updater.lr" (or "/updater/lr") and "0.01" -> "updater.lr=0.01"
 std::string axis_label(const std::string& key, const std::string& value) {

@@ -144,7 +144,9 @@ std::string format_double(double x) {
   return std::string(buf, res.ptr);
 }
 
-std::string dump_json(const Json& j) { return j.dump(2) + "\n"; }
+std::string dump_json(const Json& j) { return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n"; }
+
+std::string compact_json(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }
 
 Json finite_or_null(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
 
