@@ -21,6 +21,7 @@ constexpr std::array kCommands{
     Command{"estimate", "estimate the gradient repeatedly at a fixed controller (mean, covariance, dump)",
             setup_estimate},
     Command{"sweep", "run many experiments (a sweep file and/or --set axes) as one job list", setup_sweep},
+    Command{"merge", "merge the job files of a sharded sweep into its results", setup_merge},
     Command{"report", "turn a sweep's result files into Markdown with tables, figures and checked findings",
             setup_report},
     Command{"validate", "check a preset (and --set overrides) without running it", setup_validate},

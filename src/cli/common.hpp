@@ -46,6 +46,7 @@ void setup_evaluate(CLI::App& sub);
 void setup_train(CLI::App& sub);
 void setup_estimate(CLI::App& sub);
 void setup_sweep(CLI::App& sub);
+void setup_merge(CLI::App& sub);
 void setup_report(CLI::App& sub);
 void setup_validate(CLI::App& sub);
 void setup_config(CLI::App& sub);

@@ -1,82 +1,180 @@
-// pgbench sweep: many experiments as one job list on the thread pool.
+// pgbench sweep: many experiments as one job list on the thread pool. Every finished job is kept
+// as its own file, so a sweep resumes where it stopped, runs in shards (--shard, Slurm job
+// arrays, GNU parallel) and is merged by `pgbench merge` (docs/cluster.md).
 #include "experiment/sweep.hpp"
 
 #include <spdlog/spdlog.h>
 
+#include <charconv>
+#include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <memory>
 
 #include "cli/common.hpp"
 #include "core/error.hpp"
-#include "io/results.hpp"
+#include "io/jobfile.hpp"
 #include "runner/progress.hpp"
+#include "runner/signals.hpp"
 #include "runner/thread_pool.hpp"
 
 namespace pgbench::cli {
 namespace {
 
 struct SweepOptions {
-  std::string sweep_file, preset, output = "sweep";
+  std::string sweep_file, preset, output = "sweep", shard, job;
   std::vector<std::string> sets;
   int threads = 0, seeds = 0, episodes = 0;
   std::uint64_t seed = 1;
+  bool list = false;
 };
 
+struct Shard {
+  std::size_t index = 0, count = 1;
+};
+
+bool parse_size(const std::string& s, std::size_t& v) {
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  return !s.empty() && r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  Shard s;
+  if (slash == std::string::npos || !parse_size(text.substr(0, slash), s.index) ||
+      !parse_size(text.substr(slash + 1), s.count) || s.count == 0 || s.index >= s.count)
+    throw UsageError("--shard " + text + ": expected i/N with 0 <= i < N, e.g. --shard 0/4");
+  return s;
+}
+
+// The shard of a Slurm array task: (SLURM_ARRAY_TASK_ID - MIN) / STEP of SLURM_ARRAY_TASK_COUNT.
+std::optional<Shard> slurm_shard() {
+  const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
+  if (!id) return std::nullopt;
+  auto num = [](const char* name, std::size_t fallback) {
+    const char* v = std::getenv(name);
+    std::size_t x = fallback;
+    if (v && !parse_size(v, x)) throw UsageError(std::string(name) + "=" + v + ": not a whole number");
+    return x;
+  };
+  const std::size_t task = num("SLURM_ARRAY_TASK_ID", 0), min = num("SLURM_ARRAY_TASK_MIN", 0),
+                    step = num("SLURM_ARRAY_TASK_STEP", 1), count = num("SLURM_ARRAY_TASK_COUNT", 0);
+  if (count == 0 || step == 0 || task < min || (task - min) % step != 0 || (task - min) / step >= count)
+    throw UsageError("Slurm array task " + std::string(id) +
+                     " is not one of a contiguous range (use --array=0-N, or pass --shard i/N)");
+  return Shard{(task - min) / step, count};
+}
+
+// A word as the shell reads it back.
+std::string shell_quote(const std::string& s) {
+  if (!s.empty() && s.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-+=.,/:@%") ==
+                        std::string::npos)
+    return s;
+  std::string q = "'";
+  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return q + "'";
+}
+
+// This command line without --list, --shard and --job, plus --job ID.
+std::string job_command(const std::vector<std::string>& argv, const std::string& id) {
+  std::string cmd;
+  for (std::size_t i = 0; i < argv.size(); ++i) {
+    const std::string& a = argv[i];
+    if (i > 0 && a == "--list") continue;
+    if (i > 0 && (a == "--shard" || a == "--job")) {
+      ++i;
+      continue;
+    }
+    if (i > 0 && (a.rfind("--shard=", 0) == 0 || a.rfind("--job=", 0) == 0)) continue;
+    cmd += (cmd.empty() ? "" : " ") + shell_quote(a);
+  }
+  return cmd + " --job " + shell_quote(id);
+}
+
 void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
+  if (sub.count("--shard") && sub.count("--job")) throw UsageError("--shard and --job exclude each other");
   std::vector<std::string> plain;
   std::vector<SweepAxis> axes;
   split_sets(o.sets, plain, axes);
-  const auto experiments = expand_sweep(o.sweep_file, o.preset, plain, axes, [&](Config& c) {
+  SweepManifest m;
+  m.sweep = o.sweep_file;
+  m.experiments = expand_sweep(o.sweep_file, o.preset, plain, axes, [&](Config& c) {
     if (sub.count("--seeds")) c.protocol.repeats = o.seeds;
     if (sub.count("--episodes")) c.protocol.episodes = o.episodes;
     if (sub.count("--seed")) c.protocol.seed = o.seed;
   });
-  std::error_code ec;
-  std::filesystem::create_directories(o.output, ec);
-  if (ec || !std::filesystem::is_directory(o.output)) throw OutputError("cannot create the output folder " + o.output);
-  check_writable((std::filesystem::path(o.output) / "index.json").string());
-  for (const auto& e : experiments) {
-    // every result file must be writable before hours of work go into it
-    if (e.name.find('/') != std::string::npos || e.name.size() > 200)
-      throw ConfigError("experiment name \"" + e.name + "\" cannot be a file name (no '/', at most 200 bytes)");
-    check_writable((std::filesystem::path(o.output) / (e.name + ".json")).string());
+  check_experiment_names(m.experiments);
+  m.hash = sweep_definition_hash(m.experiments);
+  const auto all = sweep_jobs(m.experiments);
+  const int threads = o.threads > 0 ? o.threads : hardware_threads();
+  RunContext ctx = make_context(threads);
+
+  if (o.list) {
+    // index, id, config hash, the command that runs the job alone (tab-separated)
+    std::string text;
+    for (const auto& j : all)
+      text += std::to_string(j.index) + "\t" + j.id + "\t" + j.hash + "\t" + job_command(ctx.argv, j.id) + "\n";
+    write_output("-", text);
+    return;
   }
 
-  const int threads = o.threads > 0 ? o.threads : hardware_threads();
-  std::size_t jobs = 0;
-  std::int64_t episodes = 0;
-  for (const auto& e : experiments) {
-    jobs += static_cast<std::size_t>(e.config.protocol.repeats);
-    episodes += static_cast<std::int64_t>(e.config.protocol.repeats) * e.config.protocol.episodes;
+  // which jobs: one (--job), a shard (--shard, or the Slurm array task), or all
+  std::vector<SweepJob> selected;
+  std::string what = "all jobs";
+  std::optional<Shard> shard;
+  if (sub.count("--shard")) shard = parse_shard(o.shard);
+  if (!shard && !sub.count("--job")) shard = slurm_shard();
+  if (sub.count("--job")) {
+    std::size_t index = 0;
+    for (const auto& j : all)
+      if (j.id == o.job || (parse_size(o.job, index) && j.index == index)) selected.push_back(j);
+    if (selected.empty())
+      throw UsageError("--job " + o.job + ": no such job (pgbench sweep ... --list shows the " +
+                       std::to_string(all.size()) + " jobs)");
+    what = "job " + selected.front().id;
+  } else if (shard && shard->count > 1) {
+    for (const auto& j : all)
+      if (j.index % shard->count == shard->index) selected.push_back(j);
+    what = "shard " + std::to_string(shard->index) + "/" + std::to_string(shard->count);
+  } else {
+    selected = all;
   }
-  spdlog::info("sweep: {} experiments, {} jobs on {} threads", experiments.size(), jobs, threads);
-  RunContext ctx = make_context(threads);
-  Progress progress("sweep", jobs, episodes);
-  const auto out = run_sweep(experiments, threads, &progress);
-  ctx.wall_time_s = progress.elapsed_s();
+  const bool whole = selected.size() == all.size() && !sub.count("--job");
 
   const std::filesystem::path dir(o.output);
-  Json index;
-  index["context"] = context_json(ctx);
-  index["sweep"] = o.sweep_file;
-  Json list = Json::array();
-  for (std::size_t i = 0; i < experiments.size(); ++i) {
-    const std::string file = experiments[i].name + ".json";
-    write_output((dir / file).string(), dump_json(train_result_json(experiments[i].config, out[i], ctx)));
-    Json e;
-    e["name"] = experiments[i].name;
-    e["file"] = file;
-    e["method"] = experiments[i].config.estimator.method;
-    e["updater"] = experiments[i].config.updater.name;
-    e["summary"] = summary_json(out[i].summary);
-    list.push_back(e);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) throw OutputError("cannot create the output folder " + o.output);
+  check_writable((dir / "index.json").string());
+  // every result file must be writable before hours of work go into it
+  if (whole)
+    for (const auto& e : m.experiments) check_writable((dir / (e.name + ".json")).string());
+  write_sweep_manifest(dir, m);
+  if (const auto n = remove_stale_temporaries(dir, std::chrono::seconds(60)))
+    spdlog::info("sweep: removed {} temporary files left by a killed run", n);
+
+  const auto todo = pending_jobs(m.experiments, selected, dir);
+  std::int64_t episodes = 0;
+  for (const auto& j : todo) episodes += m.experiments[j.experiment].config.protocol.episodes;
+  spdlog::info("sweep {}: {} experiments, {} jobs; {}: {} to run, {} already done, on {} threads", m.hash,
+               m.experiments.size(), all.size(), what, todo.size(), selected.size() - todo.size(), threads);
+  Progress progress("sweep", todo.size(), episodes);
+  const std::atomic<bool>* stop = install_stop_handlers();
+  const std::size_t finished = run_sweep_jobs(m.experiments, todo, dir, m.hash, ctx, threads, &progress, stop);
+  if (finished < todo.size())
+    throw Interrupted(fmt::format("sweep: interrupted; {} of {} jobs finished and kept in {}; the same command resumes",
+                                  finished, todo.size(), (dir / "jobs").string()));
+  if (!whole) {
+    spdlog::info("sweep: {} done; job files in {} ({:.1f} s); pgbench merge {} writes the results", what,
+                 (dir / "jobs").string(), progress.elapsed_s(), o.output);
+    return;
   }
-  index["experiments"] = list;
-  write_output((dir / "summary.csv").string(), sweep_summary_csv(experiments, out));
-  write_output((dir / "summary.md").string(), sweep_summary_markdown(experiments, out));
-  write_output((dir / "index.json").string(), dump_json(index));
+  // the whole list: merge this folder's job files into the results
+  const auto out = gather_sweep(m, {dir});
+  ctx.wall_time_s = progress.elapsed_s();
+  write_sweep_outputs(dir, m, out, ctx);
   spdlog::info("sweep: wrote {} result files, index.json, summary.md and summary.csv to {} ({:.1f} s)",
-               experiments.size(), o.output, ctx.wall_time_s);
+               m.experiments.size(), o.output, ctx.wall_time_s);
 }
 
 }  // namespace
@@ -93,6 +191,10 @@ void setup_sweep(CLI::App& sub) {
   sub.add_option("--seed", o->seed, "root seed of every experiment (protocol.seed)");
   sub.add_option("--threads", o->threads, "worker threads (default: all cores); results do not depend on it");
   sub.add_option("-o,--output", o->output, "output folder (default ./sweep)");
+  sub.add_flag("--list", o->list, "print the job list (index, id, config hash, command) and run nothing");
+  sub.add_option("--shard", o->shard,
+                 "run only the jobs whose index is i mod N (i/N); default: the Slurm array task, if any");
+  sub.add_option("--job", o->job, "run one job, by id (experiment/repeat) or index");
   sub.callback([o, &sub] { run_sweep_command(*o, sub); });
 }
 

@@ -8,8 +8,10 @@
 
 #include "cli/common.hpp"
 #include "config/load.hpp"
+#include "core/error.hpp"
 #include "io/results.hpp"
 #include "runner/progress.hpp"
+#include "runner/signals.hpp"
 #include "runner/thread_pool.hpp"
 
 namespace pgbench::cli {
@@ -46,7 +48,10 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
                cfg.protocol.repeats, cfg.protocol.episodes, threads);
   Progress progress("train", static_cast<std::size_t>(cfg.protocol.repeats),
                     static_cast<std::int64_t>(cfg.protocol.repeats) * cfg.protocol.episodes);
-  const TrainOutput out = train(cfg, threads, &progress);
+  // SIGINT/SIGTERM: stop at the next evaluation point and write nothing (a partial result
+  // would look like a finished one); a second signal quits at once
+  const TrainOutput out = train(cfg, threads, &progress, install_stop_handlers());
+  if (out.runs.empty()) throw Interrupted("train: interrupted; no result written");
   ctx.wall_time_s = progress.elapsed_s();
 
   write_output(o.output, dump_json(train_result_json(cfg, out, ctx)));

@@ -28,7 +28,8 @@ std::vector<int> evaluation_points(const ProtocolConfig& p) {
   return v;
 }
 
-RunResult run_learning(const Config& cfg, int repeat, std::atomic<std::int64_t>* episodes_done) {
+RunResult run_learning(const Config& cfg, int repeat, std::atomic<std::int64_t>* episodes_done,
+                       const std::atomic<bool>* stop) {
   const auto rep = static_cast<std::uint64_t>(repeat);
   const std::uint64_t root = cfg.protocol.seed;
   const auto plant = make_plant(cfg.plant);
@@ -55,6 +56,10 @@ RunResult run_learning(const Config& cfg, int repeat, std::atomic<std::int64_t>*
   int used = 0;
   int update = 0;
   for (int point : evaluation_points(cfg.protocol)) {
+    if (stop && stop->load(std::memory_order_relaxed)) {
+      r.stopped = true;
+      break;
+    }
     // every update whose episodes end at or before this evaluation point
     while (!r.diverged && static_cast<std::int64_t>(used) + per_update <= point) {
       const EpisodeSource source(cfg.protocol.start, root, rep, static_cast<std::uint64_t>(update));

@@ -34,11 +34,14 @@ struct RunResult {
   int episodes_used = 0;  // training episodes consumed
   std::vector<int> eval_episodes;
   std::vector<double> eval_costs;  // mean test cost at each evaluation point
+  bool stopped = false;            // cut short by the stop flag: an incomplete run, never a result
 };
 
 // Runs repeat `repeat`. If `episodes_done` is given it is advanced as training episodes finish
-// (for progress displays only; it does not influence the run).
-RunResult run_learning(const Config& cfg, int repeat, std::atomic<std::int64_t>* episodes_done = nullptr);
+// (for progress displays only; it does not influence the run). If `stop` is given and becomes
+// true, the run ends at the next evaluation point with `stopped` set.
+RunResult run_learning(const Config& cfg, int repeat, std::atomic<std::int64_t>* episodes_done = nullptr,
+                       const std::atomic<bool>* stop = nullptr);
 
 // The evaluation points of the protocol: 0, eval_every, 2 eval_every, ... <= episodes.
 std::vector<int> evaluation_points(const ProtocolConfig& p);

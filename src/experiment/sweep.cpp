@@ -3,14 +3,20 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
+#include <optional>
 
 #include "core/error.hpp"
+#include "io/input.hpp"
+#include "io/jobfile.hpp"
 #include "io/output.hpp"
+#include "io/results.hpp"
 #include "runner/progress.hpp"
 #include "runner/thread_pool.hpp"
 
 namespace pgbench {
+namespace fs = std::filesystem;
 namespace {
 
 // JSON value -> the text that would follow `--set key=`
@@ -168,35 +174,248 @@ std::vector<SweepExperiment> expand_sweep(const std::string& sweep_path, const s
   return out;
 }
 
-std::vector<TrainOutput> run_sweep(const std::vector<SweepExperiment>& experiments, int threads, Progress* progress) {
-  // flatten (experiment, repeat) into one job list, in definition order
-  std::vector<std::pair<std::size_t, int>> jobs;
-  std::vector<std::vector<RunResult>> runs(experiments.size());
-  for (std::size_t e = 0; e < experiments.size(); ++e) {
-    runs[e].resize(static_cast<std::size_t>(experiments[e].config.protocol.repeats));
-    for (int r = 0; r < experiments[e].config.protocol.repeats; ++r) jobs.emplace_back(e, r);
+std::vector<SweepJob> sweep_jobs(const std::vector<SweepExperiment>& experiments) {
+  std::vector<SweepJob> jobs;
+  for (std::size_t e = 0; e < experiments.size(); ++e)
+    for (int r = 0; r < experiments[e].config.protocol.repeats; ++r)
+      jobs.push_back({jobs.size(), e, r, experiments[e].name + "/" + std::to_string(r),
+                      job_config_hash(experiments[e].config, r)});
+  return jobs;
+}
+
+std::string sweep_definition_hash(const std::vector<SweepExperiment>& experiments) {
+  std::string text = "pgbench-sweep/1\n";
+  for (const auto& e : experiments) text += e.name + "\n" + to_json(e.config).dump() + "\n";
+  return hex64(fnv1a64(text));
+}
+
+void check_experiment_names(const std::vector<SweepExperiment>& experiments) {
+  for (const auto& e : experiments)
+    if (e.name.find('/') != std::string::npos || e.name.size() > 200 || e.name == "." || e.name == ".." ||
+        e.name == "jobs" || is_temporary_name(e.name))
+      throw ConfigError("experiment name \"" + e.name +
+                        "\" cannot be a file name (no '/', not \".\", \"..\" or \"jobs\", at most 200 bytes)");
+}
+
+fs::path job_file_path(const fs::path& dir, const std::string& experiment, int repeat) {
+  return dir / "jobs" / experiment / (std::to_string(repeat) + ".json");
+}
+
+namespace {
+constexpr const char* kManifestFormat = "pgbench-sweep/1";
+fs::path manifest_path(const fs::path& dir) { return dir / "jobs" / "sweep.json"; }
+
+std::string manifest_text(const SweepManifest& m) {
+  Json j;
+  j["format"] = kManifestFormat;
+  j["sweep_hash"] = m.hash;
+  j["sweep"] = m.sweep;
+  std::size_t jobs = 0;
+  Json list = Json::array();
+  for (const auto& e : m.experiments) {
+    jobs += static_cast<std::size_t>(e.config.protocol.repeats);
+    Json x;
+    x["name"] = e.name;
+    x["config"] = to_json(e.config);
+    list.push_back(x);
   }
+  j["jobs"] = jobs;
+  j["experiments"] = list;
+  return dump_json(j);
+}
+}  // namespace
+
+void write_sweep_manifest(const fs::path& dir, const SweepManifest& m) {
+  const fs::path p = manifest_path(dir);
+  const std::string text = manifest_text(m);
+  std::error_code ec;
+  fs::create_directories(p.parent_path(), ec);
+  if (ec) throw OutputError("cannot create " + p.parent_path().string() + ": " + ec.message());
+  if (fs::exists(p, ec)) {
+    std::string old;
+    try {
+      old = read_input_file(p.string());
+    } catch (const std::exception&) {
+    }
+    if (old == text) return;  // shards of one sweep write the same manifest
+    const Json j = Json::parse(old, nullptr, false);
+    const std::string old_hash = j.is_object() ? j.value("sweep_hash", "") : "";
+    if (old_hash != m.hash)
+      spdlog::warn("sweep: {} held sweep {}, now {}; job files whose config hash matches are kept", p.string(),
+                   old_hash.empty() ? "(unreadable)" : old_hash, m.hash);
+  }
+  write_output(p.string(), text);
+}
+
+SweepManifest read_sweep_manifest(const fs::path& dir) {
+  const fs::path p = manifest_path(dir);
+  std::error_code ec;
+  if (!fs::exists(p, ec))
+    throw InputError(dir.string() + " is not a sweep's output folder (no " + p.string() + "; run pgbench sweep -o " +
+                     dir.string() + " first)");
+  const Json j = parse_json_text(read_input_file(p.string()), p.string());
+  SweepManifest m;
+  try {
+    if (j.value("format", "") != kManifestFormat) throw ConfigError("format is not " + std::string(kManifestFormat));
+    m.hash = j.at("sweep_hash").get<std::string>();
+    m.sweep = j.at("sweep").get<std::string>();
+    for (const auto& x : j.at("experiments")) {
+      SweepExperiment e;
+      e.name = x.at("name").get<std::string>();
+      apply_json(x.at("config"), e.config, p.string());
+      resolve(e.config);
+      validate(e.config);
+      m.experiments.push_back(e);
+    }
+  } catch (const Json::exception& e) {
+    throw ConfigError(p.string() + ": malformed sweep manifest: " + e.what());
+  } catch (const ConfigError& e) {
+    throw ConfigError(p.string() + ": malformed sweep manifest: " + e.what());
+  }
+  check_experiment_names(m.experiments);
+  if (sweep_definition_hash(m.experiments) != m.hash)
+    throw ConfigError(p.string() + ": the experiments do not match sweep_hash " + m.hash +
+                      " (an edited manifest, or one from another pgbench version)");
+  return m;
+}
+
+namespace {
+// A job file that is a finished run of `job`, or nullopt with the reason.
+std::optional<JobRecord> valid_job(const fs::path& path, const SweepJob& job, std::string& why) {
+  auto rec = read_job_file(path, why);
+  if (!rec) return std::nullopt;
+  if (rec->config_hash != job.hash) {
+    why = "config hash " + rec->config_hash + ", expected " + job.hash + " (another config)";
+    return std::nullopt;
+  }
+  if (rec->repeat != job.repeat || rec->id != job.id) {
+    why = "it holds job " + rec->id + ", not " + job.id;
+    return std::nullopt;
+  }
+  return rec;
+}
+}  // namespace
+
+std::vector<SweepJob> pending_jobs(const std::vector<SweepExperiment>& experiments,
+                                   const std::vector<SweepJob>& selected, const fs::path& dir) {
+  std::vector<SweepJob> out;
+  for (const auto& job : selected) {
+    std::string why;
+    const fs::path p = job_file_path(dir, experiments[job.experiment].name, job.repeat);
+    if (valid_job(p, job, why)) continue;
+    if (fs::exists(p)) spdlog::warn("sweep: job {}: {} is not taken ({}); running it again", job.id, p.string(), why);
+    out.push_back(job);
+  }
+  return out;
+}
+
+std::size_t run_sweep_jobs(const std::vector<SweepExperiment>& experiments, const std::vector<SweepJob>& jobs,
+                           const fs::path& dir, const std::string& sweep_hash, const RunContext& ctx, int threads,
+                           Progress* progress, const std::atomic<bool>* stop) {
   const bool log_each = !stderr_is_terminal();
-  std::vector<std::atomic<int>> remaining(experiments.size());
-  for (std::size_t e = 0; e < experiments.size(); ++e) remaining[e] = experiments[e].config.protocol.repeats;
+  std::atomic<std::size_t> finished{0};
   parallel_for(
       jobs.size(), threads,
       [&](std::size_t j) {
-        const auto [e, r] = jobs[j];
-        runs[e][static_cast<std::size_t>(r)] =
-            run_learning(experiments[e].config, r, progress ? &progress->episodes() : nullptr);
+        const SweepJob& job = jobs[j];
+        const SweepExperiment& ex = experiments[job.experiment];
+        const auto t0 = std::chrono::steady_clock::now();
+        JobRecord rec;
+        rec.run = run_learning(ex.config, job.repeat, progress ? &progress->episodes() : nullptr, stop);
+        if (rec.run.stopped) return;  // cut short: not a result
+        rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        rec.id = job.id;
+        rec.experiment = ex.name;
+        rec.repeat = job.repeat;
+        rec.config_hash = job.hash;
+        rec.sweep_hash = sweep_hash;
+        const fs::path p = job_file_path(dir, ex.name, job.repeat);
+        std::error_code ec;
+        fs::create_directories(p.parent_path(), ec);
+        if (ec) throw OutputError("cannot create " + p.parent_path().string() + ": " + ec.message());
+        write_output(p.string(), job_file_text(rec, ctx));
+        finished.fetch_add(1);
         if (progress) progress->job_done();
-        if (remaining[e].fetch_sub(1) == 1 && log_each) spdlog::info("sweep: {} done", experiments[e].name);
+        if (log_each) spdlog::info("sweep: job {} done ({:.1f} s)", job.id, rec.wall_time_s);
       },
       [&] {
         if (progress) progress->draw();
-      });
+      },
+      250, stop);
   if (progress) progress->finish();
+  return finished.load();
+}
+
+std::vector<TrainOutput> gather_sweep(const SweepManifest& m, const std::vector<fs::path>& dirs, double* job_seconds) {
+  std::vector<std::string> missing, duplicate;
+  std::vector<std::vector<RunResult>> runs(m.experiments.size());
+  double seconds = 0.0;
+  for (const auto& job : sweep_jobs(m.experiments)) {
+    std::vector<std::string> found_in;
+    std::vector<std::string> reasons;
+    std::optional<JobRecord> first;
+    for (const auto& d : dirs) {
+      std::string why;
+      const fs::path p = job_file_path(d, m.experiments[job.experiment].name, job.repeat);
+      auto rec = valid_job(p, job, why);
+      if (!rec) {
+        if (fs::exists(p)) reasons.push_back(p.string() + ": " + why);
+        continue;
+      }
+      found_in.push_back(d.string());
+      if (!first) first = std::move(rec);
+    }
+    for (const auto& r : reasons) spdlog::warn("merge: job {} not taken from {}", job.id, r);
+    if (found_in.empty()) {
+      missing.push_back(std::to_string(job.index) + " " + job.id);
+      continue;
+    }
+    if (found_in.size() > 1) {
+      std::string where;
+      for (const auto& f : found_in) where += (where.empty() ? "" : ", ") + f;
+      duplicate.push_back(std::to_string(job.index) + " " + job.id + " (in " + where + ")");
+    }
+    seconds += first->wall_time_s;
+    runs[job.experiment].push_back(std::move(first->run));
+  }
+  if (!missing.empty() || !duplicate.empty()) {
+    std::string msg = "merge: the job files do not form sweep " + m.hash + " exactly once:";
+    for (const auto& x : missing) msg += "\n  missing   " + x;
+    for (const auto& x : duplicate) msg += "\n  duplicate " + x;
+    msg += "\n" + std::to_string(missing.size()) + " missing, " + std::to_string(duplicate.size()) + " duplicate";
+    throw ConfigError(msg);
+  }
+  if (job_seconds) *job_seconds = seconds;
   std::vector<TrainOutput> out;
-  out.reserve(experiments.size());
-  for (std::size_t e = 0; e < experiments.size(); ++e)
-    out.push_back(aggregate_runs(experiments[e].config, std::move(runs[e])));
+  out.reserve(m.experiments.size());
+  for (std::size_t e = 0; e < m.experiments.size(); ++e)
+    out.push_back(aggregate_runs(m.experiments[e].config, std::move(runs[e])));
   return out;
+}
+
+void write_sweep_outputs(const fs::path& dir, const SweepManifest& m, const std::vector<TrainOutput>& out,
+                         const RunContext& ctx) {
+  check_writable((dir / "index.json").string());
+  for (const auto& e : m.experiments) check_writable((dir / (e.name + ".json")).string());
+  Json index;
+  index["context"] = context_json(ctx);
+  index["sweep"] = m.sweep;
+  Json list = Json::array();
+  for (std::size_t i = 0; i < m.experiments.size(); ++i) {
+    const std::string file = m.experiments[i].name + ".json";
+    write_output((dir / file).string(), dump_json(train_result_json(m.experiments[i].config, out[i], ctx)));
+    Json e;
+    e["name"] = m.experiments[i].name;
+    e["file"] = file;
+    e["method"] = m.experiments[i].config.estimator.method;
+    e["updater"] = m.experiments[i].config.updater.name;
+    e["summary"] = summary_json(out[i].summary);
+    list.push_back(e);
+  }
+  index["experiments"] = list;
+  write_output((dir / "summary.csv").string(), sweep_summary_csv(m.experiments, out));
+  write_output((dir / "summary.md").string(), sweep_summary_markdown(m.experiments, out));
+  write_output((dir / "index.json").string(), dump_json(index));
 }
 
 namespace {

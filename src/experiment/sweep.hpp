@@ -2,12 +2,16 @@
 // Sweeps: many experiments as one job list. A sweep file names a base preset, a list of named
 // experiments and/or axes whose cartesian product is taken; command-line `--set k=v1,v2` adds
 // axes too. Experiment order, names and seeds follow from the definition alone.
+#include <atomic>
+#include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "config/config.hpp"
 #include "config/load.hpp"
 #include "experiment/train.hpp"
+#include "io/context.hpp"
 
 namespace pgbench {
 
@@ -32,9 +36,62 @@ std::vector<SweepExperiment> expand_sweep(const std::string& sweep_path, const s
 // starts with '[' or '{' is never split).
 void split_sets(const std::vector<std::string>& sets, std::vector<std::string>& plain, std::vector<SweepAxis>& axes);
 
+// ---- jobs, shards, resume and merge -------------------------------------------------------
+// A job is one (experiment, repeat). Its index is its place in the flattened list (experiments
+// in definition order, repeats ascending), its id "<experiment>/<repeat>". Each finished job is
+// stored as DIR/jobs/<experiment>/<repeat>.json (io/jobfile.hpp); DIR/jobs/sweep.json (the
+// manifest) holds the sweep's definition: its hash, its experiments and their resolved configs.
+struct SweepJob {
+  std::size_t index = 0;
+  std::size_t experiment = 0;
+  int repeat = 0;
+  std::string id;
+  std::string hash;  // job_config_hash
+};
+std::vector<SweepJob> sweep_jobs(const std::vector<SweepExperiment>& experiments);
+
+// The hash of the sweep's definition: every experiment's name and resolved config, in order.
+// It does not depend on how the sweep is run (shards, threads, output folder).
+std::string sweep_definition_hash(const std::vector<SweepExperiment>& experiments);
+
+// Throws ConfigError for a name that cannot be a file or folder name.
+void check_experiment_names(const std::vector<SweepExperiment>& experiments);
+
+std::filesystem::path job_file_path(const std::filesystem::path& dir, const std::string& experiment, int repeat);
+
+struct SweepManifest {
+  std::string hash;
+  std::string sweep;  // the sweep file as given (copied into index.json)
+  std::vector<SweepExperiment> experiments;
+};
+// Writes DIR/jobs/sweep.json unless it already holds the same text; warns when it replaces
+// another sweep's manifest.
+void write_sweep_manifest(const std::filesystem::path& dir, const SweepManifest& m);
+// Reads DIR/jobs/sweep.json: InputError when it is missing, ConfigError when it is corrupt.
+SweepManifest read_sweep_manifest(const std::filesystem::path& dir);
+
+// The jobs of `selected` that have no valid job file in `dir` yet (logs why a file is not
+// taken: corrupt, another config hash, ...).
+std::vector<SweepJob> pending_jobs(const std::vector<SweepExperiment>& experiments,
+                                   const std::vector<SweepJob>& selected, const std::filesystem::path& dir);
+
 class Progress;
-// Runs every (experiment, repeat) as one job on the pool; outputs in experiment order.
-std::vector<TrainOutput> run_sweep(const std::vector<SweepExperiment>& experiments, int threads, Progress* progress);
+// Runs `jobs` on the pool and writes each job file atomically as soon as its job finishes.
+// When `*stop` becomes true, running jobs end at their next evaluation point and are dropped;
+// finished ones are kept. Returns how many jobs finished.
+std::size_t run_sweep_jobs(const std::vector<SweepExperiment>& experiments, const std::vector<SweepJob>& jobs,
+                           const std::filesystem::path& dir, const std::string& sweep_hash, const RunContext& ctx,
+                           int threads, Progress* progress, const std::atomic<bool>* stop);
+
+// Gathers every job of `m` from the folders' job files. Throws ConfigError listing the
+// missing and duplicate jobs (found valid in more than one folder) when there are any.
+// `job_seconds` (if given) receives the sum of the jobs' wall times.
+std::vector<TrainOutput> gather_sweep(const SweepManifest& m, const std::vector<std::filesystem::path>& dirs,
+                                      double* job_seconds = nullptr);
+
+// Writes the per-experiment result files, index.json, summary.csv and summary.md into `dir`.
+void write_sweep_outputs(const std::filesystem::path& dir, const SweepManifest& m, const std::vector<TrainOutput>& out,
+                         const RunContext& ctx);
 
 // The summary table with the paper's columns, as CSV and as Markdown.
 std::string sweep_summary_csv(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out);

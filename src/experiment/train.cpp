@@ -18,14 +18,17 @@ TrainOutput aggregate_runs(const Config& cfg, std::vector<RunResult> runs) {
   return out;
 }
 
-TrainOutput train(const Config& cfg, int threads, Progress* progress) {
+TrainOutput train(const Config& cfg, int threads, Progress* progress, const std::atomic<bool>* stop) {
   const auto n = static_cast<std::size_t>(cfg.protocol.repeats);
   std::vector<RunResult> runs(n);
   const bool log_each = !stderr_is_terminal();
+  std::atomic<std::size_t> finished{0};
   parallel_for(
       n, threads,
       [&](std::size_t i) {
-        runs[i] = run_learning(cfg, static_cast<int>(i), progress ? &progress->episodes() : nullptr);
+        runs[i] = run_learning(cfg, static_cast<int>(i), progress ? &progress->episodes() : nullptr, stop);
+        if (runs[i].stopped) return;
+        finished.fetch_add(1);
         if (progress) progress->job_done();
         if (log_each)
           spdlog::info("repeat {} done: initial {:.1f}, final {:.1f}{}", i, runs[i].eval_costs.front(),
@@ -33,8 +36,10 @@ TrainOutput train(const Config& cfg, int threads, Progress* progress) {
       },
       [&] {
         if (progress) progress->draw();
-      });
+      },
+      250, stop);
   if (progress) progress->finish();
+  if (finished.load() < n) return {};  // stopped: no partial result
   return aggregate_runs(cfg, std::move(runs));
 }
 

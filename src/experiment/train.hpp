@@ -20,7 +20,9 @@ struct TrainOutput {
 // Aggregates finished runs (used by train and sweep).
 TrainOutput aggregate_runs(const Config& cfg, std::vector<RunResult> runs);
 
-// Runs cfg.protocol.repeats repeats on `threads` threads.
-TrainOutput train(const Config& cfg, int threads, Progress* progress = nullptr);
+// Runs cfg.protocol.repeats repeats on `threads` threads. When `*stop` becomes true before every
+// repeat has finished, the run ends early and returns an empty output (no runs).
+TrainOutput train(const Config& cfg, int threads, Progress* progress = nullptr,
+                  const std::atomic<bool>* stop = nullptr);
 
 }  // namespace pgbench

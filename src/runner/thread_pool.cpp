@@ -14,7 +14,7 @@ namespace pgbench {
 int hardware_threads() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
 
 void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& job,
-                  const std::function<void()>& tick, int tick_ms) {
+                  const std::function<void()>& tick, int tick_ms, const std::atomic<bool>* stop) {
   if (n == 0) return;
   const auto workers =
       static_cast<std::size_t>(std::clamp<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), 1, n));
@@ -26,6 +26,7 @@ void parallel_for(std::size_t n, int threads, const std::function<void(std::size
 
   auto work = [&] {
     for (std::size_t i = next.fetch_add(1); i < n; i = next.fetch_add(1)) {
+      if (stop && stop->load()) break;  // stop handing out jobs
       try {
         job(i);
       } catch (...) {

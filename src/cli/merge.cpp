@@ -1,0 +1,60 @@
+// pgbench merge: the results of a sharded sweep from its job files (docs/cluster.md).
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <memory>
+
+#include "cli/common.hpp"
+#include "core/error.hpp"
+#include "experiment/sweep.hpp"
+
+namespace pgbench::cli {
+namespace {
+
+struct MergeOptions {
+  std::vector<std::string> dirs;
+  std::string output;
+};
+
+void run_merge(const MergeOptions& o) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> dirs;
+  for (const auto& d : o.dirs) {
+    std::error_code ec;
+    const fs::path c = fs::weakly_canonical(d, ec);
+    bool seen = false;
+    for (const auto& x : dirs) seen = seen || fs::weakly_canonical(x, ec) == c;
+    if (!seen) dirs.emplace_back(d);
+  }
+  SweepManifest m = read_sweep_manifest(dirs.front());
+  for (std::size_t i = 1; i < dirs.size(); ++i) {
+    const SweepManifest other = read_sweep_manifest(dirs[i]);
+    if (other.hash != m.hash)
+      throw ConfigError("merge: " + dirs[i].string() + " holds sweep " + other.hash + ", but " + dirs.front().string() +
+                        " holds sweep " + m.hash + " (not shards of one sweep)");
+  }
+  const fs::path out_dir = o.output.empty() ? dirs.front() : fs::path(o.output);
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec || !fs::is_directory(out_dir)) throw OutputError("cannot create the output folder " + out_dir.string());
+  double job_seconds = 0.0;
+  const auto out = gather_sweep(m, dirs, &job_seconds);
+  RunContext ctx = make_context(1);
+  ctx.wall_time_s = job_seconds;  // the sum of the jobs' wall times
+  write_sweep_outputs(out_dir, m, out, ctx);
+  spdlog::info(
+      "merge: sweep {}: {} experiments from {} folder(s); wrote {} result files, index.json, summary.md "
+      "and summary.csv to {}",
+      m.hash, m.experiments.size(), dirs.size(), m.experiments.size(), out_dir.string());
+}
+
+}  // namespace
+
+void setup_merge(CLI::App& sub) {
+  auto o = std::make_shared<MergeOptions>();
+  sub.add_option("dirs", o->dirs, "output folders of the shards (each holding jobs/sweep.json)")->required();
+  sub.add_option("-o,--output", o->output, "where the results go (default: the first folder)");
+  sub.callback([o] { run_merge(*o); });
+}
+
+}  // namespace pgbench::cli

@@ -1,0 +1,36 @@
+#include "runner/signals.hpp"
+
+#include <unistd.h>
+
+#include <csignal>
+
+namespace pgbench {
+namespace {
+
+std::atomic<bool> g_stop{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "the stop flag is set from a signal handler");
+
+extern "C" void on_stop_signal(int) {
+  if (g_stop.exchange(true)) _exit(130);  // the second signal: at once
+  static const char msg[] =
+      "\npgbench: stopping at the next job or evaluation boundary (finished jobs are kept); "
+      "interrupt again to quit at once\n";
+  const auto unused = write(STDERR_FILENO, msg, sizeof msg - 1);
+  (void)unused;
+}
+
+}  // namespace
+
+const std::atomic<bool>* install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  return &g_stop;
+}
+
+bool stop_requested() { return g_stop.load(); }
+
+}  // namespace pgbench
