@@ -3,7 +3,8 @@
 #   scripts/install-deps.sh          build and test dependencies
 #   scripts/install-deps.sh --report also gnuplot-nox, for the figures of `pgbench report`
 set -euo pipefail
-pkgs=(build-essential cmake git clang-format libeigen3-dev libcli11-dev nlohmann-json3-dev libspdlog-dev catch2)
+pkgs=(build-essential cmake git clang-format libeigen3-dev libcli11-dev nlohmann-json3-dev libspdlog-dev catch2
+      parallel)  # parallel: tests/cluster/run.sh (the Slurm packages are installed by that script)
 [[ "${1:-}" == "--report" ]] && pkgs+=(gnuplot-nox)
 missing=()
 for p in "${pkgs[@]}"; do

@@ -32,3 +32,11 @@ if [[ "${PGBENCH_FAST:-0}" != 1 ]]; then
   cmake --build --preset tsan -j"$jobs"
   ctest --preset tsan -j"$jobs" -R "runner|determinism"
 fi
+# ---- sharded sweeps end to end: GNU parallel and a one-node Slurm cluster on 127.0.0.1 ---------
+# tests/cluster/run.sh (docs/cluster.md) installs slurmctld, slurmd, slurm-client and munge if
+# missing, starts and stops its own daemons, and compares merged shards with a single-process
+# run byte for byte. Exit 77: the Slurm daemons cannot start on this machine; the script has
+# printed "slurm e2e SKIPPED: <reason>" (a visible skip, not a pass). Anything else non-zero fails.
+cluster_rc=0
+bash tests/cluster/run.sh build/ci/pgbench || cluster_rc=$?
+if [[ $cluster_rc != 0 && $cluster_rc != 77 ]]; then exit "$cluster_rc"; fi

@@ -1,5 +1,7 @@
 #pragma once
 // Small helpers shared by the test files.
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -13,6 +15,14 @@ inline std::string read_text(const std::filesystem::path& p) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// An empty folder /tmp/<prefix>-<pid>, made anew.
+inline std::filesystem::path fresh_temp_dir(const std::string& prefix) {
+  const auto d = std::filesystem::temp_directory_path() / (prefix + "-" + std::to_string(getpid()));
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
 }
 
 }  // namespace pgbench::testing

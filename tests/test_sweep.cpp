@@ -18,12 +18,7 @@ namespace fs = std::filesystem;
 using pgbench::testing::read_text;
 
 namespace {
-fs::path temp_dir(const std::string& tag) {
-  const fs::path d = fs::temp_directory_path() / ("pgbench-sweep-" + tag + "-" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir(const std::string& tag) { return pgbench::testing::fresh_temp_dir("pgbench-sweep-" + tag); }
 }  // namespace
 
 TEST_CASE("sweep: axes form a cartesian product in definition order", "[sweep]") {

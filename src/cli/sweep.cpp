@@ -156,8 +156,11 @@ void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
   const auto todo = pending_jobs(m.experiments, selected, dir);
   std::int64_t episodes = 0;
   for (const auto& j : todo) episodes += m.experiments[j.experiment].config.protocol.episodes;
-  spdlog::info("sweep {}: {} experiments, {} jobs; {}: {} to run, {} already done, on {} threads", m.hash,
-               m.experiments.size(), all.size(), what, todo.size(), selected.size() - todo.size(), threads);
+  if (whole && todo.size() == all.size())
+    spdlog::info("sweep: {} experiments, {} jobs on {} threads", m.experiments.size(), all.size(), threads);
+  else
+    spdlog::info("sweep: {} experiments, {} jobs; {}: {} to run, {} already done, on {} threads", m.experiments.size(),
+                 all.size(), what, todo.size(), selected.size() - todo.size(), threads);
   Progress progress("sweep", todo.size(), episodes);
   const std::atomic<bool>* stop = install_stop_handlers();
   const std::size_t finished = run_sweep_jobs(m.experiments, todo, dir, m.hash, ctx, threads, &progress, stop);

@@ -314,6 +314,8 @@ std::size_t run_sweep_jobs(const std::vector<SweepExperiment>& experiments, cons
                            Progress* progress, const std::atomic<bool>* stop) {
   const bool log_each = !stderr_is_terminal();
   std::atomic<std::size_t> finished{0};
+  std::vector<std::atomic<int>> remaining(experiments.size());  // of this call's jobs
+  for (const auto& job : jobs) remaining[job.experiment].fetch_add(1);
   parallel_for(
       jobs.size(), threads,
       [&](std::size_t j) {
@@ -336,7 +338,7 @@ std::size_t run_sweep_jobs(const std::vector<SweepExperiment>& experiments, cons
         write_output(p.string(), job_file_text(rec, ctx));
         finished.fetch_add(1);
         if (progress) progress->job_done();
-        if (log_each) spdlog::info("sweep: job {} done ({:.1f} s)", job.id, rec.wall_time_s);
+        if (remaining[job.experiment].fetch_sub(1) == 1 && log_each) spdlog::info("sweep: {} done", ex.name);
       },
       [&] {
         if (progress) progress->draw();
