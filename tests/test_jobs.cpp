@@ -21,6 +21,7 @@
 #include "core/error.hpp"
 #include "experiment/sweep.hpp"
 #include "io/jobfile.hpp"
+#include "runner/thread_pool.hpp"
 #include "test_support.hpp"
 
 using namespace pgbench;
@@ -407,4 +408,22 @@ TEST_CASE("jobs: docs/cluster.md shows the Slurm scripts that the CI test submit
     REQUIRE_FALSE(script.empty());
     CHECK(doc.find("```bash\n" + script + "```") != std::string::npos);
   }
+}
+
+TEST_CASE("runner: parallel_for hands out no job once the stop flag is set", "[runner][signals]") {
+  std::atomic<bool> stop{false};
+  std::atomic<int> ran{0};
+  // one worker: the jobs after the one that sets the flag are never started
+  parallel_for(
+      1000, 1,
+      [&](std::size_t i) {
+        ran.fetch_add(1);
+        if (i == 3) stop.store(true);
+      },
+      {}, 250, &stop);
+  CHECK(ran.load() == 4);
+  ran = 0;
+  parallel_for(
+      10, 2, [&](std::size_t) { ran.fetch_add(1); }, {}, 250, &stop);
+  CHECK(ran.load() == 0);
 }
