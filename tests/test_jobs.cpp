@@ -166,7 +166,7 @@ TEST_CASE("jobs: a run read back from its job file is bit-identical, non-finite 
   r.eval_episodes.insert(r.eval_episodes.end(), {1, 2, 3});
   r.diverged = true;
   r.diverged_at_episode = 120;
-  JobRecord rec{"x/1", "x", 1, job_config_hash(cfg, 1), "0123456789abcdef", 0.25, r};
+  JobRecord rec{"x/1", "x", 1, job_config_hash(cfg, 1), "0123456789abcdef", 0.25, "abc", r};
   const fs::path d = temp_dir("roundtrip");
   write_output((d / "1.json").string(), job_file_text(rec, RunContext{}));
   std::string why;

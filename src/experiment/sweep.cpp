@@ -12,6 +12,7 @@
 #include "io/jobfile.hpp"
 #include "io/output.hpp"
 #include "io/results.hpp"
+#include "pgbench/build_info.hpp"
 #include "runner/progress.hpp"
 #include "runner/thread_pool.hpp"
 
@@ -299,13 +300,26 @@ std::optional<JobRecord> valid_job(const fs::path& path, const SweepJob& job, st
 std::vector<SweepJob> pending_jobs(const std::vector<SweepExperiment>& experiments,
                                    const std::vector<SweepJob>& selected, const fs::path& dir) {
   std::vector<SweepJob> out;
+  std::size_t other_builds = 0;
+  std::string other_commit;
   for (const auto& job : selected) {
     std::string why;
     const fs::path p = job_file_path(dir, experiments[job.experiment].name, job.repeat);
-    if (valid_job(p, job, why)) continue;
+    if (const auto rec = valid_job(p, job, why)) {
+      if (rec->git_commit != build::kGitCommit) {
+        ++other_builds;
+        other_commit = rec->git_commit;
+      }
+      continue;
+    }
     if (fs::exists(p)) spdlog::warn("sweep: job {}: {} is not taken ({}); running it again", job.id, p.string(), why);
     out.push_back(job);
   }
+  if (other_builds)
+    spdlog::warn(
+        "sweep: {} finished jobs were run by pgbench {} (this is {}); they are kept, as their configs "
+        "match. If the numerical code changed in between, remove {} to run them again",
+        other_builds, other_commit, build::kGitCommit, (dir / "jobs").string());
   return out;
 }
 

@@ -143,6 +143,7 @@ std::optional<JobRecord> read_job_file(const std::filesystem::path& path, std::s
     r.config_hash = j.at("config_hash").get<std::string>();
     r.sweep_hash = j.at("sweep_hash").get<std::string>();
     r.wall_time_s = j.at("context").value("wall_time_s", 0.0);
+    r.git_commit = j.at("context").value("git_commit", "");
     r.run = run_from_json(j.at("run"));
     if (r.run.repeat != r.repeat) throw ConfigError("run.repeat differs from repeat");
     return r;

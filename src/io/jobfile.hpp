@@ -36,6 +36,7 @@ struct JobRecord {
   std::string config_hash;  // job_config_hash of the config it ran
   std::string sweep_hash;   // the sweep it was run for (information only)
   double wall_time_s = 0.0;
+  std::string git_commit;  // of the pgbench that ran it (context; not part of the hash)
   RunResult run;
 };
 
