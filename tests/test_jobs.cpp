@@ -140,7 +140,7 @@ pid_t start_sweep_mid_run(const fs::path& d, const fs::path& out, const fs::path
 
 }  // namespace
 
-TEST_CASE("jobs: FNV-1a 64 matches its reference values; job hashes follow config and repeat", "[jobs]") {
+TEST_CASE("jobs: FNV-1a 64 matches its reference values, and job hashes follow config and repeat", "[jobs]") {
   CHECK(hex64(fnv1a64("")) == "cbf29ce484222325");
   CHECK(hex64(fnv1a64("a")) == "af63dc4c8601ec8c");
   CHECK(hex64(fnv1a64("foobar")) == "85944171f73967e8");
@@ -299,7 +299,8 @@ TEST_CASE("jobs: SIGINT stops a sweep at a job boundary with exit 130, keeps fin
   fs::remove_all(d);
 }
 
-TEST_CASE("jobs: a second SIGINT quits at once; train on SIGTERM exits 130 and writes no result", "[jobs][signals]") {
+TEST_CASE("jobs: a second SIGINT quits at once, and train on SIGTERM exits 130 and writes no result",
+          "[jobs][signals]") {
   const fs::path d = temp_dir("second");
   // one evaluation point at the end: the first SIGINT alone would wait for the whole job
   std::ofstream(d / "s.json")
