@@ -4,7 +4,8 @@
 #   scripts/install-deps.sh --report also gnuplot-nox, for the figures of `pgbench report`
 #   scripts/install-deps.sh --test   also clang and its fuzzer runtime, for the fuzz targets
 set -euo pipefail
-pkgs=(build-essential cmake git clang-format libeigen3-dev libcli11-dev nlohmann-json3-dev libspdlog-dev catch2)
+pkgs=(build-essential cmake git clang-format libeigen3-dev libcli11-dev nlohmann-json3-dev libspdlog-dev catch2
+      parallel)  # parallel: tests/cluster/run.sh (the Slurm packages are installed by that script)
 [[ "${1:-}" == "--report" ]] && pkgs+=(gnuplot-nox)
 [[ "${1:-}" == "--test" ]] && pkgs+=(clang libclang-rt-14-dev)
 missing=()
