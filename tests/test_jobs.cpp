@@ -200,6 +200,8 @@ TEST_CASE("jobs: a run read back from its job file is bit-identical, non-finite 
   CHECK_FALSE(read_job_file(d / "3.json", why));
   CHECK_FALSE(read_job_file(d / "4.json", why));
   CHECK(is_temporary_name("1.json.tmp.1234"));
+  CHECK(is_temporary_name("1.json.tmp.1234.7"));  // write_output: pid and counter
+  CHECK_FALSE(is_temporary_name("1.json.tmp..7"));
   CHECK_FALSE(is_temporary_name("1.json"));
   CHECK_FALSE(is_temporary_name("a.tmp.x"));
   std::ofstream(d / "5.json.tmp.99") << "{";

@@ -156,9 +156,10 @@ std::optional<JobRecord> read_job_file(const std::filesystem::path& path, std::s
 bool is_temporary_name(const std::string& filename) {
   const auto pos = filename.rfind(".tmp.");
   if (pos == std::string::npos || pos + 5 >= filename.size()) return false;
+  // "<pid>.<n>": digits and dots (write_output's counter), starting with a digit
   for (std::size_t i = pos + 5; i < filename.size(); ++i)
-    if (filename[i] < '0' || filename[i] > '9') return false;
-  return true;
+    if ((filename[i] < '0' || filename[i] > '9') && filename[i] != '.') return false;
+  return filename[pos + 5] != '.';
 }
 
 std::size_t remove_stale_temporaries(const std::filesystem::path& dir, std::chrono::seconds age) {

@@ -50,9 +50,9 @@ std::optional<JobRecord> read_job_file(const std::filesystem::path& path, std::s
 Json run_to_json(const RunResult& r);
 RunResult run_from_json(const Json& j);
 
-// True for the name of a temporary file of write_output ("<name>.tmp.<pid>").
+// True for the name of a temporary file of write_output ("<name>.tmp.<pid>.<n>").
 bool is_temporary_name(const std::string& filename);
-// Removes temporary files (`*.tmp.<pid>`) below `dir` (two levels) last modified more than
+// Removes temporary files (`*.tmp.<pid>.<n>`) below `dir` (two levels) last modified more than
 // `age` ago: what a killed run left. Younger ones may belong to a live writer and are left.
 // Returns how many were removed.
 std::size_t remove_stale_temporaries(const std::filesystem::path& dir, std::chrono::seconds age);
