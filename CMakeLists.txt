@@ -33,6 +33,10 @@ set(PGBENCH_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conve
 if(PGBENCH_WERROR)
   list(APPEND PGBENCH_WARNINGS -Werror)
 endif()
+# No contraction of a*b+c into FMA anywhere: GCC contracts by default in C++, which would make
+# the AVX2/AVX-512 clones of the plant kernel round differently from the portable one, and
+# results depend on the machine's instruction set.
+add_compile_options(-ffp-contract=off)
 if(PGBENCH_SANITIZE)
   string(REPLACE ";" "," _san "${PGBENCH_SANITIZE}")
   add_compile_options(-fsanitize=${_san} -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -73,6 +73,7 @@ Config changed_config() {
   c.plant.gravity = 9.0;
   c.plant.dt = 0.01;
   c.plant.rk4_substeps = 4;
+  c.plant.kernel = "scalar";
   c.plant.clip_force = false;
   c.plant.force_limit = 12.0;
   c.plant.fail_angle = 0.8;

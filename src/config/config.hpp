@@ -19,6 +19,7 @@ struct PlantConfig {
   double gravity = 9.81;                                        // m/s^2
   double dt = 0.02;                                             // s, control interval
   int rk4_substeps = 1;                                         // RK4 steps per control interval
+  std::string kernel = "batched";                               // batched (vectorised) | scalar (reference)
   bool clip_force = true;                                       // false: the force is unbounded
   double force_limit = 10.0;                                    // N, |F| <= force_limit when clip_force
   double fail_angle = 0.7;                                      // rad, failure when |angle| > fail_angle
@@ -138,6 +139,9 @@ void describe(PlantConfig& c, V& v) {
   v.field("dt", c.dt, "s", "control interval; the force is held constant over it", Range::positive());
   v.field("rk4_substeps", c.rk4_substeps, "1", "fourth-order Runge-Kutta steps per control interval",
           Range::closed(1, 1000000));
+  v.choice("kernel", c.kernel, {"batched", "scalar"},
+           "plant integrator: `batched` steps episodes together in vectorised code with a polynomial sin/cos; "
+           "`scalar` is the reference, one episode at a time with std::sin/std::cos (docs/performance.md)");
   v.flag("clip_force", c.clip_force,
          "clip the applied force to [-force_limit, force_limit]; false: unbounded (Figure 5)");
   v.field("force_limit", c.force_limit, "N", "force bound when clip_force is true", Range::positive());

@@ -2,61 +2,147 @@
 
 namespace pgbench {
 
+namespace {
+
+// The episodes of a batch as lanes in structure-of-arrays form. The running episodes are kept
+// packed in lanes [0, running): when one ends, the last running lane moves into its place, so
+// the plant always steps a dense prefix with every lane busy. Lanes never interact, so the
+// packing order changes no result.
+struct Lanes {
+  BatchState s;
+  std::vector<double> g0, g1, g2, g3, sigma, action, force, reward, ret;
+  std::vector<Region> region;
+  std::vector<std::size_t> episode;  // the spec (and output) index of each lane
+  std::vector<Rng> explore, noise;
+
+  explicit Lanes(std::size_t n)
+      : s(n),
+        g0(n),
+        g1(n),
+        g2(n),
+        g3(n),
+        sigma(n),
+        action(n),
+        force(n),
+        reward(n),
+        ret(n, 0.0),
+        region(n),
+        episode(n) {}
+
+  // lane j takes over lane i's episode
+  void move(std::size_t i, std::size_t j) {
+    s.set(j, s.get(i));
+    g0[j] = g0[i];
+    g1[j] = g1[i];
+    g2[j] = g2[i];
+    g3[j] = g3[i];
+    sigma[j] = sigma[i];
+    action[j] = action[i];
+    force[j] = force[i];
+    reward[j] = reward[i];
+    ret[j] = ret[i];
+    region[j] = region[i];
+    episode[j] = episode[i];
+    if (!explore.empty()) explore[j] = explore[i];
+    if (!noise.empty()) noise[j] = noise[i];
+  }
+};
+
+// u_i = theta_i^T x_i, term by term as policy_mean
+__attribute__((target_clones("avx512f", "avx2", "default"))) void policy_lanes(
+    std::size_t n, const double* __restrict g0, const double* __restrict g1, const double* __restrict g2,
+    const double* __restrict g3, const double* __restrict a, const double* __restrict w, const double* __restrict p,
+    const double* __restrict v, double* __restrict u) {
+  for (std::size_t i = 0; i < n; ++i) u[i] = g0[i] * a[i] + g1[i] * w[i] + g2[i] * p[i] + g3[i] * v[i];
+}
+
+// r_i = step_reward(region_i, t, N), ret_i += r_i; returns the number of failed lanes
+__attribute__((target_clones("avx512f", "avx2", "default"))) std::size_t reward_lanes(
+    std::size_t n, const Region* __restrict region, double penalty, double* __restrict reward, double* __restrict ret) {
+  std::size_t failures = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Region r = region[i];
+    reward[i] = r == Region::kFailed ? penalty : (r == Region::kTarget ? 0.0 : -1.0);
+    ret[i] += reward[i];
+    failures += r == Region::kFailed ? 1U : 0U;
+  }
+  return failures;
+}
+
+}  // namespace
+
 void rollout(const Plant& plant, std::span<const EpisodeSpec> specs, int steps, bool record,
              std::vector<Trajectory>& out) {
   const std::size_t n = specs.size();
   out.assign(n, Trajectory{});
-  BatchState s(n);
-  std::vector<Rng> explore, noise;
-  explore.reserve(n);
-  noise.reserve(n);
-  std::vector<std::uint8_t> active(n, 1);
-  std::vector<double> force(n, 0.0), action(n, 0.0);
+  Lanes l(n);
+  bool stochastic = false;
+  for (const auto& e : specs) stochastic = stochastic || e.sigma > 0.0;
+  if (stochastic) l.explore.reserve(n);
+  if (plant.noisy()) l.noise.reserve(n);
   const auto cap = static_cast<std::size_t>(steps);
   for (std::size_t i = 0; i < n; ++i) {
-    s.set(i, specs[i].start);
-    explore.emplace_back(specs[i].policy_seed);
-    noise.emplace_back(specs[i].plant_seed);
+    const EpisodeSpec& e = specs[i];
+    l.s.set(i, e.start);
+    l.g0[i] = e.gains[0];
+    l.g1[i] = e.gains[1];
+    l.g2[i] = e.gains[2];
+    l.g3[i] = e.gains[3];
+    l.sigma[i] = e.sigma;
+    l.episode[i] = i;
+    if (stochastic) l.explore.emplace_back(e.policy_seed);
+    if (plant.noisy()) l.noise.emplace_back(e.plant_seed);
     if (record) {
       out[i].states.reserve(cap + 1);
       out[i].actions.reserve(cap);
       out[i].forces.reserve(cap);
       out[i].rewards.reserve(cap);
-      out[i].states.push_back(specs[i].start);
+      out[i].states.push_back(e.start);
     }
   }
   std::size_t running = n;
-  for (int t = 0; t < steps && running > 0; ++t) {
-    // actions of all running episodes
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!active[i]) continue;
-      const double mean = policy_mean(specs[i].gains, s.get(i));
-      action[i] = specs[i].sigma > 0.0 ? mean + specs[i].sigma * explore[i].normal() : mean;
-      force[i] = plant.applied_force(action[i]);
-    }
-    // one control interval for the whole batch
-    plant.step(s, force.data(), active.data(), noise.data());
+  int t = 0;
+  for (; t < steps && running > 0; ++t) {
+    // actions: u = theta^T x (+ sigma eps)
+    policy_lanes(running, l.g0.data(), l.g1.data(), l.g2.data(), l.g3.data(), l.s.angle.data(), l.s.omega.data(),
+                 l.s.pos.data(), l.s.vel.data(), l.action.data());
+    if (stochastic)
+      for (std::size_t i = 0; i < running; ++i)
+        if (l.sigma[i] > 0.0) l.action[i] = l.action[i] + l.sigma[i] * l.explore[i].normal();
+    plant.applied_force_lanes(l.action.data(), l.force.data(), running);
+    // one control interval for the running lanes
+    plant.step_lanes(l.s, running, l.force.data(), l.noise.empty() ? nullptr : l.noise.data());
     // rewards, judged on the state after the step
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!active[i]) continue;
-      const State x = s.get(i);
-      const Region region = plant.judge(x);
-      const double r = step_reward(region, t, steps);
-      Trajectory& tr = out[i];
-      tr.ret += r;
+    plant.judge_lanes(l.s, running, l.region.data());
+    std::size_t failures =
+        reward_lanes(running, l.region.data(), step_reward(Region::kFailed, t, steps), l.reward.data(), l.ret.data());
+    if (record)
+      for (std::size_t i = 0; i < running; ++i) {
+        Trajectory& tr = out[l.episode[i]];
+        tr.states.push_back(l.s.get(i));
+        tr.actions.push_back(l.action[i]);
+        tr.forces.push_back(l.force[i]);
+        tr.rewards.push_back(l.reward[i]);
+      }
+    // finished episodes leave; the last running lane fills the gap
+    for (std::size_t i = 0; failures > 0 && i < running;) {
+      if (l.region[i] != Region::kFailed) {
+        ++i;
+        continue;
+      }
+      Trajectory& tr = out[l.episode[i]];
+      tr.failed = true;
       tr.length = t + 1;
-      if (record) {
-        tr.states.push_back(x);
-        tr.actions.push_back(action[i]);
-        tr.forces.push_back(force[i]);
-        tr.rewards.push_back(r);
-      }
-      if (region == Region::kFailed) {
-        tr.failed = true;
-        active[i] = 0;
-        --running;
-      }
+      tr.ret = l.ret[i];
+      --failures;
+      --running;
+      if (i != running) l.move(running, i);
     }
+  }
+  for (std::size_t i = 0; i < running; ++i) {
+    Trajectory& tr = out[l.episode[i]];
+    tr.length = t;
+    tr.ret = l.ret[i];
   }
 }
 

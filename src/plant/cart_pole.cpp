@@ -49,17 +49,78 @@ double cart_pole_energy(const PlantConfig& p, const State& x) {
   return kinetic + p.mass_pole * p.gravity * l * std::cos(th);
 }
 
-void CartPole::step(BatchState& s, const double* force, const std::uint8_t* active, Rng* noise) const {
-  const std::size_t n = s.size();
-  const bool add_noise = p_.noise_level > 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!active[i]) continue;
-    State x = cart_pole_interval(p_, s.get(i), force[i]);
-    // noisy plant: x(t+1) = f(x(t), u(t)) + xi, xi_k ~ N(0, (noise_level * s_k)^2)
-    if (add_noise)
-      for (std::size_t k = 0; k < 4; ++k) x[k] += p_.noise_level * p_.noise_std_factors[k] * noise[i].normal();
-    s.set(i, x);
+void CartPole::add_noise(BatchState& s, std::size_t i, Rng& noise) const {
+  // noisy plant: x(t+1) = f(x(t), u(t)) + xi, xi_k ~ N(0, (noise_level * s_k)^2)
+  const auto& f = p_.noise_std_factors;
+  s.angle[i] += p_.noise_level * f[0] * noise.normal();
+  s.omega[i] += p_.noise_level * f[1] * noise.normal();
+  s.pos[i] += p_.noise_level * f[2] * noise.normal();
+  s.vel[i] += p_.noise_level * f[3] * noise.normal();
+}
+
+void CartPole::step_lanes(BatchState& s, std::size_t n, const double* force, Rng* noise) const {
+  if (scalar_) {
+    for (std::size_t i = 0; i < n; ++i) s.set(i, cart_pole_interval(p_, s.get(i), force[i]));
+  } else {
+    cart_pole_step_lanes(p_, n, s.angle.data(), s.omega.data(), s.pos.data(), s.vel.data(), force);
   }
+  if (noisy())
+    for (std::size_t i = 0; i < n; ++i) add_noise(s, i, noise[i]);
+}
+
+void CartPole::step(BatchState& s, const double* force, const std::uint8_t* active, Rng* noise) const {
+  // gathers the active episodes into a dense batch, steps it and scatters it back
+  std::vector<std::size_t> lanes;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (active[i]) lanes.push_back(i);
+  BatchState d(lanes.size());
+  std::vector<double> f(lanes.size());
+  std::vector<Rng> rngs;
+  rngs.reserve(noisy() ? lanes.size() : 0);
+  for (std::size_t j = 0; j < lanes.size(); ++j) {
+    d.set(j, s.get(lanes[j]));
+    f[j] = force[lanes[j]];
+    if (noisy()) rngs.push_back(noise[lanes[j]]);
+  }
+  step_lanes(d, lanes.size(), f.data(), rngs.data());
+  for (std::size_t j = 0; j < lanes.size(); ++j) {
+    s.set(lanes[j], d.get(j));
+    if (noisy()) noise[lanes[j]] = rngs[j];
+  }
+}
+
+namespace {
+// The per-lane loops of CartPole in free functions, cloned per instruction set like the kernel.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void clamp_lanes(const double* __restrict u,
+                                                                              double* __restrict f, std::size_t n,
+                                                                              double lo, double hi) {
+  for (std::size_t i = 0; i < n; ++i) f[i] = u[i] < lo ? lo : (hi < u[i] ? hi : u[i]);  // std::clamp
+}
+
+__attribute__((target_clones("avx512f", "avx2", "default"))) void judge_loop(const double* __restrict angle,
+                                                                             const double* __restrict pos,
+                                                                             std::size_t n, double fa, double fp,
+                                                                             double ta, double tp,
+                                                                             Region* __restrict out) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = std::abs(angle[i]), q = std::abs(pos[i]);
+    const bool failed = !(a <= fa) | !(q <= fp);  // as judge(): a non-finite state fails
+    const bool target = (a <= ta) & (q <= tp);
+    out[i] = failed ? Region::kFailed : (target ? Region::kTarget : Region::kOther);
+  }
+}
+}  // namespace
+
+void CartPole::applied_force_lanes(const double* u, double* f, std::size_t n) const {
+  if (p_.clip_force)
+    clamp_lanes(u, f, n, -p_.force_limit, p_.force_limit);
+  else
+    std::copy(u, u + n, f);
+}
+
+void CartPole::judge_lanes(const BatchState& s, std::size_t n, Region* out) const {
+  judge_loop(s.angle.data(), s.pos.data(), n, p_.fail_angle, p_.fail_position, p_.target_angle, p_.target_position,
+             out);
 }
 
 double CartPole::applied_force(double u) const {

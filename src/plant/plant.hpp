@@ -1,6 +1,7 @@
 #pragma once
 // The plant interface: a batch of episodes stepped in lockstep, in structure-of-arrays form.
 // A plant knows nothing of learning; policies, rewards over time and threading live outside.
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -41,7 +42,29 @@ class Plant {
   virtual double applied_force(double u) const = 0;
   virtual Region judge(const State& x) const = 0;
   virtual bool noisy() const = 0;
+
+  // Batched forms of the above for the dense prefix [0, n) of a batch, every lane running: the
+  // hot path of rollout, which keeps its running episodes packed at the front. The defaults
+  // loop over the per-episode forms; CartPole overrides them with vectorised loops.
+  // step_lanes: one control interval under force[i], then plant noise from noise[i].
+  virtual void step_lanes(BatchState& s, std::size_t n, const double* force, Rng* noise) const;
+  // f[i] = applied_force(u[i])
+  virtual void applied_force_lanes(const double* u, double* f, std::size_t n) const;
+  // out[i] = judge(s.get(i))
+  virtual void judge_lanes(const BatchState& s, std::size_t n, Region* out) const;
 };
+
+inline void Plant::step_lanes(BatchState& s, std::size_t n, const double* force, Rng* noise) const {
+  std::vector<std::uint8_t> active(s.size(), 0);
+  std::fill(active.begin(), active.begin() + static_cast<std::ptrdiff_t>(n), std::uint8_t{1});
+  step(s, force, active.data(), noise);
+}
+inline void Plant::applied_force_lanes(const double* u, double* f, std::size_t n) const {
+  for (std::size_t i = 0; i < n; ++i) f[i] = applied_force(u[i]);
+}
+inline void Plant::judge_lanes(const BatchState& s, std::size_t n, Region* out) const {
+  for (std::size_t i = 0; i < n; ++i) out[i] = judge(s.get(i));
+}
 
 // The reward of a step t (0-based) of an N-step episode whose resulting state lies in `region`:
 // -2 (N - t) on failure (the episode then stops), 0 in the target, -1 otherwise.
