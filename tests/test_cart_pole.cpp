@@ -350,13 +350,20 @@ TEST_CASE("cart_pole: deterministic step equals cart_pole_interval", "[cart_pole
   plant.step(s, force.data(), active.data(), noise.data());
   for (std::size_t i = 0; i < n; ++i) {
     INFO("episode " << i);
-    if (active[i])
-      CHECK(s.get(i) == pgbench::cart_pole_interval(p, x0[i], force[i]));
+    if (active[i])  // the batched kernel: to a few ulp (tests/test_batch_kernel.cpp)
+      CHECK(max_abs_diff(s.get(i), pgbench::cart_pole_interval(p, x0[i], force[i])) < 1e-14);
     else
       CHECK(s.get(i) == x0[i]);  // inactive episodes are left alone
   }
   // the plant-noise streams were not consumed by the deterministic plant
   for (std::size_t i = 0; i < n; ++i) CHECK(noise[i].next_u64() == pgbench::Rng(i + 1).next_u64());
+  // the scalar reference kernel is cart_pole_interval exactly
+  p.kernel = "scalar";
+  const CartPole reference{p};
+  for (std::size_t i = 0; i < n; ++i) s.set(i, x0[i]);
+  reference.step(s, force.data(), active.data(), noise.data());
+  for (std::size_t i = 0; i < n; ++i)
+    CHECK(s.get(i) == (active[i] ? pgbench::cart_pole_interval(p, x0[i], force[i]) : x0[i]));
 }
 
 TEST_CASE("cart_pole: plant noise has std noise_level * s_i per component", "[cart_pole]") {

@@ -87,7 +87,9 @@ TEST_CASE("rollout: a stabilising controller runs the full episode into the targ
   // the deterministic policy applies exactly its mean, and the plant follows the RK4 model
   for (std::size_t t = 0; t < 5; ++t) {
     CHECK(tr.actions[t] == pgbench::policy_mean(kStabilising, tr.states[t]));
-    CHECK(tr.states[t + 1] == pgbench::cart_pole_interval(p, tr.states[t], tr.forces[t]));
+    // the batched kernel agrees with the scalar reference to a few ulp (tests/test_batch_kernel.cpp)
+    const State ref = pgbench::cart_pole_interval(p, tr.states[t], tr.forces[t]);
+    for (std::size_t k = 0; k < 4; ++k) CHECK(tr.states[t + 1][k] == Approx(ref[k]).margin(1e-14));
   }
 }
 

@@ -1,6 +1,8 @@
 #include "experiment/learn.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 
 #include "core/rng.hpp"
 #include "estimators/estimator.hpp"
@@ -10,6 +12,14 @@
 #include "registry.hpp"
 
 namespace pgbench {
+
+namespace {
+bool bitwise_equal(const Vec4& a, const Vec4& b) {
+  for (int i = 0; i < 4; ++i)
+    if (std::bit_cast<std::uint64_t>(a[i]) != std::bit_cast<std::uint64_t>(b[i])) return false;
+  return true;
+}
+}  // namespace
 
 std::uint64_t repeat_seed(std::uint64_t root, std::uint64_t repeat) { return derive_seed(root, {repeat}); }
 
@@ -52,6 +62,12 @@ RunResult run_learning(const Config& cfg, int repeat, std::atomic<std::int64_t>*
   const TestSet test = make_test_set(cfg.protocol, rep);
   const int per_update = estimator->episodes();
   std::vector<Trajectory> batch;
+  // the last evaluation: a test cost is a pure function of the gains, since the starts and the
+  // test noise streams are fixed per repeat, so unchanged gains (a diverged run, a zero step)
+  // reuse it exactly
+  bool have_last = false;
+  Vec4 last_gains = Vec4::Zero();
+  double last_cost = 0.0;
   int used = 0;
   int update = 0;
   for (int point : evaluation_points(cfg.protocol)) {
@@ -72,10 +88,18 @@ RunResult run_learning(const Config& cfg, int repeat, std::atomic<std::int64_t>*
       }
     }
     // a non-finite controller counts as failing at the first step of every test episode
-    const double cost = params.allFinite() ? evaluate_controller(*plant, gains_of(params), test.starts,
-                                                                 test.noise_seeds, cfg.protocol.test_steps)
-                                                 .mean_cost
-                                           : step_reward(Region::kFailed, 0, cfg.protocol.test_steps);
+    double cost = step_reward(Region::kFailed, 0, cfg.protocol.test_steps);
+    if (params.allFinite()) {
+      const Vec4 gains = gains_of(params);
+      if (have_last && bitwise_equal(gains, last_gains)) {
+        cost = last_cost;
+      } else {
+        cost = evaluate_controller(*plant, gains, test.starts, test.noise_seeds, cfg.protocol.test_steps).mean_cost;
+        have_last = true;
+        last_gains = gains;
+        last_cost = cost;
+      }
+    }
     r.eval_episodes.push_back(point);
     r.eval_costs.push_back(cost);
   }

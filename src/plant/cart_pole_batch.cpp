@@ -77,10 +77,13 @@ constexpr std::size_t kPad = 8;  // lanes of the widest vector (AVX-512)
 // One RK4 step for lanes [0, n), n <= kChunk, in place. The lanes are copied into local
 // arrays padded to a multiple of kPad, so that the vector loop has no scalar remainder; lanes
 // whose angle left the polynomial's range are redone with the scalar fallback.
-__attribute__((target_clones("avx512f", "avx2", "default"))) void rk4_chunk(const Consts& kc, std::size_t n,
-                                                                            double* __restrict a, double* __restrict w,
-                                                                            double* __restrict p, double* __restrict v,
-                                                                            const double* __restrict f) {
+// GCC cannot see that the padded loop writes a1..v1 up to n >= the copied range
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+// (no-tree-loop-distribute-patterns: the copies stay loops, not memcpy calls for a few lanes)
+__attribute__((target_clones("avx512f", "avx2", "default"), optimize("no-tree-loop-distribute-patterns"))) void
+rk4_chunk(const Consts& kc, std::size_t n, double* __restrict a, double* __restrict w, double* __restrict p,
+          double* __restrict v, const double* __restrict f) {
   const Consts k = kc;
   alignas(64) double a0[kChunk], w0[kChunk], p0[kChunk], v0[kChunk], f0[kChunk];
   alignas(64) double a1[kChunk], w1[kChunk], p1[kChunk], v1[kChunk];
@@ -117,11 +120,14 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void rk4_chunk(cons
       v1[i] = dx;
     }
   }
-  std::copy(a1, a1 + n, a);
-  std::copy(w1, w1 + n, w);
-  std::copy(p1, p1 + n, p);
-  std::copy(v1, v1 + n, v);
+  for (std::size_t i = 0; i < n; ++i) {
+    a[i] = a1[i];
+    w[i] = w1[i];
+    p[i] = p1[i];
+    v[i] = v1[i];
+  }
 }
+#pragma GCC diagnostic pop
 
 }  // namespace
 

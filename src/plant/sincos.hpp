@@ -39,6 +39,7 @@ inline constexpr double kSinCosMax = 0x1.0p19;  // |x| up to which sincos_poly i
   const bool odd = (quadrant & 1) != 0;
   const double s0 = odd ? pc : ps, c0 = odd ? ps : pc;
   s = std::bit_cast<double>(std::bit_cast<std::uint64_t>(s0) ^ ((quadrant & 2) << 62));
+  s = x == 0.0 ? x : s;  // sin(-0) = -0
   c = std::bit_cast<double>(std::bit_cast<std::uint64_t>(c0) ^ (((quadrant + 1) & 2) << 62));
 }
 
