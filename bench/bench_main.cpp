@@ -2,11 +2,18 @@
 // the wall time of a reference sweep on 1 and 2 threads, with the ratios, all in one run
 // (prints, never asserts). Ratios between lines of one run are what to compare; absolute
 // numbers depend on the machine and its load. docs/performance.md has the figures.
-//   pgbench_bench [--quick] [--sweep FILE]
+//   pgbench_bench [--quick] [--sweep FILE] [--set key=value]...
+// The reference sweep is FILE (default presets/ci-sweep.json) with the --set overrides (default
+// protocol.repeats=4 and protocol.episodes=2000: 36 jobs), run with the batched kernel on 1 and 2
+// threads and with the scalar kernel on 1 thread.
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "config/config.hpp"
@@ -23,19 +30,28 @@ namespace {
 
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
-// Runs f (one unit of work) until at least min_seconds have passed; returns seconds per unit.
-template <class F>
-double per_call(F&& f, double min_seconds) {
-  f();  // warm-up
-  int calls = 0;
-  const double t0 = now();
-  double t = t0;
-  while (t - t0 < min_seconds) {
-    f();
-    ++calls;
-    t = now();
+// Seconds per call of a and of b: the best of `rounds` rounds, each at least min_seconds per
+// side, alternating a and b, so that both see the same load of a shared machine.
+template <class A, class B>
+std::pair<double, double> per_call(A&& a, B&& b, double min_seconds, int rounds = 5) {
+  auto one = [&](auto&& f) {
+    f();  // warm-up
+    int calls = 0;
+    const double t0 = now();
+    double t = t0;
+    while (t - t0 < min_seconds) {
+      f();
+      ++calls;
+      t = now();
+    }
+    return (t - t0) / calls;
+  };
+  double best_a = 1e300, best_b = 1e300;
+  for (int r = 0; r < rounds; ++r) {
+    best_a = std::min(best_a, one(a));
+    best_b = std::min(best_b, one(b));
   }
-  return (t - t0) / calls;
+  return {best_a, best_b};
 }
 
 double sink = 0.0;
@@ -50,18 +66,22 @@ void line(const char* what, double scalar_rate, double batched_rate) {
 int main(int argc, char** argv) {
   bool quick = false;
   std::string sweep_file = std::string(PGBENCH_SOURCE_DIR) + "/presets/ci-sweep.json";
+  std::vector<std::string> sets;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) quick = true;
     if (std::strcmp(argv[i], "--sweep") == 0 && i + 1 < argc) sweep_file = argv[++i];
+    if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) sets.emplace_back(argv[++i]);
   }
-  const double min_s = quick ? 0.1 : 0.5;
+  if (sets.empty()) sets = {"protocol.repeats=4", "protocol.episodes=2000"};
+  spdlog::set_level(spdlog::level::warn);  // no per-experiment log lines from the sweeps
+  const double min_s = quick ? 0.05 : 0.2;
   Config cfg;
   PlantConfig scalar_cfg = cfg.plant;
   scalar_cfg.kernel = "scalar";
   const CartPole batched(cfg.plant), scalar(scalar_cfg);
   const Vec4 gains(30.61, 7.77, 0.45, 1.72);
   const TestSet test = make_test_set(cfg.protocol, 0);
-  std::printf("episode-steps per second, per core (one thread)\n");
+  std::printf("episode-steps per second, per core (one thread); best of 5 alternating rounds\n");
 
   // 1. the plant kernel alone: 32 lanes x 100 control intervals under a fixed force pattern
   for (std::size_t lanes : {std::size_t{32}, std::size_t{50}}) {
@@ -73,15 +93,13 @@ int main(int argc, char** argv) {
       force[i] = 0.1 * static_cast<double>(i % 7) - 0.3;
     }
     const double work = static_cast<double>(lanes) * steps;
-    const double ts = per_call(
+    const auto [ts, tb] = per_call(
         [&] {
           BatchState s = s0;
           for (int t = 0; t < steps; ++t)
             for (std::size_t i = 0; i < lanes; ++i) s.set(i, cart_pole_interval(cfg.plant, s.get(i), force[i]));
           sink += s.angle[0];
         },
-        min_s);
-    const double tb = per_call(
         [&] {
           BatchState s = s0;
           for (int t = 0; t < steps; ++t)
@@ -101,8 +119,8 @@ int main(int argc, char** argv) {
       return [&] { sink += evaluate_controller(plant, gains, test.starts, {}, 500).mean_cost; };
     };
     const double work = 50.0 * 500.0;
-    line("evaluation 50x500, stabilising gains", work / per_call(eval(scalar), min_s),
-         work / per_call(eval(batched), min_s));
+    const auto [ts, tb] = per_call(eval(scalar), eval(batched), min_s);
+    line("evaluation 50x500, stabilising gains", work / ts, work / tb);
   }
 
   // 3. a recorded training batch: 10 episodes x 200 steps, stochastic policy
@@ -122,8 +140,43 @@ int main(int argc, char** argv) {
       };
     };
     const double work = 10.0 * 200.0;
-    line("training batch 10x200, recorded, sigma 1", work / per_call(batch(scalar), min_s),
-         work / per_call(batch(batched), min_s));
+    const auto [ts, tb] = per_call(batch(scalar), batch(batched), min_s);
+    line("training batch 10x200, recorded, sigma 1", work / ts, work / tb);
+  }
+  // 4. the reference sweep: wall time on 1 and 2 threads (batched) and on 1 thread (scalar)
+  {
+    auto sweep = [&](const std::string& kernel) {
+      std::vector<std::string> all = sets;
+      all.push_back("plant.kernel=" + kernel);
+      std::vector<std::string> plain;
+      std::vector<SweepAxis> axes;
+      split_sets(all, plain, axes);
+      return expand_sweep(sweep_file, "", plain, axes, [](Config&) {});
+    };
+    const auto fast = sweep("batched"), slow = sweep("scalar");
+    std::size_t jobs = 0;
+    for (const auto& e : fast) jobs += static_cast<std::size_t>(e.config.protocol.repeats);
+    // best of `rounds` alternating runs on 1 and 2 threads; the scalar sweep once
+    const int rounds = quick ? 1 : 3;
+    std::string summary1, summary2, summary_scalar;
+    double t1 = 1e300, t2 = 1e300;
+    for (int r = 0; r < rounds; ++r) {
+      double t0 = now();
+      summary1 = sweep_summary_csv(fast, run_sweep(fast, 1, nullptr));
+      t1 = std::min(t1, now() - t0);
+      t0 = now();
+      summary2 = sweep_summary_csv(fast, run_sweep(fast, 2, nullptr));
+      t2 = std::min(t2, now() - t0);
+    }
+    const double t0 = now();
+    summary_scalar = sweep_summary_csv(slow, run_sweep(slow, 1, nullptr));
+    const double t_scalar = now() - t0;
+    std::printf("reference sweep %s (%zu experiments, %zu jobs):\n", sweep_file.c_str(), fast.size(), jobs);
+    std::printf("  batched, 1 thread  %8.3f s\n", t1);
+    std::printf("  batched, 2 threads %8.3f s   speed-up 1 -> 2 threads %.2fx   same results: %s\n", t2, t1 / t2,
+                summary1 == summary2 ? "yes" : "NO");
+    std::printf("  scalar,  1 thread  %8.3f s   batched is %.2fx faster   same summary: %s\n", t_scalar, t_scalar / t1,
+                summary1 == summary_scalar ? "yes" : "no (see docs/performance.md)");
   }
   std::printf("(checksum %.6g)\n", sink);
   return 0;

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates docs/reproduction.md and docs/figures/ from scratch: every experiment of the paper
-# (presets/paper/sweep.json, 20 repeats x 50,000 episodes), then the report. About 30 minutes
-# on 2 cores. Results go to results/paper/ (not committed).
+# (presets/paper/sweep.json, 20 repeats x 50,000 episodes), then the report. 833 s of CPU time,
+# about 7 minutes on 2 idle cores (docs/performance.md). Results go to results/paper/ (not
+# committed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh --report
