@@ -1,5 +1,7 @@
 #include "experiment/rollout.hpp"
 
+#include "plant/simd.hpp"
+
 namespace pgbench {
 
 namespace {
@@ -49,16 +51,16 @@ struct Lanes {
 };
 
 // u_i = theta_i^T x_i, term by term as policy_mean
-__attribute__((target_clones("avx512f", "avx2", "default"))) void policy_lanes(
-    std::size_t n, const double* __restrict g0, const double* __restrict g1, const double* __restrict g2,
-    const double* __restrict g3, const double* __restrict a, const double* __restrict w, const double* __restrict p,
-    const double* __restrict v, double* __restrict u) {
+PGBENCH_SIMD_CLONES void policy_lanes(std::size_t n, const double* __restrict g0, const double* __restrict g1,
+                                      const double* __restrict g2, const double* __restrict g3,
+                                      const double* __restrict a, const double* __restrict w,
+                                      const double* __restrict p, const double* __restrict v, double* __restrict u) {
   for (std::size_t i = 0; i < n; ++i) u[i] = g0[i] * a[i] + g1[i] * w[i] + g2[i] * p[i] + g3[i] * v[i];
 }
 
 // r_i = step_reward(region_i, t, N), ret_i += r_i; returns the number of failed lanes
-__attribute__((target_clones("avx512f", "avx2", "default"))) std::size_t reward_lanes(
-    std::size_t n, const Region* __restrict region, double penalty, double* __restrict reward, double* __restrict ret) {
+PGBENCH_SIMD_CLONES std::size_t reward_lanes(std::size_t n, const Region* __restrict region, double penalty,
+                                             double* __restrict reward, double* __restrict ret) {
   std::size_t failures = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const Region r = region[i];

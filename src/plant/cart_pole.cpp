@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "plant/simd.hpp"
+
 namespace pgbench {
 
 State cart_pole_derivative(const PlantConfig& p, const State& x, double f) {
@@ -91,17 +93,13 @@ void CartPole::step(BatchState& s, const double* force, const std::uint8_t* acti
 
 namespace {
 // The per-lane loops of CartPole in free functions, cloned per instruction set like the kernel.
-__attribute__((target_clones("avx512f", "avx2", "default"))) void clamp_lanes(const double* __restrict u,
-                                                                              double* __restrict f, std::size_t n,
-                                                                              double lo, double hi) {
+PGBENCH_SIMD_CLONES void clamp_lanes(const double* __restrict u, double* __restrict f, std::size_t n, double lo,
+                                     double hi) {
   for (std::size_t i = 0; i < n; ++i) f[i] = u[i] < lo ? lo : (hi < u[i] ? hi : u[i]);  // std::clamp
 }
 
-__attribute__((target_clones("avx512f", "avx2", "default"))) void judge_loop(const double* __restrict angle,
-                                                                             const double* __restrict pos,
-                                                                             std::size_t n, double fa, double fp,
-                                                                             double ta, double tp,
-                                                                             Region* __restrict out) {
+PGBENCH_SIMD_CLONES void judge_loop(const double* __restrict angle, const double* __restrict pos, std::size_t n,
+                                    double fa, double fp, double ta, double tp, Region* __restrict out) {
   for (std::size_t i = 0; i < n; ++i) {
     const double a = std::abs(angle[i]), q = std::abs(pos[i]);
     const bool failed = !(a <= fa) | !(q <= fp);  // as judge(): a non-finite state fails

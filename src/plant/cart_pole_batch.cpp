@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "plant/cart_pole.hpp"
+#include "plant/simd.hpp"
 #include "plant/sincos.hpp"
 
 namespace pgbench {
@@ -81,9 +82,9 @@ constexpr std::size_t kPad = 8;  // lanes of the widest vector (AVX-512)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 // (no-tree-loop-distribute-patterns: the copies stay loops, not memcpy calls for a few lanes)
-__attribute__((target_clones("avx512f", "avx2", "default"), optimize("no-tree-loop-distribute-patterns"))) void
-rk4_chunk(const Consts& kc, std::size_t n, double* __restrict a, double* __restrict w, double* __restrict p,
-          double* __restrict v, const double* __restrict f) {
+PGBENCH_SIMD_CLONES __attribute__((optimize("no-tree-loop-distribute-patterns"))) void rk4_chunk(
+    const Consts& kc, std::size_t n, double* __restrict a, double* __restrict w, double* __restrict p,
+    double* __restrict v, const double* __restrict f) {
   const Consts k = kc;
   alignas(64) double a0[kChunk], w0[kChunk], p0[kChunk], v0[kChunk], f0[kChunk];
   alignas(64) double a1[kChunk], w1[kChunk], p1[kChunk], v1[kChunk];
