@@ -162,14 +162,14 @@ int main(int argc, char** argv) {
     double t1 = 1e300, t2 = 1e300;
     for (int r = 0; r < rounds; ++r) {
       double t0 = now();
-      summary1 = sweep_summary_csv(fast, run_sweep(fast, 1, nullptr));
+      summary1 = sweep_summary_csv(fast, run_sweep_in_memory(fast, 1));
       t1 = std::min(t1, now() - t0);
       t0 = now();
-      summary2 = sweep_summary_csv(fast, run_sweep(fast, 2, nullptr));
+      summary2 = sweep_summary_csv(fast, run_sweep_in_memory(fast, 2));
       t2 = std::min(t2, now() - t0);
     }
     const double t0 = now();
-    summary_scalar = sweep_summary_csv(slow, run_sweep(slow, 1, nullptr));
+    summary_scalar = sweep_summary_csv(slow, run_sweep_in_memory(slow, 1));
     const double t_scalar = now() - t0;
     std::printf("reference sweep %s (%zu experiments, %zu jobs):\n", sweep_file.c_str(), fast.size(), jobs);
     std::printf("  batched, 1 thread  %8.3f s\n", t1);

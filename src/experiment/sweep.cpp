@@ -362,6 +362,23 @@ std::size_t run_sweep_jobs(const std::vector<SweepExperiment>& experiments, cons
   return finished.load();
 }
 
+std::vector<TrainOutput> run_sweep_in_memory(const std::vector<SweepExperiment>& experiments, int threads) {
+  const auto jobs = sweep_jobs(experiments);
+  std::vector<std::vector<RunResult>> runs(experiments.size());
+  for (std::size_t e = 0; e < experiments.size(); ++e)
+    runs[e].resize(static_cast<std::size_t>(experiments[e].config.protocol.repeats));
+  parallel_for(jobs.size(), threads, [&](std::size_t j) {
+    const SweepJob& job = jobs[j];
+    runs[job.experiment][static_cast<std::size_t>(job.repeat)] =
+        run_learning(experiments[job.experiment].config, job.repeat);
+  });
+  std::vector<TrainOutput> out;
+  out.reserve(experiments.size());
+  for (std::size_t e = 0; e < experiments.size(); ++e)
+    out.push_back(aggregate_runs(experiments[e].config, std::move(runs[e])));
+  return out;
+}
+
 std::vector<TrainOutput> gather_sweep(const SweepManifest& m, const std::vector<fs::path>& dirs, double* job_seconds) {
   std::vector<std::string> missing, duplicate;
   std::vector<std::vector<RunResult>> runs(m.experiments.size());

@@ -83,6 +83,10 @@ std::size_t run_sweep_jobs(const std::vector<SweepExperiment>& experiments, cons
                            const std::filesystem::path& dir, const std::string& sweep_hash, const RunContext& ctx,
                            int threads, Progress* progress, const std::atomic<bool>* stop);
 
+// Runs every job in memory, without job files, and aggregates: the numbers a sweep writes
+// (used by pgbench_bench to time a reference sweep).
+std::vector<TrainOutput> run_sweep_in_memory(const std::vector<SweepExperiment>& experiments, int threads);
+
 // Gathers every job of `m` from the folders' job files. Throws ConfigError listing the
 // missing and duplicate jobs (found valid in more than one folder) when there are any.
 // `job_seconds` (if given) receives the sum of the jobs' wall times.
