@@ -419,3 +419,20 @@ TEST_CASE("config: invalid UTF-8 in a value is rejected with a ConfigError, not 
       pgbench::apply_json(pgbench::Json::parse("{\"init\": {\"gains\": [\"\\u00ff\", 1, 2, 3]}}"), cfg, "t"),
       pgbench::ConfigError);
 }
+
+TEST_CASE("config: the learning schedule is checked for learning runs only", "[config]") {
+  pgbench::Config cfg;
+  cfg.protocol.episodes_per_update = 7;  // eval_every 50 is not a multiple of 7
+  pgbench::resolve(cfg);
+  CHECK_THROWS_AS(pgbench::validate(cfg), pgbench::ConfigError);
+  CHECK_NOTHROW(pgbench::validate(cfg, pgbench::Use::kFixedController));  // estimate, evaluate
+  cfg.protocol.eval_every = 70;
+  cfg.protocol.episodes = 49980;  // 714 updates of 7; the end (49,980) is one more evaluation
+  CHECK_NOTHROW(pgbench::validate(cfg));
+  cfg.protocol.episodes = 49990;
+  CHECK_THROWS_AS(pgbench::validate(cfg), pgbench::ConfigError);
+  // the recorded batch bound holds for every use
+  cfg.protocol.episodes_per_update = 1000000;
+  cfg.protocol.train_steps = 10000000;
+  CHECK_THROWS_AS(pgbench::validate(cfg, pgbench::Use::kFixedController), pgbench::ConfigError);
+}

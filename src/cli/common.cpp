@@ -40,11 +40,11 @@ void add_config_options(CLI::App& app, ConfigOptions& o) {
       ->expected(1);
 }
 
-Config build_config(const ConfigOptions& o, const std::function<void(Config&)>& apply_flags) {
+Config build_config(const ConfigOptions& o, const std::function<void(Config&)>& apply_flags, Use use) {
   Config cfg = load_config(o.preset, o.sets);
   if (apply_flags) apply_flags(cfg);
   resolve(cfg);
-  validate(cfg);
+  validate(cfg, use);
   return cfg;
 }
 

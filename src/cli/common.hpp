@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "config/config.hpp"
+#include "config/load.hpp"
 #include "io/context.hpp"
 #include "plant/plant.hpp"
 #include "policy/linear_policy.hpp"
@@ -21,7 +22,7 @@ struct ConfigOptions {
 void add_config_options(CLI::App& app, ConfigOptions& o);
 
 // defaults < preset < --set < dedicated flags (`apply_flags`), then resolve and validate.
-Config build_config(const ConfigOptions& o, const std::function<void(Config&)>& apply_flags);
+Config build_config(const ConfigOptions& o, const std::function<void(Config&)>& apply_flags, Use use = Use::kLearning);
 
 // "a,b,c,d" -> 4 numbers; ConfigError naming the flag otherwise.
 std::array<double, 4> parse_four(const std::string& text, const std::string& flag);

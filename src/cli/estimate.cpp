@@ -42,12 +42,15 @@ Json trajectory_json(const EpisodeSpec& spec, const Trajectory& tr, const Vec4& 
 }
 
 void run_estimate(const EstimateOptions& o, const CLI::App& sub) {
-  const Config cfg = build_config(o.config, [&](Config& c) {
-    if (sub.count("--method")) c.estimator.method = o.method;
-    if (sub.count("--episodes-per-estimate")) c.protocol.episodes_per_update = o.episodes;
-    if (sub.count("--seed")) c.protocol.seed = o.seed;
-    if (sub.count("--noise")) c.plant.noise_level = o.noise;
-  });
+  const Config cfg = build_config(
+      o.config,
+      [&](Config& c) {
+        if (sub.count("--method")) c.estimator.method = o.method;
+        if (sub.count("--episodes-per-estimate")) c.protocol.episodes_per_update = o.episodes;
+        if (sub.count("--seed")) c.protocol.seed = o.seed;
+        if (sub.count("--noise")) c.plant.noise_level = o.noise;
+      },
+      Use::kFixedController);
   const Vec4 theta = parse_gains(o.gains);
   check_writable(o.output);
   if (!o.dump.empty()) check_writable(o.dump);

@@ -26,13 +26,16 @@ struct EvaluateOptions {
 };
 
 void run_evaluate(const EvaluateOptions& o, const CLI::App& sub) {
-  const Config cfg = build_config(o.config, [&](Config& c) {
-    if (sub.count("--episodes")) c.protocol.test_episodes = o.episodes;
-    if (sub.count("--steps")) c.protocol.test_steps = o.steps;
-    if (sub.count("--noise")) c.plant.noise_level = o.noise;
-    if (sub.count("--seed")) c.protocol.seed = o.seed;
-    if (o.no_clip) c.plant.clip_force = false;
-  });
+  const Config cfg = build_config(
+      o.config,
+      [&](Config& c) {
+        if (sub.count("--episodes")) c.protocol.test_episodes = o.episodes;
+        if (sub.count("--steps")) c.protocol.test_steps = o.steps;
+        if (sub.count("--noise")) c.plant.noise_level = o.noise;
+        if (sub.count("--seed")) c.protocol.seed = o.seed;
+        if (o.no_clip) c.plant.clip_force = false;
+      },
+      Use::kFixedController);
   const Vec4 gains = parse_gains(o.gains);
   TestSet test = make_test_set(cfg.protocol, 0);
   if (!o.starts_file.empty()) {

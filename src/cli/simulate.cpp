@@ -24,12 +24,15 @@ struct SimulateOptions {
 };
 
 void run_simulate(const SimulateOptions& o, const CLI::App& sub) {
-  const Config cfg = build_config(o.config, [&](Config& c) {
-    if (sub.count("--steps")) c.protocol.test_steps = o.steps;
-    if (sub.count("--noise")) c.plant.noise_level = o.noise;
-    if (sub.count("--seed")) c.protocol.seed = o.seed;
-    if (o.no_clip) c.plant.clip_force = false;
-  });
+  const Config cfg = build_config(
+      o.config,
+      [&](Config& c) {
+        if (sub.count("--steps")) c.protocol.test_steps = o.steps;
+        if (sub.count("--noise")) c.plant.noise_level = o.noise;
+        if (sub.count("--seed")) c.protocol.seed = o.seed;
+        if (o.no_clip) c.plant.clip_force = false;
+      },
+      Use::kFixedController);
   const Vec4 gains = parse_gains(o.gains);
   // without --state: the first start of the test set of repeat 0 (as `evaluate` draws it)
   const TestSet test = make_test_set(cfg.protocol, 0);

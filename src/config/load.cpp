@@ -401,7 +401,7 @@ void resolve(Config& cfg) {
   }
 }
 
-void validate(Config& cfg) {
+void validate(Config& cfg, Use use) {
   Validate v{""};
   describe(cfg, v);
   const auto& p = cfg.plant;
@@ -425,10 +425,18 @@ void validate(Config& cfg) {
   if (cfg.policy.sigma < cfg.policy.sigma_min && cfg.policy.learn_sigma)
     throw ConfigError("/policy/sigma: must not be below /policy/sigma_min when learn_sigma is true");
 
-  // the protocol must be able to honour its evaluation points: each one falls on an update
-  // boundary, so the curve at episode e is the controller after exactly e training episodes
   const auto& pr = cfg.protocol;
   const int per = episodes_per_estimate(cfg);
+  const double bytes = static_cast<double>(per) * (pr.train_steps + 1.0) * 7.0 * sizeof(double);
+  if (bytes > kMaxRecordedBytes)
+    throw ConfigError("/protocol/episodes_per_update: too large: a recorded batch of " + format_number(per) +
+                      " episodes x " + format_number(pr.train_steps) + " steps needs " +
+                      format_number(bytes / (1u << 30)) + " GiB (at most " +
+                      format_number(kMaxRecordedBytes / (1u << 30)) + " GiB); lower it or /protocol/train_steps");
+  if (use == Use::kFixedController) return;
+
+  // the protocol must be able to honour its evaluation points: each one falls on an update
+  // boundary, so the curve at episode e is the controller after exactly e training episodes
   const std::string per_key =
       cfg.estimator.method == "fd" && cfg.estimator.fd.variant == "sequential"
           ? "/estimator/fd/perturbations_per_parameter (1 + 4K = " + std::to_string(per) + " episodes per update)"
@@ -446,12 +454,6 @@ void validate(Config& cfg) {
     throw ConfigError("/protocol: too large: " + format_number(pr.repeats) + " repeats x " + format_number(points) +
                       " evaluation points = " + format_number(values) + " curve values (at most " +
                       format_number(kMaxCurveValues) + "); raise /protocol/eval_every or lower /protocol/repeats");
-  const double bytes = static_cast<double>(per) * (pr.train_steps + 1.0) * 7.0 * sizeof(double);
-  if (bytes > kMaxRecordedBytes)
-    throw ConfigError("/protocol/episodes_per_update: too large: a recorded batch of " + format_number(per) +
-                      " episodes x " + format_number(pr.train_steps) + " steps needs " +
-                      format_number(bytes / (1u << 30)) + " GiB (at most " +
-                      format_number(kMaxRecordedBytes / (1u << 30)) + " GiB); lower it or /protocol/train_steps");
 }
 
 int episodes_per_estimate(const Config& cfg) {

@@ -29,7 +29,11 @@ Json read_json_file(const std::string& path);
 void apply_set(const std::string& assignment, Config& cfg);
 
 // Range checks and cross-field checks; throws ConfigError.
-void validate(Config& cfg);
+// What a config is used for: learning runs (train, sweep) must also be able to honour their
+// schedule of updates and evaluations and hold their curves; commands on a fixed controller
+// (evaluate, simulate, estimate, config) only need the fields and the recorded batch.
+enum class Use { kLearning, kFixedController };
+void validate(Config& cfg, Use use = Use::kLearning);
 
 // Training episodes one gradient estimate consumes: protocol.episodes_per_update, or 1 + 4K for
 // FD's sequential variant.
