@@ -21,6 +21,12 @@
 namespace {
 
 namespace fs = std::filesystem;
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+const std::string kMemoryLimit;
+#else
+const std::string kMemoryLimit = "ulimit -v 4000000 && ";
+#endif
 using nlohmann::json;
 
 std::string quote(const std::string& s) {
@@ -64,8 +70,9 @@ TEST_CASE("bad_inputs: every case of the corpus is rejected cleanly", "[bad_inpu
         out << it.value().get<std::string>();
       }
       const auto before = entries(work);
-      // a case that is wrongly accepted would start real work: bound it
-      std::string cmd = "cd " + quote(work.string()) + " && ulimit -v 4000000 && timeout -k 2 20 " + quote(PGBENCH_EXE);
+      // a case that is wrongly accepted would start real work: bound its time, and its memory
+      // where no sanitizer needs a huge shadow mapping (ASan and TSan fail under ulimit -v)
+      std::string cmd = "cd " + quote(work.string()) + " && " + kMemoryLimit + "timeout -k 2 20 " + quote(PGBENCH_EXE);
       for (const auto& a : c.at("args")) cmd += " " + quote(a.get<std::string>());
       cmd += " </dev/null >" + quote((root / "out").string()) + " 2>" + quote((root / "err").string());
       const int status = std::system(cmd.c_str());
