@@ -83,8 +83,20 @@ int main(int argc, char** argv) {
   const TestSet test = make_test_set(cfg.protocol, 0);
   std::printf("episode-steps per second, per core (one thread); best of 5 alternating rounds\n");
 
-  // 1. the plant kernel alone: 32 lanes x 100 control intervals under a fixed force pattern
-  for (std::size_t lanes : {std::size_t{32}, std::size_t{50}}) {
+  // 1. the plant kernel alone, under a fixed force pattern. In the operating range (the plant as
+  // pgbench uses it: episodes end once |angle| > 0.7) the lanes restart from the test starts
+  // every 10 intervals, so every angle stays below 0.3 rad. The falling pole (100 intervals
+  // without a restart) swings far past pi/4, where the batched kernel redoes lanes with the
+  // reduced sin/cos: a worst case that learning never meets.
+  struct KernelCase {
+    std::size_t lanes;
+    int restart_every;
+    const char* what;
+  };
+  for (const KernelCase kc : {KernelCase{32, 10, "plant kernel, 32 lanes, operating range"},
+                              KernelCase{50, 10, "plant kernel, 50 lanes, operating range"},
+                              KernelCase{32, 100, "plant kernel, 32 lanes, falling pole"}}) {
+    const std::size_t lanes = kc.lanes;
     const int steps = 100;
     BatchState s0(lanes);
     std::vector<double> force(lanes);
@@ -96,21 +108,23 @@ int main(int argc, char** argv) {
     const auto [ts, tb] = per_call(
         [&] {
           BatchState s = s0;
-          for (int t = 0; t < steps; ++t)
+          for (int t = 0; t < steps; ++t) {
+            if (t % kc.restart_every == 0) s = s0;
             for (std::size_t i = 0; i < lanes; ++i) s.set(i, cart_pole_interval(cfg.plant, s.get(i), force[i]));
-          sink += s.angle[0];
+            sink += s.angle[0];
+          }
         },
         [&] {
           BatchState s = s0;
-          for (int t = 0; t < steps; ++t)
+          for (int t = 0; t < steps; ++t) {
+            if (t % kc.restart_every == 0) s = s0;
             cart_pole_step_lanes(cfg.plant, lanes, s.angle.data(), s.omega.data(), s.pos.data(), s.vel.data(),
                                  force.data());
-          sink += s.angle[0];
+            sink += s.angle[0];
+          }
         },
         min_s);
-    char what[64];
-    std::snprintf(what, sizeof what, "plant kernel, %zu lanes in lockstep", lanes);
-    line(what, work / ts, work / tb);
+    line(kc.what, work / ts, work / tb);
   }
 
   // 2. an evaluation: 50 noise-free test episodes x 500 steps (record=false)

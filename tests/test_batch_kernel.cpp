@@ -2,6 +2,7 @@
 // of experiment/rollout) against the scalar reference (cart_pole_interval with std::sin/cos).
 // The tolerances are those stated in docs/performance.md.
 #include <algorithm>
+#include <bit>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
@@ -85,6 +86,26 @@ TEST_CASE("batch: sincos_poly is within 1 ulp of std::sin and std::cos on |x| <=
     CHECK(ulps(std::sin(x), s) <= 2.0);
     CHECK(ulps(std::cos(x), c) <= 2.0);
   }
+}
+
+TEST_CASE("batch: sincos_small is bit for bit sincos_poly on |x| <= kSinCosSmall", "[batch]") {
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  const auto same = [&](double x) {
+    double s0 = 0.0, c0 = 0.0, s1 = 0.0, c1 = 0.0;
+    pgbench::sincos_poly(x, s0, c0);
+    pgbench::sincos_small(x, s1, c1);
+    return bits(s0) == bits(s1) && bits(c0) == bits(c1);
+  };
+  pgbench::Rng rng(8);
+  int differ = 0;
+  for (int i = 0; i < 200000; ++i) differ += same(rng.uniform(-pgbench::kSinCosSmall, pgbench::kSinCosSmall)) ? 0 : 1;
+  // tiny magnitudes and the edges of the range
+  for (double x : {0.0, -0.0, 1e-310, -1e-300, 1e-8, pgbench::kSinCosSmall, -pgbench::kSinCosSmall,
+                   std::nextafter(pgbench::kSinCosSmall, 0.0)})
+    differ += same(x) ? 0 : 1;
+  CHECK(differ == 0);
+  // just past pi/4 the reduction is no longer the identity: the range must stay below it
+  CHECK(pgbench::kSinCosSmall < std::atan(1.0));
 }
 
 TEST_CASE("batch: one kernel interval agrees with cart_pole_interval to a few ulp", "[batch]") {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "plant/cart_pole.hpp"
 #include "plant/simd.hpp"
@@ -20,11 +21,19 @@ struct Consts {
   double g, m, ml, l43m, h, h2, h6;
 };
 
+// Three tiers of sin/cos, each bit-identical to the next inside its range (kMax): the vector
+// loop first runs without argument reduction; if some stage angle left |x| <= kSinCosSmall (a
+// falling pole), it reruns with the reduction; a lane past kSinCosMax is redone in scalar.
+struct SmallSinCos {
+  static constexpr double kMax = kSinCosSmall;
+  static void eval(double x, double& s, double& c) { sincos_small(x, s, c); }
+};
 struct PolySinCos {
+  static constexpr double kMax = kSinCosMax;
   static void eval(double x, double& s, double& c) { sincos_poly(x, s, c); }
 };
-// The scalar fallback for a lane whose angle leaves the range of the polynomial
 struct AnySinCos {
+  static constexpr double kMax = std::numeric_limits<double>::infinity();
   static void eval(double x, double& s, double& c) {
     if (std::abs(x) <= kSinCosMax) {
       sincos_poly(x, s, c);
@@ -45,7 +54,7 @@ template <class SC>
 }
 
 // One RK4 step of one lane (cart_pole_rk4, term by term). Returns whether every stage angle
-// was inside the range of the polynomial.
+// was inside the range of SC (SC::kMax; meaningful for SmallSinCos and PolySinCos).
 template <class SC>
 [[gnu::always_inline]] inline bool rk4_lane(const Consts& k, double& th, double& dth, double& x, double& dx, double f) {
   double a1 = 0.0, b1 = 0.0, a2 = 0.0, b2 = 0.0, a3 = 0.0, b3 = 0.0, a4 = 0.0, b4 = 0.0;
@@ -57,8 +66,9 @@ template <class SC>
   const double th4 = th + k.h * dth3, dth4 = dth + k.h * a3, dx4 = dx + k.h * b3;
   accel<SC>(k, th4, dth4, f, a4, b4);
   // without short-circuit branches, which would keep the loop from vectorising
-  const bool in_range = (std::abs(th) <= kSinCosMax) & (std::abs(th2) <= kSinCosMax) & (std::abs(th3) <= kSinCosMax) &
-                        (std::abs(th4) <= kSinCosMax);
+  constexpr double kMax = SC::kMax;
+  const bool in_range =
+      (std::abs(th) <= kMax) & (std::abs(th2) <= kMax) & (std::abs(th3) <= kMax) & (std::abs(th4) <= kMax);
   // the position's stages: x + h k_i with k_i = dx_i
   const double nth = th + k.h6 * (dth + 2.0 * dth2 + 2.0 * dth3 + dth4);
   const double ndth = dth + k.h6 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
@@ -77,7 +87,7 @@ constexpr std::size_t kPad = 8;  // lanes of the widest vector (AVX-512)
 
 // One RK4 step for lanes [0, n), n <= kChunk, in place. The lanes are copied into local
 // arrays padded to a multiple of kPad, so that the vector loop has no scalar remainder; lanes
-// whose angle left the polynomial's range are redone with the scalar fallback.
+// whose angle left the range of the polynomials are redone in tiers (see SmallSinCos).
 // GCC cannot see that the padded loop writes a1..v1 up to n >= the copied range
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
@@ -100,13 +110,24 @@ PGBENCH_SIMD_CLONES __attribute__((optimize("no-tree-loop-distribute-patterns"))
   std::uint64_t out_of_range = 0;
   for (std::size_t i = 0; i < padded; ++i) {
     double th = a0[i], dth = w0[i], x = p0[i], dx = v0[i];
-    out_of_range |= static_cast<std::uint64_t>(!rk4_lane<PolySinCos>(k, th, dth, x, dx, f0[i]));
+    out_of_range |= static_cast<std::uint64_t>(!rk4_lane<SmallSinCos>(k, th, dth, x, dx, f0[i]));
     a1[i] = th;
     w1[i] = dth;
     p1[i] = x;
     v1[i] = dx;
   }
-  if (out_of_range != 0) {
+  if (out_of_range != 0) {  // some stage angle past kSinCosSmall: the vector loop with reduction
+    out_of_range = 0;
+    for (std::size_t i = 0; i < padded; ++i) {
+      double th = a0[i], dth = w0[i], x = p0[i], dx = v0[i];
+      out_of_range |= static_cast<std::uint64_t>(!rk4_lane<PolySinCos>(k, th, dth, x, dx, f0[i]));
+      a1[i] = th;
+      w1[i] = dth;
+      p1[i] = x;
+      v1[i] = dx;
+    }
+  }
+  if (out_of_range != 0) {  // some stage angle past kSinCosMax (or not finite): those lanes in scalar
     for (std::size_t i = 0; i < n; ++i) {
       double th = a0[i], dth = w0[i], x = p0[i], dx = v0[i];
       if (rk4_lane<PolySinCos>(k, th, dth, x, dx, f0[i])) continue;

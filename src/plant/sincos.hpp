@@ -16,25 +16,44 @@ namespace pgbench {
 
 inline constexpr double kSinCosMax = 0x1.0p19;  // |x| up to which sincos_poly is valid
 
+// The polynomials of fdlibm's __kernel_sin and __kernel_cos on r, |r| <= pi/4
+[[gnu::always_inline]] inline void sincos_kernel(double r, double& ps, double& pc) {
+  constexpr double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03, S3 = -1.98412698298579493134e-04,
+                   S4 = 2.75573137070700676789e-06, S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
+  constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03, C3 = 2.48015872894767294178e-05,
+                   C4 = -2.75573143513906633035e-07, C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
+  const double z = r * r;
+  ps = r + (z * r) * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
+  const double hz = 0.5 * z, w = 1.0 - hz;
+  pc = w + (((1.0 - w) - hz) + (z * z) * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
+}
+
+inline constexpr double kSinCosSmall = 0.78;  // |x| up to which sincos_small equals sincos_poly
+
+// sincos_poly without the argument reduction, for |x| <= kSinCosSmall (< pi/4): there the
+// reduction is the identity (q = 0, r = x exactly, quadrant 0), so the result is bit for bit
+// that of sincos_poly. The plant's angles stay within it (an episode fails at 0.7 rad), which
+// saves the reduction in the hot loop; tests/test_batch_kernel.cpp checks the equality.
+[[gnu::always_inline]] inline void sincos_small(double x, double& s, double& c) {
+  double ps = 0.0, pc = 0.0;
+  sincos_kernel(x, ps, pc);
+  s = x == 0.0 ? x : ps;  // sin(-0) = -0
+  c = pc;
+}
+
 [[gnu::always_inline]] inline void sincos_poly(double x, double& s, double& c) {
   constexpr double kTwoOverPi = 0.63661977236758134308;
   constexpr double kShift = 0x1.8p52;  // adding it rounds to an integer kept in the low mantissa bits
   constexpr double kPio2_1 = 1.57079632673412561417e+00, kPio2_2 = 6.07710050630396597660e-11,
                    kPio2_3 = 2.02226624871116645580e-21;
-  constexpr double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03, S3 = -1.98412698298579493134e-04,
-                   S4 = 2.75573137070700676789e-06, S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
-  constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03, C3 = 2.48015872894767294178e-05,
-                   C4 = -2.75573143513906633035e-07, C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
   const double shifted = x * kTwoOverPi + kShift;
   const double q = shifted - kShift;                                     // nearest integer to x 2/pi
   const std::uint64_t quadrant = std::bit_cast<std::uint64_t>(shifted);  // low bits: q mod 4
   double r = x - q * kPio2_1;
   r = r - q * kPio2_2;
   r = r - q * kPio2_3;
-  const double z = r * r;
-  const double ps = r + (z * r) * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
-  const double hz = 0.5 * z, w = 1.0 - hz;
-  const double pc = w + (((1.0 - w) - hz) + (z * z) * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
+  double ps = 0.0, pc = 0.0;
+  sincos_kernel(r, ps, pc);
   // sin(r + q pi/2) and cos(r + q pi/2) by quadrant: swap for odd q, then the signs
   const bool odd = (quadrant & 1) != 0;
   const double s0 = odd ? pc : ps, c0 = odd ? ps : pc;
