@@ -1,8 +1,10 @@
 // Tests of core/rng: the xoshiro256** engine, its seeding, stream derivation and samplers.
+#include <algorithm>
 #include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <set>
 #include <vector>
 
@@ -81,11 +83,13 @@ TEST_CASE("rng: golden values of the stream for seed 42", "[rng]") {
   CHECK(derive_seed(42, {}) == 0xbdd732262feb6e95ULL);
   CHECK(derive_seed(42, {0, pgbench::kStreamTrain, 3, 7}) == 0xdd510e8660b46f67ULL);
 
-  // and the samplers on top of it (the normals through libm's log, hence a tolerance)
+  // and the samplers on top of it (these normals come from the ziggurat's fast path, which
+  // needs no libm, hence exact)
   Rng s(42);
   CHECK(s.uniform() == 0.083862971059882163);
-  CHECK(s.normal() == Approx(-1.0195252891247546).epsilon(1e-12));
-  CHECK(s.normal() == Approx(1.5167674010943253).epsilon(1e-12));
+  CHECK(s.normal() == 0x1.2c8cd6d008acdp-1);
+  CHECK(s.normal() == -0x1.c978a68362544p-1);
+  CHECK(s.normal() == 0x1.37064cee8dd3bp+0);
 }
 
 TEST_CASE("rng: splitmix64 matches its reference output", "[rng]") {
@@ -113,7 +117,7 @@ TEST_CASE("rng: same seed gives the same stream, different seeds differ", "[rng]
   }
   CHECK(equal_ac == 0);
 
-  // the samplers (including the cached second normal of a pair) are reproducible too
+  // the samplers are reproducible too
   Rng n1(7), n2(7);
   for (int i = 0; i < 1001; ++i) {
     REQUIRE(n1.normal() == n2.normal());
@@ -227,10 +231,71 @@ TEST_CASE("rng: normal() has mean 0, variance 1, skewness 0, kurtosis 3", "[rng]
   CHECK(std::abs(t2 / n - 0.0455003) < 5.0 * std::sqrt(0.0455 * 0.9545 / n));
   CHECK(std::abs(t3 / n - 0.0026998) < 5.0 * std::sqrt(0.0027 * 0.9973 / n));
 
-  // consecutive variates (the two halves of a polar pair, and across pairs) are uncorrelated
+  // consecutive variates are uncorrelated
   double c = 0.0;
   for (std::size_t i = 0; i + 1 < x.size(); ++i) c += x[i] * x[i + 1];
   CHECK(std::abs(c / (n - 1.0)) < 5.0 / std::sqrt(n));
+}
+
+TEST_CASE("rng: normal() follows the normal CDF everywhere, tail and wedges included", "[rng]") {
+  // 2e6 draws: the Kolmogorov-Smirnov distance against Phi, and the mass in bands that only the
+  // ziggurat's slow paths produce (the tail past R, the wedge of the top layer near 0)
+  Rng r(2718);
+  const std::size_t n = 2000000;
+  std::vector<double> x(n);
+  for (auto& v : x) v = r.normal();
+  std::sort(x.begin(), x.end());
+  const auto phi = [](double v) { return 0.5 * std::erfc(-v / std::sqrt(2.0)); };
+  double d = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double f = phi(x[i]);
+    d = std::max({d, f - static_cast<double>(i) / static_cast<double>(n),
+                  static_cast<double>(i + 1) / static_cast<double>(n) - f});
+  }
+  // P(sqrt(n) D > 1.95) = 0.001 (Kolmogorov distribution)
+  CHECK(std::sqrt(static_cast<double>(n)) * d < 1.95);
+  const auto band = [&](double lo, double hi) {
+    const auto a = std::lower_bound(x.begin(), x.end(), lo), b = std::lower_bound(x.begin(), x.end(), hi);
+    const double observed = static_cast<double>(b - a), expected = static_cast<double>(n) * (phi(hi) - phi(lo));
+    return std::abs(observed - expected) / std::sqrt(expected);  // in standard errors
+  };
+  const double big = std::numeric_limits<double>::infinity();
+  CHECK(band(pgbench::detail::kZigguratR, big) < 5.0);  // the tail sampler: about 258 draws
+  CHECK(band(-big, -pgbench::detail::kZigguratR) < 5.0);
+  CHECK(band(4.5, big) + band(-big, -4.5) < 8.0);  // deep tail: about 7 draws each
+  CHECK(band(0.0, 0.1) < 5.0);                     // the top layer's wedge
+  CHECK(band(-0.1, 0.0) < 5.0);
+  for (int k = -12; k < 12; ++k) CHECK(band(0.25 * k, 0.25 * (k + 1)) < 5.0);
+  CHECK(x.front() < -4.5);
+  CHECK(x.back() > 4.5);
+}
+
+TEST_CASE("rng: normal() passes a fine chi-square test (the ziggurat's wedges)", "[rng]") {
+  // 10^7 draws in 160 bins of width 0.05 on [-4, 4] plus the two tails: sensitive to the
+  // wedge test, which about 1.2% of the draws go through (accepting every wedge point, a bug
+  // that the moments and the KS distance at 2e6 draws miss, gives a chi-square in the thousands)
+  Rng r(161803);
+  constexpr int kBins = 160;
+  constexpr double kWidth = 0.05, kLo = -4.0;
+  std::array<double, kBins + 2> counts{};
+  const long draws = 10000000;
+  for (long k = 0; k < draws; ++k) {
+    const double v = r.normal();
+    const double pos = std::floor((v - kLo) / kWidth);
+    const int bin = pos < 0.0 ? 0 : (pos >= kBins ? kBins + 1 : static_cast<int>(pos) + 1);
+    counts[static_cast<std::size_t>(bin)] += 1.0;
+  }
+  const auto phi = [](double v) { return 0.5 * std::erfc(-v / std::sqrt(2.0)); };
+  double chi2 = 0.0;
+  for (int b = 0; b < kBins + 2; ++b) {
+    const double lo = b == 0 ? -std::numeric_limits<double>::infinity() : kLo + kWidth * (b - 1);
+    const double hi = b == kBins + 1 ? std::numeric_limits<double>::infinity() : kLo + kWidth * b;
+    const double e = static_cast<double>(draws) * (phi(hi) - phi(lo));
+    const double o = counts[static_cast<std::size_t>(b)];
+    chi2 += (o - e) * (o - e) / e;
+  }
+  // 161 degrees of freedom: mean 161, standard deviation 17.9; 4.5 of them above the mean
+  CHECK(chi2 < 161.0 + 4.5 * std::sqrt(2.0 * 161.0));
 }
 
 TEST_CASE("rng: normal(mean, stddev) scales and shifts", "[rng]") {

@@ -22,49 +22,40 @@ std::uint64_t derive_seed(std::uint64_t root, std::initializer_list<std::uint64_
   return h;
 }
 
-namespace {
-inline std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-}  // namespace
-
 Rng::Rng(std::uint64_t seed) {
   std::uint64_t sm = seed;
   for (auto& w : s_) w = splitmix64(sm);
-}
-
-std::uint64_t Rng::next_u64() {
-  const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
-  const std::uint64_t t = s_[1] << 17;
-  s_[2] ^= s_[0];
-  s_[3] ^= s_[1];
-  s_[1] ^= s_[2];
-  s_[0] ^= s_[3];
-  s_[2] ^= t;
-  s_[3] = rotl(s_[3], 45);
-  return result;
 }
 
 double Rng::uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
 
 double Rng::uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 
-double Rng::normal() {
-  if (has_cached_) {
-    has_cached_ = false;
-    return cached_normal_;
+double Rng::normal_slow(std::size_t i, double z, bool negative) {
+  const auto& x = detail::kZigguratX;
+  const auto density = [](double v) { return std::exp(-0.5 * v * v); };
+  const auto open_uniform = [this] { return (static_cast<double>(next_u64() >> 11) + 1.0) * 0x1.0p-53; };  // (0, 1]
+  for (;;) {
+    if (i == 0) {
+      // the base layer past R: Marsaglia's exact sampler of the tail z > R
+      const double r = detail::kZigguratR;
+      double a = 0.0, e = 0.0;
+      do {
+        a = -std::log(open_uniform()) / r;
+        e = -std::log(open_uniform());
+      } while (e + e < a * a);
+      return negative ? -(r + a) : r + a;
+    }
+    // the wedge of layer i: a point uniform in heights [f(x_i), f(x_i+1)] under the density?
+    const double lo = density(x[i]), hi = density(x[i + 1]);
+    if (lo + uniform() * (hi - lo) < density(z)) return negative ? -z : z;
+    // rejected: a fresh draw, the fast path first
+    const std::uint64_t b = next_u64();
+    i = b & 0xFF;
+    negative = (b & 0x100) != 0;
+    z = static_cast<double>(b >> 11) * 0x1.0p-53 * x[i];
+    if (z < x[i + 1]) return negative ? -z : z;
   }
-  // polar method: a point uniform in the unit disc gives two independent normals
-  double u = 0.0;
-  double v = 0.0;
-  double s = 0.0;
-  do {
-    u = 2.0 * uniform() - 1.0;
-    v = 2.0 * uniform() - 1.0;
-    s = u * u + v * v;
-  } while (s >= 1.0 || s == 0.0);
-  const double f = std::sqrt(-2.0 * std::log(s) / s);
-  cached_normal_ = v * f;
-  has_cached_ = true;
-  return u * f;
 }
 
 std::uint64_t Rng::below(std::uint64_t n) {

@@ -3,8 +3,11 @@
 // Vigna), seeded through splitmix64, with our own uniform and normal samplers. The standard
 // library's distributions differ between implementations, so none is used anywhere.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <initializer_list>
+
+#include "core/ziggurat_table.hpp"
 
 namespace pgbench {
 
@@ -30,21 +33,42 @@ class Rng {
  public:
   explicit Rng(std::uint64_t seed = 0);
 
-  std::uint64_t next_u64();
+  std::uint64_t next_u64() {
+    const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
+    const std::uint64_t t = s_[1] << 17;
+    s_[2] ^= s_[0];
+    s_[3] ^= s_[1];
+    s_[1] ^= s_[2];
+    s_[0] ^= s_[3];
+    s_[2] ^= t;
+    s_[3] = rotl(s_[3], 45);
+    return result;
+  }
   // Uniform on [0, 1) with 53 random bits.
   double uniform();
   // Uniform on [lo, hi); rounding can return hi itself (with probability about 2^-53).
   double uniform(double lo, double hi);
-  // Standard normal by Marsaglia's polar method; the second variate of each pair is cached.
-  double normal();
+  // Standard normal by the 256-layer ziggurat (Marsaglia & Tsang 2000): one 64-bit draw gives
+  // the layer (bits 0-7), the sign (bit 8) and the abscissa (bits 11-63), disjoint bits as
+  // Doornik (2005) advises; about 98.8% of draws end in the fast path below, with no libm call.
+  // The rest go to the wedge and tail tests of normal_slow (std::exp, std::log).
+  double normal() {
+    const std::uint64_t b = next_u64();
+    const std::size_t i = b & 0xFF;
+    const double z = static_cast<double>(b >> 11) * 0x1.0p-53 * detail::kZigguratX[i];
+    if (z < detail::kZigguratX[i + 1]) return (b & 0x100) != 0 ? -z : z;
+    return normal_slow(i, z, (b & 0x100) != 0);
+  }
   double normal(double mean, double stddev) { return mean + stddev * normal(); }
   // Uniform integer in [0, n), unbiased (Lemire's multiply-and-reject).
   std::uint64_t below(std::uint64_t n);
 
  private:
+  static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  // the draws of normal() that missed the fast path: layer i, abscissa z, the sign
+  double normal_slow(std::size_t i, double z, bool negative);
+
   std::array<std::uint64_t, 4> s_{};
-  double cached_normal_ = 0.0;
-  bool has_cached_ = false;
 };
 
 }  // namespace pgbench
