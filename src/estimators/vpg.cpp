@@ -51,7 +51,8 @@ class VpgEstimator final : public Estimator {
       for (std::size_t t = 0; t < static_cast<std::size_t>(tr.length); ++t) {
         run.head<4>() += grad_log_gains(gains, sigma, tr.states[t], tr.actions[t]);
         if (learn_sigma_) run[4] += grad_log_sigma(gains, sigma, tr.states[t], tr.actions[t]);
-        cum[p].col(static_cast<Eigen::Index>(t)) = run;
+        // element by element: a column copy of dynamic size is a memmove call per step
+        for (Eigen::Index i = 0; i < d; ++i) cum[p](i, static_cast<Eigen::Index>(t)) = run[i];
       }
     }
 
