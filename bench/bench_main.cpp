@@ -171,9 +171,10 @@ int main(int argc, char** argv) {
     std::size_t jobs = 0;
     for (const auto& e : fast) jobs += static_cast<std::size_t>(e.config.protocol.repeats);
     // best of `rounds` alternating runs on 1 and 2 threads; the scalar sweep once
+    // and, on 1 thread, every repeat alone against repeats in groups (the default)
     const int rounds = quick ? 1 : 3;
-    std::string summary1, summary2, summary_scalar;
-    double t1 = 1e300, t2 = 1e300;
+    std::string summary1, summary2, summary_alone, summary_scalar;
+    double t1 = 1e300, t2 = 1e300, t_alone = 1e300;
     for (int r = 0; r < rounds; ++r) {
       double t0 = now();
       summary1 = sweep_summary_csv(fast, run_sweep_in_memory(fast, 1));
@@ -181,12 +182,17 @@ int main(int argc, char** argv) {
       t0 = now();
       summary2 = sweep_summary_csv(fast, run_sweep_in_memory(fast, 2));
       t2 = std::min(t2, now() - t0);
+      t0 = now();
+      summary_alone = sweep_summary_csv(fast, run_sweep_in_memory(fast, 1, 1));
+      t_alone = std::min(t_alone, now() - t0);
     }
     const double t0 = now();
     summary_scalar = sweep_summary_csv(slow, run_sweep_in_memory(slow, 1));
     const double t_scalar = now() - t0;
     std::printf("reference sweep %s (%zu experiments, %zu jobs):\n", sweep_file.c_str(), fast.size(), jobs);
-    std::printf("  batched, 1 thread  %8.3f s\n", t1);
+    std::printf("  batched, 1 thread  %8.3f s   (repeats in groups of %zu)\n", t1, kRepeatsPerGroup);
+    std::printf("  batched, 1 thread  %8.3f s   every repeat alone: groups are %.2fx faster   same results: %s\n",
+                t_alone, t_alone / t1, summary1 == summary_alone ? "yes" : "NO");
     std::printf("  batched, 2 threads %8.3f s   speed-up 1 -> 2 threads %.2fx   same results: %s\n", t2, t1 / t2,
                 summary1 == summary2 ? "yes" : "NO");
     std::printf("  scalar,  1 thread  %8.3f s   batched is %.2fx faster   same summary: %s\n", t_scalar, t_scalar / t1,

@@ -1,6 +1,9 @@
 // The learning protocol: bookkeeping of episodes and evaluations, test-set reuse, initial
 // controllers, divergence handling, and determinism across thread counts.
+#include <algorithm>
+#include <bit>
 #include <catch2/catch.hpp>
+#include <cstdint>
 
 #include "config/load.hpp"
 #include "experiment/evaluate.hpp"
@@ -153,4 +156,90 @@ TEST_CASE("determinism: the root seed changes the results", "[determinism]") {
   const std::string a = result_without_context(cfg, train(cfg, 2));
   cfg.protocol.seed = 2;
   CHECK(result_without_context(cfg, train(cfg, 2)) != a);
+}
+
+namespace {
+// every number of a run, compared bit for bit (NaN included)
+bool same_run(const RunResult& a, const RunResult& b) {
+  const auto same = [](double x, double y) {
+    return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
+  };
+  const auto same_vec = [&](const auto& x, const auto& y) {
+    if (static_cast<std::size_t>(x.size()) != static_cast<std::size_t>(y.size())) return false;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(x.size()); ++i)
+      if (!same(x[static_cast<Eigen::Index>(i)], y[static_cast<Eigen::Index>(i)])) return false;
+    return true;
+  };
+  std::vector<double> ca(a.eval_costs), cb(b.eval_costs);
+  return a.repeat == b.repeat && a.seed == b.seed && a.diverged == b.diverged &&
+         a.diverged_at_episode == b.diverged_at_episode && a.updates == b.updates &&
+         a.episodes_used == b.episodes_used && a.eval_episodes == b.eval_episodes && a.stopped == b.stopped &&
+         same_vec(a.initial_params, b.initial_params) && same_vec(a.final_params, b.final_params) &&
+         ca.size() == cb.size() && std::equal(ca.begin(), ca.end(), cb.begin(), same);
+}
+}  // namespace
+
+TEST_CASE("learn: repeats run as a group give bit for bit the results they give alone", "[learn][determinism]") {
+  // every estimator, a noisy plant, a learned sigma, FD's sequential variant (9 episodes per
+  // update) and gradient ascent that diverges in one repeat of the group
+  struct Case {
+    const char* method;
+    const char* updater;
+    std::vector<std::string> sets;
+  };
+  const std::vector<Case> cases = {
+      {"vpg", "rprop", {}},
+      {"vpg", "gd", {"updater.lr=1e306"}},  // repeat 3 diverges at episode 20, the others do not
+      {"vpg", "gd", {"policy.learn_sigma=true", "updater.lr=2.0"}},
+      {"enac", "gd", {"plant.noise_level=0.05"}},
+      {"enac", "rprop", {"estimator.vpg.baseline=none"}},
+      {"fd",
+       "rprop",
+       {"estimator.fd.variant=sequential", "estimator.fd.perturbations_per_parameter=2", "protocol.eval_every=45"}},
+      {"fd", "gd", {"updater.lr=0.05", "plant.noise_level=0.02"}},
+  };
+  for (const auto& c : cases) {
+    Config cfg = short_config(c.method, c.updater, 450);
+    for (const auto& kv : c.sets) apply_set(kv, cfg);
+    resolve(cfg);
+    validate(cfg);
+    CAPTURE(c.method, c.updater, c.sets);
+    const std::vector<int> repeats = {4, 0, 3, 7, 1};
+    const auto together = run_learning_group(cfg, repeats);
+    REQUIRE(together.size() == repeats.size());
+    if (c.sets == std::vector<std::string>{"updater.lr=1e306"}) {
+      const auto diverged = std::count_if(together.begin(), together.end(), [](const auto& r) { return r.diverged; });
+      CHECK(diverged == 1);  // a group in which one repeat stops training and the others go on
+    }
+    for (std::size_t i = 0; i < repeats.size(); ++i) {
+      CAPTURE(repeats[i]);
+      CHECK(same_run(together[i], run_learning(cfg, repeats[i])));
+    }
+  }
+}
+
+TEST_CASE("learn: make_groups covers every repeat once, in order, in balanced groups", "[learn]") {
+  struct Case {
+    std::size_t n;
+    int threads;
+    std::size_t max_size;
+    std::size_t groups;
+  };
+  for (const Case c : {Case{20, 1, 4, 5}, Case{20, 2, 4, 6}, Case{20, 16, 4, 16}, Case{3, 8, 4, 3}, Case{1, 2, 4, 1},
+                       Case{36, 2, 4, 10}, Case{7, 1, 1, 7}, Case{0, 2, 4, 0}}) {
+    CAPTURE(c.n, c.threads, c.max_size);
+    const auto g = make_groups(c.n, c.threads, c.max_size);
+    CHECK(g.size() == c.groups);
+    std::size_t next = 0, smallest = c.n, largest = 0;
+    for (const auto& group : g) {
+      smallest = std::min(smallest, group.size());
+      largest = std::max(largest, group.size());
+      for (std::size_t i : group) CHECK(i == next++);
+    }
+    CHECK(next == c.n);
+    if (!g.empty()) {
+      CHECK(largest <= c.max_size);
+      CHECK(largest - smallest <= 1);
+    }
+  }
 }

@@ -4,8 +4,8 @@
 
 namespace pgbench {
 
-EvalResult evaluate_controller(const Plant& plant, const Vec4& gains, const std::vector<State>& starts,
-                               const std::vector<std::uint64_t>& plant_seeds, int steps) {
+std::vector<EpisodeSpec> test_specs(const Vec4& gains, const std::vector<State>& starts,
+                                    const std::vector<std::uint64_t>& plant_seeds) {
   std::vector<EpisodeSpec> specs(starts.size());
   for (std::size_t i = 0; i < starts.size(); ++i) {
     specs[i].gains = gains;
@@ -13,20 +13,29 @@ EvalResult evaluate_controller(const Plant& plant, const Vec4& gains, const std:
     specs[i].start = starts[i];
     specs[i].plant_seed = i < plant_seeds.size() ? plant_seeds[i] : 0;
   }
-  std::vector<Trajectory> out;
-  rollout(plant, specs, steps, false, out);
+  return specs;
+}
+
+EvalResult summarize_test(std::span<const Trajectory> episodes) {
   EvalResult r;
-  r.costs.reserve(out.size());
+  r.costs.reserve(episodes.size());
   double sum = 0.0;
-  for (const auto& t : out) {
+  for (const auto& t : episodes) {
     r.costs.push_back(t.ret);
     r.lengths.push_back(t.length);
     r.failed.push_back(t.failed ? 1 : 0);
     r.failures += t.failed ? 1 : 0;
     sum += t.ret;
   }
-  r.mean_cost = out.empty() ? 0.0 : sum / static_cast<double>(out.size());
+  r.mean_cost = episodes.empty() ? 0.0 : sum / static_cast<double>(episodes.size());
   return r;
+}
+
+EvalResult evaluate_controller(const Plant& plant, const Vec4& gains, const std::vector<State>& starts,
+                               const std::vector<std::uint64_t>& plant_seeds, int steps) {
+  std::vector<Trajectory> out;
+  rollout(plant, test_specs(gains, starts, plant_seeds), steps, false, out);
+  return summarize_test(out);
 }
 
 }  // namespace pgbench

@@ -2,8 +2,10 @@
 // The paper's test protocol for a fixed controller: the noise-free policy from given start
 // states, each episode's cumulated cost reported in start order.
 #include <cstdint>
+#include <span>
 #include <vector>
 
+#include "experiment/rollout.hpp"
 #include "plant/plant.hpp"
 #include "policy/linear_policy.hpp"
 
@@ -16,6 +18,13 @@ struct EvalResult {
   double mean_cost = 0.0;
   int failures = 0;
 };
+
+// The specs of a test: the noise-free policy with these gains from each start, episode i's plant
+// noise seeded by plant_seeds[i] (0 when plant_seeds is shorter).
+std::vector<EpisodeSpec> test_specs(const Vec4& gains, const std::vector<State>& starts,
+                                    const std::vector<std::uint64_t>& plant_seeds);
+// The costs of a test's episodes, in order, and their mean (summed in order).
+EvalResult summarize_test(std::span<const Trajectory> episodes);
 
 // plant_seeds[i] seeds the plant noise of episode i (ignored by a deterministic plant); it may
 // be empty for a deterministic plant.

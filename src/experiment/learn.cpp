@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <memory>
 
 #include "core/rng.hpp"
 #include "estimators/estimator.hpp"
@@ -10,6 +11,7 @@
 #include "experiment/rollout.hpp"
 #include "experiment/setup.hpp"
 #include "registry.hpp"
+#include "updaters/updater.hpp"
 
 namespace pgbench {
 
@@ -32,6 +34,24 @@ TestSet make_test_set(const ProtocolConfig& protocol, std::uint64_t repeat) {
   return t;
 }
 
+std::vector<std::vector<std::size_t>> make_groups(std::size_t n, int threads, std::size_t max_size) {
+  std::vector<std::vector<std::size_t>> out;
+  if (n == 0) return out;
+  const std::size_t t = threads > 0 ? static_cast<std::size_t>(threads) : 1;
+  max_size = std::max<std::size_t>(max_size, 1);
+  // the fewest groups that respect max_size, rounded up to a multiple of the workers
+  std::size_t groups = (n + max_size - 1) / max_size;
+  groups = std::min(n, (groups + t - 1) / t * t);
+  std::size_t next = 0;
+  for (std::size_t g = 0; g < groups; ++g) {
+    const std::size_t size = n / groups + (g < n % groups ? 1 : 0);
+    std::vector<std::size_t> group(size);
+    for (auto& i : group) i = next++;
+    out.push_back(std::move(group));
+  }
+  return out;
+}
+
 std::vector<int> evaluation_points(const ProtocolConfig& p) {
   std::vector<int> v;
   for (std::int64_t e = 0; e <= p.episodes; e += p.eval_every) v.push_back(static_cast<int>(e));
@@ -39,31 +59,15 @@ std::vector<int> evaluation_points(const ProtocolConfig& p) {
   return v;
 }
 
-RunResult run_learning(const Config& cfg, int repeat, std::atomic<std::int64_t>* episodes_done,
-                       const std::atomic<bool>* stop) {
-  const auto rep = static_cast<std::uint64_t>(repeat);
-  const std::uint64_t root = cfg.protocol.seed;
-  const auto plant = make_plant(cfg.plant);
-  const auto estimator = make_estimator(cfg);
-  const auto updater = make_updater(cfg);
+namespace {
 
+// One repeat of a group: its result so far and everything that carries over between updates
+struct Repeat {
   RunResult r;
-  r.repeat = repeat;
-  r.seed = repeat_seed(root, rep);
-
-  // initial controller (and sigma, when it is learned)
-  Rng init_rng(derive_seed(root, {rep, kStreamInit}));
-  const Vec4 gains0 = draw_initial_gains(cfg, init_rng);
-  const bool with_sigma = cfg.policy.learn_sigma && estimator->stochastic();
-  Vec params(with_sigma ? 5 : 4);
-  params.head<4>() = gains0;
-  if (with_sigma) params[4] = cfg.policy.sigma;
-  r.initial_params = params;
-  updater->reset(params);
-
-  const TestSet test = make_test_set(cfg.protocol, rep);
-  const int per_update = estimator->episodes();
-  std::vector<Trajectory> batch;
+  std::unique_ptr<Estimator> estimator;
+  std::unique_ptr<Updater> updater;
+  Vec params;
+  TestSet test;
   // the last evaluation: a test cost is a pure function of the gains, since the starts and the
   // test noise streams are fixed per repeat, so unchanged gains (a diverged run, a zero step)
   // reuse it exactly
@@ -72,48 +76,134 @@ RunResult run_learning(const Config& cfg, int repeat, std::atomic<std::int64_t>*
   double last_cost = 0.0;
   int used = 0;
   int update = 0;
+};
+
+}  // namespace
+
+std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int> repeats,
+                                          std::atomic<std::int64_t>* episodes_done, const std::atomic<bool>* stop) {
+  const std::uint64_t root = cfg.protocol.seed;
+  const auto plant = make_plant(cfg.plant);
+  std::vector<Repeat> group(repeats.size());
+  bool with_sigma = false;
+  int per_update = 0;
+  for (std::size_t g = 0; g < repeats.size(); ++g) {
+    Repeat& x = group[g];
+    const auto rep = static_cast<std::uint64_t>(repeats[g]);
+    x.estimator = make_estimator(cfg);
+    x.updater = make_updater(cfg);
+    x.r.repeat = repeats[g];
+    x.r.seed = repeat_seed(root, rep);
+    // initial controller (and sigma, when it is learned)
+    Rng init_rng(derive_seed(root, {rep, kStreamInit}));
+    const Vec4 gains0 = draw_initial_gains(cfg, init_rng);
+    with_sigma = cfg.policy.learn_sigma && x.estimator->stochastic();
+    x.params.resize(with_sigma ? 5 : 4);
+    x.params.head<4>() = gains0;
+    if (with_sigma) x.params[4] = cfg.policy.sigma;
+    x.r.initial_params = x.params;
+    x.updater->reset(x.params);
+    x.test = make_test_set(cfg.protocol, rep);
+    per_update = x.estimator->episodes();
+  }
+
+  // the repeats step together: one rollout holds the episodes of every repeat that trains (or
+  // is tested) at this point. Lanes never interact, so each repeat's result is the one it gets
+  // alone (tests/test_learn.cpp checks this bit for bit).
+  std::vector<EpisodeSpec> specs;
+  std::vector<std::size_t> first;  // where each active repeat's episodes start in specs
+  std::vector<Repeat*> active;
+  std::vector<Trajectory> batch;
   for (int point : evaluation_points(cfg.protocol)) {
     if (stop && stop->load(std::memory_order_relaxed)) {
-      r.stopped = true;
+      for (auto& x : group) x.r.stopped = true;
       break;
     }
     // every update whose episodes end at or before this evaluation point
-    while (!r.diverged && static_cast<std::int64_t>(used) + per_update <= point) {
-      const EpisodeSource source(cfg.protocol.start, root, rep, static_cast<std::uint64_t>(update));
-      const auto specs = estimator->design(params, source);
+    for (;;) {
+      active.clear();
+      specs.clear();
+      first.clear();
+      for (auto& x : group) {
+        if (x.r.diverged || static_cast<std::int64_t>(x.used) + per_update > point) continue;
+        const EpisodeSource source(cfg.protocol.start, root, static_cast<std::uint64_t>(x.r.repeat),
+                                   static_cast<std::uint64_t>(x.update));
+        const auto mine = x.estimator->design(x.params, source);
+        active.push_back(&x);
+        first.push_back(specs.size());
+        specs.insert(specs.end(), mine.begin(), mine.end());
+      }
+      if (active.empty()) break;
+      first.push_back(specs.size());
       rollout(*plant, specs, cfg.protocol.train_steps, true, batch);
-      const GradientEstimate est = estimator->estimate(params, specs, batch);
-      if (est.gradient.allFinite()) updater->update(params, est.gradient, est.value);
-      if (with_sigma) params[4] = std::max(params[4], cfg.policy.sigma_min);
-      used += per_update;
-      ++update;
-      if (episodes_done) episodes_done->fetch_add(per_update, std::memory_order_relaxed);
-      if (!est.gradient.allFinite() || !params.allFinite()) {
-        r.diverged = true;
-        r.diverged_at_episode = used;
+      for (std::size_t a = 0; a < active.size(); ++a) {
+        Repeat& x = *active[a];
+        const std::size_t lo = first[a], len = first[a + 1] - first[a];
+        const GradientEstimate est =
+            x.estimator->estimate(x.params, std::span<const EpisodeSpec>(specs).subspan(lo, len),
+                                  std::span<const Trajectory>(batch).subspan(lo, len));
+        if (est.gradient.allFinite()) x.updater->update(x.params, est.gradient, est.value);
+        if (with_sigma) x.params[4] = std::max(x.params[4], cfg.policy.sigma_min);
+        x.used += per_update;
+        ++x.update;
+        if (episodes_done) episodes_done->fetch_add(per_update, std::memory_order_relaxed);
+        if (!est.gradient.allFinite() || !x.params.allFinite()) {
+          x.r.diverged = true;
+          x.r.diverged_at_episode = x.used;
+        }
       }
     }
-    // a non-finite controller counts as failing at the first step of every test episode
-    double cost = step_reward(Region::kFailed, 0, cfg.protocol.test_steps);
-    if (params.allFinite()) {
-      const Vec4 gains = gains_of(params);
-      if (have_last && bitwise_equal(gains, last_gains)) {
-        cost = last_cost;
-      } else {
-        cost = evaluate_controller(*plant, gains, test.starts, test.noise_seeds, cfg.protocol.test_steps).mean_cost;
-        have_last = true;
-        last_gains = gains;
-        last_cost = cost;
+    // the test of every repeat whose controller changed, in one rollout
+    active.clear();
+    specs.clear();
+    first.clear();
+    for (auto& x : group) {
+      // a non-finite controller counts as failing at the first step of every test episode
+      double cost = step_reward(Region::kFailed, 0, cfg.protocol.test_steps);
+      if (x.params.allFinite()) {
+        const Vec4 gains = gains_of(x.params);
+        if (x.have_last && bitwise_equal(gains, x.last_gains)) {
+          cost = x.last_cost;
+        } else {
+          active.push_back(&x);
+          first.push_back(specs.size());
+          const auto mine = test_specs(gains, x.test.starts, x.test.noise_seeds);
+          specs.insert(specs.end(), mine.begin(), mine.end());
+          x.have_last = true;
+          x.last_gains = gains;
+        }
+      }
+      x.r.eval_episodes.push_back(point);
+      x.r.eval_costs.push_back(cost);
+    }
+    if (!active.empty()) {
+      first.push_back(specs.size());
+      rollout(*plant, specs, cfg.protocol.test_steps, false, batch);
+      for (std::size_t a = 0; a < active.size(); ++a) {
+        Repeat& x = *active[a];
+        const std::size_t lo = first[a], len = first[a + 1] - first[a];
+        x.last_cost = summarize_test(std::span<const Trajectory>(batch).subspan(lo, len)).mean_cost;
+        x.r.eval_costs.back() = x.last_cost;
       }
     }
-    r.eval_episodes.push_back(point);
-    r.eval_costs.push_back(cost);
   }
-  if (episodes_done && r.diverged) episodes_done->fetch_add(cfg.protocol.episodes - used, std::memory_order_relaxed);
-  r.final_params = params;
-  r.updates = update;
-  r.episodes_used = used;
-  return r;
+  std::vector<RunResult> out;
+  out.reserve(group.size());
+  for (auto& x : group) {
+    if (episodes_done && x.r.diverged)
+      episodes_done->fetch_add(cfg.protocol.episodes - x.used, std::memory_order_relaxed);
+    x.r.final_params = x.params;
+    x.r.updates = x.update;
+    x.r.episodes_used = x.used;
+    out.push_back(std::move(x.r));
+  }
+  return out;
+}
+
+RunResult run_learning(const Config& cfg, int repeat, std::atomic<std::int64_t>* episodes_done,
+                       const std::atomic<bool>* stop) {
+  const int repeats[] = {repeat};
+  return std::move(run_learning_group(cfg, repeats, episodes_done, stop).front());
 }
 
 }  // namespace pgbench

@@ -3,7 +3,9 @@
 // the repeat index. Every random draw comes from a stream derived from (root seed, repeat, ...),
 // so a run gives the same result on any thread, in any order.
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -42,6 +44,22 @@ struct RunResult {
 // true, the run ends at the next evaluation point with `stopped` set.
 RunResult run_learning(const Config& cfg, int repeat, std::atomic<std::int64_t>* episodes_done = nullptr,
                        const std::atomic<bool>* stop = nullptr);
+
+// Runs the given repeats of one config together, their episodes in shared rollouts (which keeps
+// the plant's vector lanes full); returns one result per repeat, in order, each bit for bit
+// the result run_learning gives it alone. `stop` ends every repeat at the next evaluation point.
+std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int> repeats,
+                                          std::atomic<std::int64_t>* episodes_done = nullptr,
+                                          const std::atomic<bool>* stop = nullptr);
+
+// How many repeats of one config step together at most: 4 repeats of 10 episodes fill five
+// 8-lane AVX-512 vectors in training, and 4 x 50 test episodes fill the kernel's chunks.
+inline constexpr std::size_t kRepeatsPerGroup = 4;
+
+// Splits items [0, n) into consecutive groups of at most `max_size`, in as many groups as
+// keep `threads` workers evenly busy (a multiple of threads when that costs no extra round),
+// sizes differing by at most one. Only the speed depends on it, never a result.
+std::vector<std::vector<std::size_t>> make_groups(std::size_t n, int threads, std::size_t max_size = kRepeatsPerGroup);
 
 // The evaluation points of the protocol: 0, eval_every, 2 eval_every, ... <= episodes, and
 // episodes itself when it is not a multiple of eval_every.

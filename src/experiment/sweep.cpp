@@ -297,6 +297,29 @@ std::optional<JobRecord> valid_job(const fs::path& path, const SweepJob& job, st
 }
 }  // namespace
 
+std::vector<std::vector<std::size_t>> group_jobs(const std::vector<SweepJob>& jobs, int threads,
+                                                 std::size_t group_size) {
+  // runs of consecutive jobs of one experiment, each split into groups of at most group_size;
+  // smaller groups when there are few jobs, so that every worker gets about 8 groups to keep
+  // the load even (the groups' run times differ between experiments)
+  const std::size_t workers = threads > 0 ? static_cast<std::size_t>(threads) : 1;
+  group_size = std::clamp<std::size_t>(jobs.size() / (8 * workers), 1, std::max<std::size_t>(group_size, 1));
+  std::vector<std::vector<std::size_t>> out;
+  for (std::size_t begin = 0; begin < jobs.size();) {
+    std::size_t end = begin;
+    while (end < jobs.size() && jobs[end].experiment == jobs[begin].experiment) ++end;
+    // enough groups per experiment for the workers only when the sweep is a single experiment
+    const bool alone = begin == 0 && end == jobs.size();
+    for (const auto& g : make_groups(end - begin, alone ? threads : 1, group_size)) {
+      std::vector<std::size_t> group;
+      for (std::size_t i : g) group.push_back(begin + i);
+      out.push_back(std::move(group));
+    }
+    begin = end;
+  }
+  return out;
+}
+
 std::vector<SweepJob> pending_jobs(const std::vector<SweepExperiment>& experiments,
                                    const std::vector<SweepJob>& selected, const fs::path& dir) {
   std::vector<SweepJob> out;
@@ -330,29 +353,40 @@ std::size_t run_sweep_jobs(const std::vector<SweepExperiment>& experiments, cons
   std::atomic<std::size_t> finished{0};
   std::vector<std::atomic<int>> remaining(experiments.size());  // of this call's jobs
   for (const auto& job : jobs) remaining[job.experiment].fetch_add(1);
+  // the repeats of one experiment step together in groups (which keeps the plant's lanes
+  // full); results do not depend on the grouping, so each job file is what the job gives alone
+  const auto groups = group_jobs(jobs, threads);
   parallel_for(
-      jobs.size(), threads,
-      [&](std::size_t j) {
-        const SweepJob& job = jobs[j];
-        const SweepExperiment& ex = experiments[job.experiment];
+      groups.size(), threads,
+      [&](std::size_t g) {
+        const SweepExperiment& ex = experiments[jobs[groups[g].front()].experiment];
+        std::vector<int> repeats;
+        for (std::size_t j : groups[g]) repeats.push_back(jobs[j].repeat);
         const auto t0 = std::chrono::steady_clock::now();
-        JobRecord rec;
-        rec.run = run_learning(ex.config, job.repeat, progress ? &progress->episodes() : nullptr, stop);
-        if (rec.run.stopped) return;  // cut short: not a result
-        rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        rec.id = job.id;
-        rec.experiment = ex.name;
-        rec.repeat = job.repeat;
-        rec.config_hash = job.hash;
-        rec.sweep_hash = sweep_hash;
-        const fs::path p = job_file_path(dir, ex.name, job.repeat);
-        std::error_code ec;
-        fs::create_directories(p.parent_path(), ec);
-        if (ec) throw OutputError("cannot create " + p.parent_path().string() + ": " + ec.message());
-        write_output(p.string(), job_file_text(rec, ctx));
-        finished.fetch_add(1);
-        if (progress) progress->job_done();
-        if (remaining[job.experiment].fetch_sub(1) == 1 && log_each) spdlog::info("sweep: {} done", ex.name);
+        auto results = run_learning_group(ex.config, repeats, progress ? &progress->episodes() : nullptr, stop);
+        // a group's wall time, shared among its jobs
+        const double share = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() /
+                             static_cast<double>(groups[g].size());
+        for (std::size_t k = 0; k < groups[g].size(); ++k) {
+          const SweepJob& job = jobs[groups[g][k]];
+          JobRecord rec;
+          rec.run = std::move(results[k]);
+          if (rec.run.stopped) return;  // cut short: not a result
+          rec.wall_time_s = share;
+          rec.id = job.id;
+          rec.experiment = ex.name;
+          rec.repeat = job.repeat;
+          rec.config_hash = job.hash;
+          rec.sweep_hash = sweep_hash;
+          const fs::path p = job_file_path(dir, ex.name, job.repeat);
+          std::error_code ec;
+          fs::create_directories(p.parent_path(), ec);
+          if (ec) throw OutputError("cannot create " + p.parent_path().string() + ": " + ec.message());
+          write_output(p.string(), job_file_text(rec, ctx));
+          finished.fetch_add(1);
+          if (progress) progress->job_done();
+          if (remaining[job.experiment].fetch_sub(1) == 1 && log_each) spdlog::info("sweep: {} done", ex.name);
+        }
       },
       [&] {
         if (progress) progress->draw();
@@ -362,15 +396,20 @@ std::size_t run_sweep_jobs(const std::vector<SweepExperiment>& experiments, cons
   return finished.load();
 }
 
-std::vector<TrainOutput> run_sweep_in_memory(const std::vector<SweepExperiment>& experiments, int threads) {
+std::vector<TrainOutput> run_sweep_in_memory(const std::vector<SweepExperiment>& experiments, int threads,
+                                             std::size_t group_size) {
   const auto jobs = sweep_jobs(experiments);
   std::vector<std::vector<RunResult>> runs(experiments.size());
   for (std::size_t e = 0; e < experiments.size(); ++e)
     runs[e].resize(static_cast<std::size_t>(experiments[e].config.protocol.repeats));
-  parallel_for(jobs.size(), threads, [&](std::size_t j) {
-    const SweepJob& job = jobs[j];
-    runs[job.experiment][static_cast<std::size_t>(job.repeat)] =
-        run_learning(experiments[job.experiment].config, job.repeat);
+  const auto groups = group_jobs(jobs, threads, group_size);
+  parallel_for(groups.size(), threads, [&](std::size_t g) {
+    const std::size_t e = jobs[groups[g].front()].experiment;
+    std::vector<int> repeats;
+    for (std::size_t j : groups[g]) repeats.push_back(jobs[j].repeat);
+    auto results = run_learning_group(experiments[e].config, repeats);
+    for (std::size_t k = 0; k < repeats.size(); ++k)
+      runs[e][static_cast<std::size_t>(repeats[k])] = std::move(results[k]);
   });
   std::vector<TrainOutput> out;
   out.reserve(experiments.size());

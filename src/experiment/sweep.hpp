@@ -85,7 +85,13 @@ std::size_t run_sweep_jobs(const std::vector<SweepExperiment>& experiments, cons
 
 // Runs every job in memory, without job files, and aggregates: the numbers a sweep writes
 // (used by pgbench_bench to time a reference sweep).
-std::vector<TrainOutput> run_sweep_in_memory(const std::vector<SweepExperiment>& experiments, int threads);
+std::vector<TrainOutput> run_sweep_in_memory(const std::vector<SweepExperiment>& experiments, int threads,
+                                             std::size_t group_size = kRepeatsPerGroup);
+
+// The jobs (indices into `jobs`) that run together: consecutive jobs of one experiment, at most
+// group_size per group (1: every job alone). Only the speed depends on it, never a result.
+std::vector<std::vector<std::size_t>> group_jobs(const std::vector<SweepJob>& jobs, int threads,
+                                                 std::size_t group_size = kRepeatsPerGroup);
 
 // Gathers every job of `m` from the folders' job files. Throws ConfigError listing the
 // missing and duplicate jobs (found valid in more than one folder) when there are any.

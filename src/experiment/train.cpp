@@ -23,16 +23,25 @@ TrainOutput train(const Config& cfg, int threads, Progress* progress, const std:
   std::vector<RunResult> runs(n);
   const bool log_each = !stderr_is_terminal();
   std::atomic<std::size_t> finished{0};
+  // repeats step together in groups (which keeps the plant's lanes full); the results do not
+  // depend on the grouping
+  const auto groups = make_groups(n, threads);
   parallel_for(
-      n, threads,
-      [&](std::size_t i) {
-        runs[i] = run_learning(cfg, static_cast<int>(i), progress ? &progress->episodes() : nullptr, stop);
-        if (runs[i].stopped) return;
-        finished.fetch_add(1);
-        if (progress) progress->job_done();
-        if (log_each)
-          spdlog::info("repeat {} done: initial {:.1f}, final {:.1f}{}", i, runs[i].eval_costs.front(),
-                       runs[i].eval_costs.back(), runs[i].diverged ? " (diverged)" : "");
+      groups.size(), threads,
+      [&](std::size_t g) {
+        std::vector<int> repeats;
+        for (std::size_t i : groups[g]) repeats.push_back(static_cast<int>(i));
+        auto results = run_learning_group(cfg, repeats, progress ? &progress->episodes() : nullptr, stop);
+        for (std::size_t k = 0; k < groups[g].size(); ++k) {
+          const std::size_t i = groups[g][k];
+          runs[i] = std::move(results[k]);
+          if (runs[i].stopped) continue;
+          finished.fetch_add(1);
+          if (progress) progress->job_done();
+          if (log_each)
+            spdlog::info("repeat {} done: initial {:.1f}, final {:.1f}{}", i, runs[i].eval_costs.front(),
+                         runs[i].eval_costs.back(), runs[i].diverged ? " (diverged)" : "");
+        }
       },
       [&] {
         if (progress) progress->draw();
