@@ -1,6 +1,7 @@
 // Tests of core/rng: the xoshiro256** engine, its seeding, stream derivation and samplers.
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
@@ -87,8 +88,8 @@ TEST_CASE("rng: golden values of the stream for seed 42", "[rng]") {
   // needs no libm, hence exact)
   Rng s(42);
   CHECK(s.uniform() == 0.083862971059882163);
-  CHECK(s.normal() == 0x1.2c8cd6d008acdp-1);
-  CHECK(s.normal() == -0x1.c978a68362544p-1);
+  CHECK(s.normal() == 0x1.2c8cd6d008acbp-1);
+  CHECK(s.normal() == -0x1.c978a68362543p-1);
   CHECK(s.normal() == 0x1.37064cee8dd3bp+0);
 }
 
@@ -359,5 +360,40 @@ TEST_CASE("rng: below(n) is in range and unbiased", "[rng]") {
     }
     // P(v >= 2^62) is ~ 1/2
     CHECK(std::abs(upper / 20000.0 - 0.5) < 5.0 * std::sqrt(0.25 / 20000.0));
+  }
+}
+
+TEST_CASE("rng: normal_lanes draws bit for bit what normal() draws lane by lane", "[rng]") {
+  // ragged lane counts across the 64-lane chunks; about 1.2% of the draws take the slow path
+  for (std::size_t n : {std::size_t{1}, std::size_t{7}, std::size_t{64}, std::size_t{65}, std::size_t{130}}) {
+    CAPTURE(n);
+    std::vector<Rng> lanes, alone;
+    for (std::size_t i = 0; i < n; ++i) {
+      lanes.emplace_back(1000 + i);
+      alone.emplace_back(1000 + i);
+    }
+    std::vector<double> out(n);
+    int differ = 0, slow = 0;
+    for (int round = 0; round < 400; ++round) {
+      pgbench::normal_lanes(lanes.data(), n, out.data());
+      for (std::size_t i = 0; i < n; ++i) {
+        const double v = alone[i].normal();
+        differ += std::bit_cast<std::uint64_t>(v) == std::bit_cast<std::uint64_t>(out[i]) ? 0 : 1;
+      }
+    }
+    // the engines end in the same states
+    for (std::size_t i = 0; i < n; ++i) differ += lanes[i].next_u64() == alone[i].next_u64() ? 0 : 1;
+    for (std::size_t i = 0; i < n; ++i) {
+      Rng probe(1000 + i);
+      for (int round = 0; round < 400; ++round) {
+        const std::uint64_t b = probe.next_u64();
+        const std::size_t layer = b & 0xFF;
+        slow += pgbench::detail::unit52(b) * pgbench::detail::kZigguratX[layer] < pgbench::detail::kZigguratX[layer + 1]
+                    ? 0
+                    : 1;
+      }
+    }
+    CHECK(differ == 0);
+    if (n >= 64) CHECK(slow > 0);  // the slow path was exercised
   }
 }

@@ -1,6 +1,9 @@
 #include "core/rng.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include "core/simd.hpp"
 
 namespace pgbench {
 
@@ -53,8 +56,60 @@ double Rng::normal_slow(std::size_t i, double z, bool negative) {
     const std::uint64_t b = next_u64();
     i = b & 0xFF;
     negative = (b & 0x100) != 0;
-    z = static_cast<double>(b >> 11) * 0x1.0p-53 * x[i];
+    z = detail::unit52(b) * x[i];
     if (z < x[i + 1]) return negative ? -z : z;
+  }
+}
+
+namespace {
+constexpr std::size_t kLaneChunk = 64;
+
+// the engine step and the ziggurat's fast path of Rng::normal, for lanes [0, n) of a chunk in
+// structure-of-arrays form; miss[i] = 1 where the fast path did not accept
+PGBENCH_SIMD_CLONES void normal_chunk(std::size_t n, std::uint64_t* __restrict s0, std::uint64_t* __restrict s1,
+                                      std::uint64_t* __restrict s2, std::uint64_t* __restrict s3,
+                                      std::uint64_t* __restrict bits, double* __restrict z,
+                                      std::uint64_t* __restrict miss, double* __restrict out) {
+  const auto& x = detail::kZigguratX;
+  for (std::size_t i = 0; i < n; ++i) {
+    // xoshiro256**, as Rng::next_u64
+    const std::uint64_t m = s1[i] * 5;
+    const std::uint64_t b = ((m << 7) | (m >> 57)) * 9;
+    const std::uint64_t t = s1[i] << 17;
+    const std::uint64_t a2 = s2[i] ^ s0[i], a3 = s3[i] ^ s1[i];
+    const std::uint64_t a1 = s1[i] ^ a2, a0 = s0[i] ^ a3;
+    s0[i] = a0;
+    s1[i] = a1;
+    s2[i] = a2 ^ t;
+    s3[i] = (a3 << 45) | (a3 >> 19);
+    // as Rng::normal
+    const std::size_t layer = b & 0xFF;
+    const double v = detail::unit52(b) * x[layer];
+    bits[i] = b;
+    z[i] = v;
+    miss[i] = v < x[layer + 1] ? 0 : 1;
+    out[i] = (b & 0x100) != 0 ? -v : v;
+  }
+}
+}  // namespace
+
+void normal_lanes(Rng* rngs, std::size_t n, double* out) {
+  alignas(64) std::uint64_t s0[kLaneChunk], s1[kLaneChunk], s2[kLaneChunk], s3[kLaneChunk], bits[kLaneChunk];
+  alignas(64) double z[kLaneChunk];
+  alignas(64) std::uint64_t miss[kLaneChunk];
+  for (std::size_t j = 0; j < n; j += kLaneChunk) {
+    const std::size_t m = std::min(kLaneChunk, n - j);
+    Rng* r = rngs + j;
+    for (std::size_t i = 0; i < m; ++i) {
+      s0[i] = r[i].s_[0];
+      s1[i] = r[i].s_[1];
+      s2[i] = r[i].s_[2];
+      s3[i] = r[i].s_[3];
+    }
+    normal_chunk(m, s0, s1, s2, s3, bits, z, miss, out + j);
+    for (std::size_t i = 0; i < m; ++i) r[i].s_ = {s0[i], s1[i], s2[i], s3[i]};
+    for (std::size_t i = 0; i < m; ++i)
+      if (miss[i] != 0) out[j + i] = r[i].normal_slow(bits[i] & 0xFF, z[i], (bits[i] & 0x100) != 0);
   }
 }
 

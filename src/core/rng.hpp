@@ -3,6 +3,7 @@
 // Vigna), seeded through splitmix64, with our own uniform and normal samplers. The standard
 // library's distributions differ between implementations, so none is used anywhere.
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
@@ -29,6 +30,12 @@ enum Stream : std::uint64_t {
   kStreamBootstrap = 6,   // bootstrap resampling in the statistics
 };
 
+namespace detail {
+// bits 12-63 of b as a double in [0, 1), exactly (b >> 12) 2^-52, computed without an
+// integer-to-double conversion so that it vectorises on every instruction set
+inline double unit52(std::uint64_t b) { return std::bit_cast<double>((b >> 12) | 0x3FF0000000000000ULL) - 1.0; }
+}  // namespace detail
+
 class Rng {
  public:
   explicit Rng(std::uint64_t seed = 0);
@@ -49,13 +56,13 @@ class Rng {
   // Uniform on [lo, hi); rounding can return hi itself (with probability about 2^-53).
   double uniform(double lo, double hi);
   // Standard normal by the 256-layer ziggurat (Marsaglia & Tsang 2000): one 64-bit draw gives
-  // the layer (bits 0-7), the sign (bit 8) and the abscissa (bits 11-63), disjoint bits as
+  // the layer (bits 0-7), the sign (bit 8) and the abscissa (bits 12-63), disjoint bits as
   // Doornik (2005) advises; about 98.8% of draws end in the fast path below, with no libm call.
   // The rest go to the wedge and tail tests of normal_slow (std::exp, std::log).
   double normal() {
     const std::uint64_t b = next_u64();
     const std::size_t i = b & 0xFF;
-    const double z = static_cast<double>(b >> 11) * 0x1.0p-53 * detail::kZigguratX[i];
+    const double z = detail::unit52(b) * detail::kZigguratX[i];
     if (z < detail::kZigguratX[i + 1]) return (b & 0x100) != 0 ? -z : z;
     return normal_slow(i, z, (b & 0x100) != 0);
   }
@@ -64,11 +71,18 @@ class Rng {
   std::uint64_t below(std::uint64_t n);
 
  private:
+  friend void normal_lanes(Rng* rngs, std::size_t n, double* out);
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   // the draws of normal() that missed the fast path: layer i, abscissa z, the sign
   double normal_slow(std::size_t i, double z, bool negative);
 
   std::array<std::uint64_t, 4> s_{};
 };
+
+// One standard normal per lane: out[i] = rngs[i].normal() for i < n, bit for bit the same draws
+// and the same engine states after them, with the ziggurat's fast path vectorised over lanes
+// (the engines' states are gathered into arrays, stepped together and scattered back; the draws
+// that miss the fast path finish in scalar code).
+void normal_lanes(Rng* rngs, std::size_t n, double* out);
 
 }  // namespace pgbench

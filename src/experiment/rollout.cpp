@@ -1,6 +1,6 @@
 #include "experiment/rollout.hpp"
 
-#include "plant/simd.hpp"
+#include "core/simd.hpp"
 
 namespace pgbench {
 
@@ -12,7 +12,7 @@ namespace {
 // packing order changes no result.
 struct Lanes {
   BatchState s;
-  std::vector<double> g0, g1, g2, g3, sigma, action, force, reward, ret;
+  std::vector<double> g0, g1, g2, g3, sigma, eps, action, force, reward, ret;
   std::vector<Region> region;
   std::vector<std::size_t> episode;  // the spec (and output) index of each lane
   std::vector<Rng> explore, noise;
@@ -24,6 +24,7 @@ struct Lanes {
         g2(n),
         g3(n),
         sigma(n),
+        eps(n),
         action(n),
         force(n),
         reward(n),
@@ -108,9 +109,12 @@ void rollout(const Plant& plant, std::span<const EpisodeSpec> specs, int steps, 
     // actions: u = theta^T x (+ sigma eps)
     policy_lanes(running, l.g0.data(), l.g1.data(), l.g2.data(), l.g3.data(), l.s.angle.data(), l.s.omega.data(),
                  l.s.pos.data(), l.s.vel.data(), l.action.data());
-    if (stochastic)
+    if (stochastic) {
+      // every lane draws (a lane with sigma = 0 uses its exploration stream for nothing else)
+      normal_lanes(l.explore.data(), running, l.eps.data());
       for (std::size_t i = 0; i < running; ++i)
-        if (l.sigma[i] > 0.0) l.action[i] = l.action[i] + l.sigma[i] * l.explore[i].normal();
+        if (l.sigma[i] > 0.0) l.action[i] = l.action[i] + l.sigma[i] * l.eps[i];
+    }
     plant.applied_force_lanes(l.action.data(), l.force.data(), running);
     // one control interval for the running lanes
     plant.step_lanes(l.s, running, l.force.data(), l.noise.empty() ? nullptr : l.noise.data());

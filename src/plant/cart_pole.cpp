@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "plant/simd.hpp"
+#include "core/simd.hpp"
 
 namespace pgbench {
 
@@ -66,8 +66,20 @@ void CartPole::step_lanes(BatchState& s, std::size_t n, const double* force, Rng
   } else {
     cart_pole_step_lanes(p_, n, s.angle.data(), s.omega.data(), s.pos.data(), s.vel.data(), force);
   }
-  if (noisy())
-    for (std::size_t i = 0; i < n; ++i) add_noise(s, i, noise[i]);
+  if (noisy()) {
+    // as add_noise for every lane: each lane's engine draws the angle's, the angular
+    // velocity's, the position's and the velocity's normal, in that order
+    const auto& f = p_.noise_std_factors;
+    thread_local std::vector<double> xi;
+    xi.resize(n);
+    std::vector<double>* comp[] = {&s.angle, &s.omega, &s.pos, &s.vel};
+    for (std::size_t k = 0; k < 4; ++k) {
+      normal_lanes(noise, n, xi.data());
+      double* v = comp[k]->data();
+      const double scale = p_.noise_level * f[k];
+      for (std::size_t i = 0; i < n; ++i) v[i] += scale * xi[i];
+    }
+  }
 }
 
 void CartPole::step(BatchState& s, const double* force, const std::uint8_t* active, Rng* noise) const {

@@ -10,7 +10,7 @@
 #include <limits>
 
 #include "plant/cart_pole.hpp"
-#include "plant/simd.hpp"
+#include "core/simd.hpp"
 #include "plant/sincos.hpp"
 
 namespace pgbench {
