@@ -244,6 +244,39 @@ TEST_CASE("cart_pole: one interval is rk4_substeps RK4 steps of dt / rk4_substep
   CHECK(c[3] == Approx(0.5).epsilon(1e-14));
 }
 
+TEST_CASE("cart_pole: judge_lanes (vectorised) judges every lane as judge does", "[cart_pole]") {
+  const CartPole plant{PlantConfig{}};
+  const double up = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<double> values = {0.0,
+                                      -0.0,
+                                      0.05,
+                                      -0.05,
+                                      std::nextafter(0.05, up),
+                                      0.3,
+                                      0.7,
+                                      -0.7,
+                                      std::nextafter(0.7, up),
+                                      2.4,
+                                      -2.4,
+                                      std::nextafter(2.4, up),
+                                      3.0,
+                                      nan,
+                                      up,
+                                      -up};
+  // every pair of angle and position, 256 lanes: several vectors and a ragged end
+  BatchState s(values.size() * values.size());
+  for (std::size_t i = 0; i < values.size(); ++i)
+    for (std::size_t j = 0; j < values.size(); ++j)
+      s.set(i * values.size() + j, State{values[i], 1.0, values[j], -1.0});
+  for (std::size_t n : {s.size(), s.size() - 3}) {
+    std::vector<Region> out(n, Region::kOther);
+    plant.judge_lanes(s, n, out.data());
+    int differ = 0;
+    for (std::size_t k = 0; k < n; ++k) differ += out[k] == plant.judge(s.get(k)) ? 0 : 1;
+    CHECK(differ == 0);
+  }
+}
+
 TEST_CASE("cart_pole: judge boundaries of failure and target", "[cart_pole]") {
   const CartPole plant{PlantConfig{}};
   const double up = std::numeric_limits<double>::infinity();

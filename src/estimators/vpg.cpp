@@ -10,6 +10,9 @@
 // shrinks the estimate by O(1/s) (about 25% at s = 10 on the test bandit); leave-one-out is
 // unbiased.
 #include <algorithm>
+#include <array>
+#include <cstddef>
+#include <vector>
 
 #include "estimators/factories.hpp"
 
@@ -42,58 +45,68 @@ class VpgEstimator final : public Estimator {
     std::size_t horizon = 0;
     for (const auto& tr : batch) horizon = std::max(horizon, static_cast<std::size_t>(tr.length));
 
-    // cumulative scores G_{p,t}, one column per step
-    std::vector<Eigen::MatrixXd> cum(batch.size());
+    // cumulative scores G_{p,t}: 5 components per step (the fifth, sigma's, stays 0 unless
+    // sigma is learned), episode p's steps from offset[p]; plain arrays rather than Eigen's
+    // dynamic vectors, whose per-step overhead dominated this estimator
+    constexpr std::size_t kD = 5;
+    const auto dim = static_cast<std::size_t>(d);
+    std::vector<std::size_t> offset(batch.size() + 1, 0);
+    for (std::size_t p = 0; p < batch.size(); ++p)
+      offset[p + 1] = offset[p] + kD * static_cast<std::size_t>(batch[p].length);
+    std::vector<double> cum(offset.back());
     for (std::size_t p = 0; p < batch.size(); ++p) {
       const Trajectory& tr = batch[p];
-      cum[p].resize(d, tr.length);
-      Vec run = Vec::Zero(d);
+      std::array<double, kD> run{};
       for (std::size_t t = 0; t < static_cast<std::size_t>(tr.length); ++t) {
-        run.head<4>() += grad_log_gains(gains, sigma, tr.states[t], tr.actions[t]);
+        const Vec4 gl = grad_log_gains(gains, sigma, tr.states[t], tr.actions[t]);
+        for (int i = 0; i < 4; ++i) run[static_cast<std::size_t>(i)] += gl[i];
         if (learn_sigma_) run[4] += grad_log_sigma(gains, sigma, tr.states[t], tr.actions[t]);
-        // element by element: a column copy of dynamic size is a memmove call per step
-        for (Eigen::Index i = 0; i < d; ++i) cum[p](i, static_cast<Eigen::Index>(t)) = run[i];
+        std::copy(run.begin(), run.end(), cum.begin() + static_cast<std::ptrdiff_t>(offset[p] + kD * t));
       }
     }
 
-    Vec g = Vec::Zero(d);
-    Vec num(d), den(d), b(d);
+    std::array<double, kD> g{}, num{}, den{}, b{};
     for (std::size_t t = 0; t < horizon; ++t) {
-      const auto ti = static_cast<Eigen::Index>(t);
       // optimal baseline over the episodes running at t
-      b.setZero();
+      b.fill(0.0);
       if (optimal_baseline_) {
-        num.setZero();
-        den.setZero();
+        num.fill(0.0);
+        den.fill(0.0);
         for (std::size_t p = 0; p < batch.size(); ++p) {
           if (t >= static_cast<std::size_t>(batch[p].length)) continue;
-          const auto sq = cum[p].col(ti).array().square();
-          num.array() += sq * batch[p].rewards[t];
-          den.array() += sq;
+          const double* gp = cum.data() + offset[p] + kD * t;
+          const double r = batch[p].rewards[t];
+          for (std::size_t i = 0; i < kD; ++i) {
+            const double sq = gp[i] * gp[i];
+            num[i] += sq * r;
+            den[i] += sq;
+          }
         }
-        for (Eigen::Index i = 0; i < d; ++i) b(i) = den(i) > 0.0 ? num(i) / den(i) : 0.0;
+        for (std::size_t i = 0; i < dim; ++i) b[i] = den[i] > 0.0 ? num[i] / den[i] : 0.0;
       }
       for (std::size_t p = 0; p < batch.size(); ++p) {
         if (t >= static_cast<std::size_t>(batch[p].length)) continue;
-        const auto gp = cum[p].col(ti).array();
+        const double* gp = cum.data() + offset[p] + kD * t;
         const double r = batch[p].rewards[t];
         if (leave_one_out_) {
           // the same ratio over the other episodes running at t
-          for (Eigen::Index i = 0; i < d; ++i) {
-            const double sq = gp(i) * gp(i);
-            const double dn = den(i) - sq;
-            const double bi = dn > 1e-12 * den(i) && dn > 0.0 ? (num(i) - sq * r) / dn : 0.0;
-            g(i) += gp(i) * (r - bi);
+          for (std::size_t i = 0; i < dim; ++i) {
+            const double sq = gp[i] * gp[i];
+            const double dn = den[i] - sq;
+            const double bi = dn > 1e-12 * den[i] && dn > 0.0 ? (num[i] - sq * r) / dn : 0.0;
+            g[i] += gp[i] * (r - bi);
           }
         } else {
-          g.array() += gp * (r - b.array());
+          for (std::size_t i = 0; i < kD; ++i) g[i] += gp[i] * (r - b[i]);
         }
       }
     }
+    Vec grad(d);
+    for (Eigen::Index i = 0; i < d; ++i) grad[i] = g[static_cast<std::size_t>(i)] * scale_;
     double value = 0.0;
     for (const auto& tr : batch) value += tr.ret;
     value /= static_cast<double>(batch.size());
-    return {g * scale_, value};
+    return {grad, value};
   }
 
  private:

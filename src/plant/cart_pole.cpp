@@ -114,9 +114,13 @@ PGBENCH_SIMD_CLONES void judge_loop(const double* __restrict angle, const double
                                     double fa, double fp, double ta, double tp, Region* __restrict out) {
   for (std::size_t i = 0; i < n; ++i) {
     const double a = std::abs(angle[i]), q = std::abs(pos[i]);
-    const bool failed = !(a <= fa) | !(q <= fp);  // as judge(): a non-finite state fails
-    const bool target = (a <= ta) & (q <= tp);
-    out[i] = failed ? Region::kFailed : (target ? Region::kTarget : Region::kOther);
+    // as judge(), a non-finite state fails. Arithmetic on 64-bit flags instead of selects, so
+    // that GCC vectorises the double compares with the byte store: kFailed 0, kTarget 1, kOther 2
+    static_assert(static_cast<int>(Region::kFailed) == 0 && static_cast<int>(Region::kTarget) == 1 &&
+                  static_cast<int>(Region::kOther) == 2);
+    const std::uint64_t alive = static_cast<std::uint64_t>(a <= fa) & static_cast<std::uint64_t>(q <= fp);
+    const std::uint64_t target = static_cast<std::uint64_t>(a <= ta) & static_cast<std::uint64_t>(q <= tp);
+    out[i] = static_cast<Region>(static_cast<std::uint8_t>(alive * (2 - target)));
   }
 }
 }  // namespace
