@@ -7,6 +7,7 @@
 #include "cli/common.hpp"
 #include "core/error.hpp"
 #include "experiment/sweep.hpp"
+#include "runner/thread_pool.hpp"
 
 namespace pgbench::cli {
 namespace {
@@ -38,7 +39,7 @@ void run_merge(const MergeOptions& o) {
   fs::create_directories(out_dir, ec);
   if (ec || !fs::is_directory(out_dir)) throw OutputError("cannot create the output folder " + out_dir.string());
   double job_seconds = 0.0;
-  const auto out = gather_sweep(m, dirs, &job_seconds);
+  const auto out = gather_sweep(m, dirs, &job_seconds, hardware_threads());
   RunContext ctx = make_context(1);
   ctx.wall_time_s = job_seconds;  // the sum of the jobs' wall times
   write_sweep_outputs(out_dir, m, out, ctx);

@@ -173,7 +173,7 @@ void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
     return;
   }
   // the whole list: merge this folder's job files into the results
-  const auto out = gather_sweep(m, {dir});
+  const auto out = gather_sweep(m, {dir}, nullptr, threads);
   ctx.wall_time_s = progress.elapsed_s();
   write_sweep_outputs(dir, m, out, ctx);
   spdlog::info("sweep: wrote {} result files, index.json, summary.md and summary.csv to {} ({:.1f} s)",

@@ -411,14 +411,14 @@ std::vector<TrainOutput> run_sweep_in_memory(const std::vector<SweepExperiment>&
     for (std::size_t k = 0; k < repeats.size(); ++k)
       runs[e][static_cast<std::size_t>(repeats[k])] = std::move(results[k]);
   });
-  std::vector<TrainOutput> out;
-  out.reserve(experiments.size());
-  for (std::size_t e = 0; e < experiments.size(); ++e)
-    out.push_back(aggregate_runs(experiments[e].config, std::move(runs[e])));
+  std::vector<TrainOutput> out(experiments.size());
+  parallel_for(experiments.size(), threads,
+               [&](std::size_t e) { out[e] = aggregate_runs(experiments[e].config, std::move(runs[e])); });
   return out;
 }
 
-std::vector<TrainOutput> gather_sweep(const SweepManifest& m, const std::vector<fs::path>& dirs, double* job_seconds) {
+std::vector<TrainOutput> gather_sweep(const SweepManifest& m, const std::vector<fs::path>& dirs, double* job_seconds,
+                                      int threads) {
   std::vector<std::string> missing, duplicate;
   std::vector<std::vector<RunResult>> runs(m.experiments.size());
   double seconds = 0.0;
@@ -458,10 +458,9 @@ std::vector<TrainOutput> gather_sweep(const SweepManifest& m, const std::vector<
     throw ConfigError(msg);
   }
   if (job_seconds) *job_seconds = seconds;
-  std::vector<TrainOutput> out;
-  out.reserve(m.experiments.size());
-  for (std::size_t e = 0; e < m.experiments.size(); ++e)
-    out.push_back(aggregate_runs(m.experiments[e].config, std::move(runs[e])));
+  std::vector<TrainOutput> out(m.experiments.size());
+  parallel_for(m.experiments.size(), threads,
+               [&](std::size_t e) { out[e] = aggregate_runs(m.experiments[e].config, std::move(runs[e])); });
   return out;
 }
 

@@ -95,9 +95,10 @@ std::vector<std::vector<std::size_t>> group_jobs(const std::vector<SweepJob>& jo
 
 // Gathers every job of `m` from the folders' job files. Throws ConfigError listing the
 // missing and duplicate jobs (found valid in more than one folder) when there are any.
-// `job_seconds` (if given) receives the sum of the jobs' wall times.
+// `job_seconds` (if given) receives the sum of the jobs' wall times. The experiments' statistics
+// (bootstrap intervals) are computed on `threads` threads; they do not depend on it.
 std::vector<TrainOutput> gather_sweep(const SweepManifest& m, const std::vector<std::filesystem::path>& dirs,
-                                      double* job_seconds = nullptr);
+                                      double* job_seconds = nullptr, int threads = 1);
 
 // Writes the per-experiment result files, index.json, summary.csv and summary.md into `dir`.
 void write_sweep_outputs(const std::filesystem::path& dir, const SweepManifest& m, const std::vector<TrainOutput>& out,

@@ -30,13 +30,17 @@ double resampled_mean(std::span<const double> x, Rng& rng) {
 
 Interval percentile_interval(std::vector<double> values, double level) {
   if (values.empty()) return {};
-  std::sort(values.begin(), values.end());
-  // linear interpolation between order statistics
+  // linear interpolation between order statistics i and i + 1, found by selection (the same
+  // values a full sort would put there, in linear instead of n log n time)
   auto quantile = [&values](double q) {
     const double pos = q * static_cast<double>(values.size() - 1);
     const auto i = static_cast<std::size_t>(std::floor(pos));
     const std::size_t j = std::min(i + 1, values.size() - 1);
-    return values[i] + (pos - static_cast<double>(i)) * (values[j] - values[i]);
+    const auto at = [&values](std::size_t k) { return values.begin() + static_cast<std::ptrdiff_t>(k); };
+    std::nth_element(values.begin(), at(i), values.end());
+    const double vi = values[i];
+    const double vj = j == i ? vi : *std::min_element(at(j), values.end());
+    return vi + (pos - static_cast<double>(i)) * (vj - vi);
   };
   const double a = 0.5 * (1.0 - level);
   return {quantile(a), quantile(1.0 - a)};
