@@ -397,3 +397,23 @@ TEST_CASE("rng: normal_lanes draws bit for bit what normal() draws lane by lane"
     if (n >= 64) CHECK(slow > 0);  // the slow path was exercised
   }
 }
+
+TEST_CASE("rng: normal_lanes with k outputs draws each lane's normals in order", "[rng]") {
+  const std::size_t n = 70;
+  std::vector<Rng> lanes, alone;
+  for (std::size_t i = 0; i < n; ++i) {
+    lanes.emplace_back(5000 + i);
+    alone.emplace_back(5000 + i);
+  }
+  std::vector<double> a(n), b(n), c(n);
+  double* const out[] = {a.data(), b.data(), c.data()};
+  int differ = 0;
+  for (int round = 0; round < 300; ++round) {  // about 750 slow-path draws in all
+    pgbench::normal_lanes(lanes.data(), n, out);
+    for (std::size_t i = 0; i < n; ++i)
+      for (const double* o : out)
+        differ += std::bit_cast<std::uint64_t>(alone[i].normal()) == std::bit_cast<std::uint64_t>(o[i]) ? 0 : 1;
+  }
+  for (std::size_t i = 0; i < n; ++i) differ += lanes[i].next_u64() == alone[i].next_u64() ? 0 : 1;
+  CHECK(differ == 0);
+}

@@ -93,7 +93,7 @@ PGBENCH_SIMD_CLONES void normal_chunk(std::size_t n, std::uint64_t* __restrict s
 }
 }  // namespace
 
-void normal_lanes(Rng* rngs, std::size_t n, double* out) {
+void normal_lanes(Rng* rngs, std::size_t n, std::span<double* const> out) {
   alignas(64) std::uint64_t s0[kLaneChunk], s1[kLaneChunk], s2[kLaneChunk], s3[kLaneChunk], bits[kLaneChunk];
   alignas(64) double z[kLaneChunk];
   alignas(64) std::uint64_t miss[kLaneChunk];
@@ -106,11 +106,26 @@ void normal_lanes(Rng* rngs, std::size_t n, double* out) {
       s2[i] = r[i].s_[2];
       s3[i] = r[i].s_[3];
     }
-    normal_chunk(m, s0, s1, s2, s3, bits, z, miss, out + j);
+    for (double* o : out) {
+      normal_chunk(m, s0, s1, s2, s3, bits, z, miss, o + j);
+      // a draw that missed the fast path finishes in the lane's own engine before its next
+      for (std::size_t i = 0; i < m; ++i) {
+        if (miss[i] == 0) continue;
+        r[i].s_ = {s0[i], s1[i], s2[i], s3[i]};
+        o[j + i] = r[i].normal_slow(bits[i] & 0xFF, z[i], (bits[i] & 0x100) != 0);
+        s0[i] = r[i].s_[0];
+        s1[i] = r[i].s_[1];
+        s2[i] = r[i].s_[2];
+        s3[i] = r[i].s_[3];
+      }
+    }
     for (std::size_t i = 0; i < m; ++i) r[i].s_ = {s0[i], s1[i], s2[i], s3[i]};
-    for (std::size_t i = 0; i < m; ++i)
-      if (miss[i] != 0) out[j + i] = r[i].normal_slow(bits[i] & 0xFF, z[i], (bits[i] & 0x100) != 0);
   }
+}
+
+void normal_lanes(Rng* rngs, std::size_t n, double* out) {
+  double* const one[] = {out};
+  normal_lanes(rngs, n, one);
 }
 
 std::uint64_t Rng::below(std::uint64_t n) {

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
+#include <span>
 
 #include "core/ziggurat_table.hpp"
 
@@ -71,7 +72,7 @@ class Rng {
   std::uint64_t below(std::uint64_t n);
 
  private:
-  friend void normal_lanes(Rng* rngs, std::size_t n, double* out);
+  friend void normal_lanes(Rng* rngs, std::size_t n, std::span<double* const> out);
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   // the draws of normal() that missed the fast path: layer i, abscissa z, the sign
   double normal_slow(std::size_t i, double z, bool negative);
@@ -84,5 +85,8 @@ class Rng {
 // (the engines' states are gathered into arrays, stepped together and scattered back; the draws
 // that miss the fast path finish in scalar code).
 void normal_lanes(Rng* rngs, std::size_t n, double* out);
+// k = out.size() normals per lane: lane i draws out[0][i], out[1][i], ... in that order from its
+// engine, as k calls of the above (with one gather and scatter of the engines' states).
+void normal_lanes(Rng* rngs, std::size_t n, std::span<double* const> out);
 
 }  // namespace pgbench

@@ -71,13 +71,15 @@ void CartPole::step_lanes(BatchState& s, std::size_t n, const double* force, Rng
     // velocity's, the position's and the velocity's normal, in that order
     const auto& f = p_.noise_std_factors;
     thread_local std::vector<double> xi;
-    xi.resize(n);
+    xi.resize(4 * n);
+    double* const draws[] = {xi.data(), xi.data() + n, xi.data() + 2 * n, xi.data() + 3 * n};
+    normal_lanes(noise, n, draws);
     std::vector<double>* comp[] = {&s.angle, &s.omega, &s.pos, &s.vel};
     for (std::size_t k = 0; k < 4; ++k) {
-      normal_lanes(noise, n, xi.data());
       double* v = comp[k]->data();
+      const double* d = draws[k];
       const double scale = p_.noise_level * f[k];
-      for (std::size_t i = 0; i < n; ++i) v[i] += scale * xi[i];
+      for (std::size_t i = 0; i < n; ++i) v[i] += scale * d[i];
     }
   }
 }
