@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes src/core/ziggurat_table.hpp: the layer edges of the 256-layer ziggurat for the
+"""Writes src/core/ziggurat_table.hpp: the layer edges (and their densities) of the 256-layer ziggurat for the
 standard normal (Marsaglia & Tsang 2000), computed in 50-digit decimal arithmetic and rounded
 once to double, so that the table (and with it the fast path of Rng::normal) is the same on
 every platform, whatever its libm.
@@ -45,6 +45,11 @@ print(f"inline constexpr double kZigguratR = {hexd(R)};")
 print(f"inline constexpr std::array<double, {N + 1}> kZigguratX = {{")
 for i in range(0, N + 1, 4):
     print("    " + ", ".join(hexd(v) for v in x[i:i + 4]) + ",")
+print("};")
+print("// f(x_i) = exp(-x_i^2 / 2), the heights of the layer edges (the wedge test)")
+print(f"inline constexpr std::array<double, {N + 1}> kZigguratF = {{")
+for i in range(0, N + 1, 4):
+    print("    " + ", ".join(hexd(f(v)) for v in x[i:i + 4]) + ",")
 print("};")
 print()
 print("}  // namespace pgbench::detail")

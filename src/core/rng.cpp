@@ -1,6 +1,7 @@
 #include "core/rng.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "core/simd.hpp"
@@ -50,7 +51,7 @@ double Rng::normal_slow(std::size_t i, double z, bool negative) {
       return negative ? -(r + a) : r + a;
     }
     // the wedge of layer i: a point uniform in heights [f(x_i), f(x_i+1)] under the density?
-    const double lo = density(x[i]), hi = density(x[i + 1]);
+    const double lo = detail::kZigguratF[i], hi = detail::kZigguratF[i + 1];
     if (lo + uniform() * (hi - lo) < density(z)) return negative ? -z : z;
     // rejected: a fresh draw, the fast path first
     const std::uint64_t b = next_u64();
@@ -65,12 +66,15 @@ namespace {
 constexpr std::size_t kLaneChunk = 64;
 
 // the engine step and the ziggurat's fast path of Rng::normal, for lanes [0, n) of a chunk in
-// structure-of-arrays form; miss[i] = 1 where the fast path did not accept
-PGBENCH_SIMD_CLONES void normal_chunk(std::size_t n, std::uint64_t* __restrict s0, std::uint64_t* __restrict s1,
-                                      std::uint64_t* __restrict s2, std::uint64_t* __restrict s3,
-                                      std::uint64_t* __restrict bits, double* __restrict z,
-                                      std::uint64_t* __restrict miss, double* __restrict out) {
+// structure-of-arrays form (n <= 64); miss[i] = 1 where the fast path did not accept; returns
+// those lanes as a bit mask
+PGBENCH_SIMD_CLONES std::uint64_t normal_chunk(std::size_t n, std::uint64_t* __restrict s0,
+                                               std::uint64_t* __restrict s1, std::uint64_t* __restrict s2,
+                                               std::uint64_t* __restrict s3, std::uint64_t* __restrict bits,
+                                               double* __restrict z, std::uint64_t* __restrict miss,
+                                               double* __restrict out) {
   const auto& x = detail::kZigguratX;
+  std::uint64_t misses = 0;
   for (std::size_t i = 0; i < n; ++i) {
     // xoshiro256**, as Rng::next_u64
     const std::uint64_t m = s1[i] * 5;
@@ -88,8 +92,10 @@ PGBENCH_SIMD_CLONES void normal_chunk(std::size_t n, std::uint64_t* __restrict s
     bits[i] = b;
     z[i] = v;
     miss[i] = v < x[layer + 1] ? 0 : 1;
+    misses |= miss[i] << i;
     out[i] = (b & 0x100) != 0 ? -v : v;
   }
+  return misses;
 }
 }  // namespace
 
@@ -107,10 +113,9 @@ void normal_lanes(Rng* rngs, std::size_t n, std::span<double* const> out) {
       s3[i] = r[i].s_[3];
     }
     for (double* o : out) {
-      normal_chunk(m, s0, s1, s2, s3, bits, z, miss, o + j);
       // a draw that missed the fast path finishes in the lane's own engine before its next
-      for (std::size_t i = 0; i < m; ++i) {
-        if (miss[i] == 0) continue;
+      for (std::uint64_t left = normal_chunk(m, s0, s1, s2, s3, bits, z, miss, o + j); left != 0; left &= left - 1) {
+        const auto i = static_cast<std::size_t>(std::countr_zero(left));
         r[i].s_ = {s0[i], s1[i], s2[i], s3[i]};
         o[j + i] = r[i].normal_slow(bits[i] & 0xFF, z[i], (bits[i] & 0x100) != 0);
         s0[i] = r[i].s_[0];
