@@ -4,4 +4,4 @@ set title 'Cart position from (0, 0, 0.5 m, 0)'
 set xlabel 'time steps (0.02 s)'
 set ylabel 'position [m]'
 set grid
-plot 'docs/figures/figure2.dat' using 1:2 with lines lw 2 title 'initial (test cost -384.4)', '' using 1:3 with lines lw 2 title 'after 1,500 episodes of VPG-Rprop (test cost -122.7)'
+plot 'docs/figures/figure2.dat' using 1:2 with lines lw 2 title 'initial (test cost -384.4)', '' using 1:3 with lines lw 2 title 'after 1,500 episodes of VPG-Rprop (test cost -125.1)'
