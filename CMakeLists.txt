@@ -49,20 +49,22 @@ if(PGBENCH_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)  # coverage feedback from the whole core
 endif()
 
-# Build provenance for the result files' `context` block.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE PGBENCH_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT PGBENCH_GIT_COMMIT)
-  set(PGBENCH_GIT_COMMIT "unknown")
-endif()
+# Build provenance for the result files' `context` block. The commit is taken at every build
+# (cmake/git_commit.cmake), not when CMake configures, so that it names the code that was built.
 configure_file(src/core/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/pgbench/build_info.hpp)
+add_custom_target(pgbench_git_commit
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                          -DOUT=${CMAKE_BINARY_DIR}/generated/pgbench/git_commit.hpp -P
+                          ${CMAKE_SOURCE_DIR}/cmake/git_commit.cmake
+                  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/pgbench/git_commit.hpp
+                  COMMENT "git commit for the build stamp" VERBATIM)
 
 file(GLOB PGBENCH_CORE_SOURCES CONFIGURE_DEPENDS
      src/core/*.cpp src/config/*.cpp src/plant/*.cpp src/policy/*.cpp src/estimators/*.cpp
      src/updaters/*.cpp src/experiment/*.cpp src/runner/*.cpp src/stats/*.cpp src/io/*.cpp
      src/cli/*.cpp src/compare/*.cpp src/registry.cpp)
 add_library(pgbench_core STATIC ${PGBENCH_CORE_SOURCES})
+add_dependencies(pgbench_core pgbench_git_commit)
 target_include_directories(pgbench_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(pgbench_core PRIVATE ${PGBENCH_WARNINGS})
 target_link_libraries(pgbench_core PUBLIC Eigen3::Eigen CLI11::CLI11 nlohmann_json::nlohmann_json
