@@ -5,6 +5,7 @@
 // The top layer's closing error V / x_255 + f(x_255) - 1 = 2.275e-11.
 #include <array>
 
+// clang-format off
 namespace pgbench::detail {
 
 inline constexpr double kZigguratR = 0x1.d3bb48209ad33p+1;
@@ -145,3 +146,4 @@ inline constexpr std::array<double, 257> kZigguratF = {
 };
 
 }  // namespace pgbench::detail
+// clang-format on

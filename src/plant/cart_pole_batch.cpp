@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <limits>
 
-#include "plant/cart_pole.hpp"
 #include "core/simd.hpp"
+#include "plant/cart_pole.hpp"
 #include "plant/sincos.hpp"
 
 namespace pgbench {
