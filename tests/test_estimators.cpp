@@ -251,6 +251,30 @@ TEST_CASE("estimators: FD perturbations follow the configured law", "[estimators
   CHECK(own[1].start != own[0].start);
 }
 
+TEST_CASE("estimators: FD needs only returns, so learning may skip recording its batches", "[estimators]") {
+  Config cfg;
+  cfg.estimator.method = "fd";
+  cfg.plant.noise_level = 0.05;
+  const CartPole plant(cfg.plant);
+  const Vec4 theta(25.0, 6.0, 1.0, 3.0);
+  const auto est = make_estimator(cfg);
+  CHECK_FALSE(est->needs_trajectories());
+  const EpisodeSource source(cfg.protocol.start, 3, 0, 0);
+  const auto specs = est->design(theta, source);
+  std::vector<Trajectory> recorded, bare;
+  rollout(plant, specs, cfg.protocol.train_steps, true, recorded);
+  rollout(plant, specs, cfg.protocol.train_steps, false, bare);
+  REQUIRE(bare.front().states.empty());
+  const GradientEstimate a = est->estimate(theta, specs, recorded), b = est->estimate(theta, specs, bare);
+  CHECK(a.value == b.value);
+  for (Eigen::Index i = 0; i < 4; ++i) CHECK(a.gradient(i) == b.gradient(i));
+  // the likelihood-ratio estimators read the trajectories
+  for (const char* m : {"vpg", "enac"}) {
+    cfg.estimator.method = m;
+    CHECK(make_estimator(cfg)->needs_trajectories());
+  }
+}
+
 TEST_CASE("estimators: FD on the cart-pole agrees with brute-force central differences", "[estimators]") {
   // with common random numbers and a linear-regime perturbation the regression estimate matches
   // central differences of the very same rollout map J(theta) (one start, 200 steps)

@@ -42,9 +42,13 @@ class Estimator {
   virtual int episodes() const = 0;
   // Whether the estimator uses the stochastic policy (and can learn sigma).
   virtual bool stochastic() const = 0;
+  // Whether estimate() reads the trajectories (states, actions, rewards) or only each episode's
+  // length and return; without, learning rolls the batch out without recording it.
+  virtual bool needs_trajectories() const { return true; }
   // The episodes of one estimate at `params`.
   virtual std::vector<EpisodeSpec> design(const Vec& params, const EpisodeSource& source) const = 0;
-  // The estimate from the recorded batch (rollout with record = true) of design().
+  // The estimate from the batch of design(), recorded (rollout with record = true) when
+  // needs_trajectories().
   virtual GradientEstimate estimate(const Vec& params, std::span<const EpisodeSpec> specs,
                                     std::span<const Trajectory> batch) const = 0;
 };

@@ -25,6 +25,8 @@ class FdEstimator final : public Estimator {
 
   int episodes() const override { return n_episodes_; }
   bool stochastic() const override { return false; }
+  // the finite differences need each episode's return only
+  bool needs_trajectories() const override { return false; }
 
   std::vector<EpisodeSpec> design(const Vec& params, const EpisodeSource& source) const override {
     const Vec4 theta = gains_of(params);

@@ -135,7 +135,7 @@ std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int
       }
       if (active.empty()) break;
       first.push_back(specs.size());
-      rollout(*plant, specs, cfg.protocol.train_steps, true, batch);
+      rollout(*plant, specs, cfg.protocol.train_steps, group.front().estimator->needs_trajectories(), batch);
       for (std::size_t a = 0; a < active.size(); ++a) {
         Repeat& x = *active[a];
         const std::size_t lo = first[a], len = first[a + 1] - first[a];
