@@ -36,9 +36,10 @@ endif()
 if(PGBENCH_WERROR)
   list(APPEND PGBENCH_WARNINGS -Werror)
 endif()
-# No contraction of a*b+c into FMA anywhere: GCC contracts by default in C++, which would make
+# No automatic contraction of a*b+c into FMA: GCC contracts by default in C++, which would make
 # the AVX2/AVX-512 clones of the plant kernel round differently from the portable one, and
-# results depend on the machine's instruction set.
+# results depend on the machine's instruction set. Fused multiply-adds happen only where the
+# source writes std::fma, which rounds once on every machine (src/core/simd.hpp).
 add_compile_options(-ffp-contract=off)
 if(PGBENCH_SANITIZE)
   string(REPLACE ";" "," _san "${PGBENCH_SANITIZE}")

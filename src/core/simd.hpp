@@ -1,11 +1,14 @@
 #pragma once
 // Function multiversioning for the vectorised loops: GCC compiles the function once per
-// instruction set below and the loader picks the widest the CPU has (an ifunc). With
-// -ffp-contract=off every clone rounds alike, so the choice changes no result.
+// instruction set below (x86-64-v4: AVX-512; x86-64-v3: AVX2 with FMA; the portable baseline)
+// and the loader picks the widest the CPU has (an ifunc). With -ffp-contract=off and fused
+// multiply-adds only where the source writes std::fma (a hardware instruction in the v3 and v4
+// clones, glibc's correctly rounded fma() in the baseline one), every clone rounds alike, so
+// the choice changes no result; the baseline clone is only slower.
 // ThreadSanitizer crashes at start-up on ifunc resolvers (they run before its runtime is up),
 // so its builds get the portable version only.
 #if defined(__SANITIZE_THREAD__)
 #define PGBENCH_SIMD_CLONES
 #else
-#define PGBENCH_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#define PGBENCH_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #endif

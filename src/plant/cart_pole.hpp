@@ -13,9 +13,9 @@ State cart_pole_rk4(const PlantConfig& p, const State& x, double f, double h);
 // One control interval: p.rk4_substeps RK4 steps of length p.dt / p.rk4_substeps, no noise.
 State cart_pole_interval(const PlantConfig& p, const State& x, double f);
 // The batched kernel (cart_pole_batch.cpp): one control interval, no noise, for lanes [0, n)
-// of the arrays, in place, under force[i]. It computes the expressions of cart_pole_interval
-// in the same order with sincos_poly (plant/sincos.hpp) for std::sin/std::cos, vectorised;
-// trajectories agree with cart_pole_interval to the tolerance in docs/performance.md.
+// of the arrays, in place, under force[i]. It integrates the equations of cart_pole_interval,
+// rearranged into fused multiply-adds, with sincos_poly (plant/sincos.hpp) for std::sin/cos,
+// vectorised; trajectories agree with cart_pole_interval to the tolerance in docs/performance.md.
 void cart_pole_step_lanes(const PlantConfig& p, std::size_t n, double* angle, double* omega, double* pos, double* vel,
                           const double* force);
 // Total mechanical energy [J] (kinetic + potential of the pole's centre of mass, pivot height 0).

@@ -1,9 +1,12 @@
 // The batched cart-pole kernel: one control interval for many episodes in structure-of-arrays
 // form, written so that GCC vectorises the loop over lanes (AVX-512, AVX2 or SSE2, chosen at
-// run time by function multiversioning). It evaluates the expressions of the scalar reference
-// (cart_pole.cpp) in the same order; only sin and cos differ (sincos_poly, <= 1 ulp). The
-// project builds with -ffp-contract=off, so every clone rounds alike: results do not depend
-// on the instruction set.
+// run time by function multiversioning). It integrates the equations of the scalar reference
+// (cart_pole.cpp), rearranged for a short dependency chain (the loop is bound by latency, not
+// by arithmetic) and written in explicit fused multiply-adds, with sincos_poly for sin and cos.
+// std::fma rounds once by definition, on every CPU (a hardware FMA in the x86-64-v3/v4 clones,
+// glibc's correctly rounded fma() in the portable one), and the project builds with
+// -ffp-contract=off, so no other contraction happens: results do not depend on the
+// instruction set. docs/performance.md gives the tolerance against the reference.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -18,7 +21,7 @@ namespace pgbench {
 namespace {
 
 struct Consts {
-  double g, m, ml, l43m, h, h2, h6;
+  double gm, inv_m, ml, ml_m, l43m, h, h2, h6, h2h2, hh2;
 };
 
 // Three tiers of sin/cos, each bit-identical to the next inside its range (kMax): the vector
@@ -44,36 +47,47 @@ struct AnySinCos {
   }
 };
 
-// cart_pole_derivative, term by term; returns (ddth, ddx), the other two are (dth, dx)
+// cart_pole_derivative's accelerations (ddth, ddx); the other two derivatives are (dth, dx).
+// fm = F / m. The numerator is sin (g m - ml dth^2 cos) - F cos, so that it waits for sin
+// and cos only once each.
 template <class SC>
-[[gnu::always_inline]] inline void accel(const Consts& k, double th, double dth, double f, double& ddth, double& ddx) {
+[[gnu::always_inline]] inline void accel(const Consts& k, double th, double dth, double f, double fm, double& ddth,
+                                         double& ddx) {
   double s = 0.0, c = 0.0;
   SC::eval(th, s, c);
-  ddth = (k.g * s * k.m - (f + k.ml * dth * dth * s) * c) / (k.l43m - k.ml * c * c);
-  ddx = (f - k.ml * (ddth * c - dth * dth * s)) / k.m;
+  const double q = dth * dth, u = q * s;              // dth^2, dth^2 sin
+  const double a = std::fma(-k.ml * q, c, k.gm);      // g m - ml dth^2 cos
+  const double num = std::fma(s, a, -(f * c));        // g m sin - (F + ml dth^2 sin) cos
+  const double den = std::fma(-k.ml * c, c, k.l43m);  // (4/3) l m - ml cos^2
+  ddth = num / den;
+  ddx = std::fma(-k.ml_m, std::fma(ddth, c, -u), fm);  // (F - ml (ddth cos - dth^2 sin)) / m
 }
 
-// One RK4 step of one lane (cart_pole_rk4, term by term). Returns whether every stage angle
+// One RK4 step of one lane (cart_pole_rk4 with the stages rearranged). Returns whether every stage angle
 // was inside the range of SC (SC::kMax; meaningful for SmallSinCos and PolySinCos).
 template <class SC>
 [[gnu::always_inline]] inline bool rk4_lane(const Consts& k, double& th, double& dth, double& x, double& dx, double f) {
   double a1 = 0.0, b1 = 0.0, a2 = 0.0, b2 = 0.0, a3 = 0.0, b3 = 0.0, a4 = 0.0, b4 = 0.0;
-  accel<SC>(k, th, dth, f, a1, b1);
-  const double th2 = th + k.h2 * dth, dth2 = dth + k.h2 * a1, dx2 = dx + k.h2 * b1;
-  accel<SC>(k, th2, dth2, f, a2, b2);
-  const double th3 = th + k.h2 * dth2, dth3 = dth + k.h2 * a2, dx3 = dx + k.h2 * b2;
-  accel<SC>(k, th3, dth3, f, a3, b3);
-  const double th4 = th + k.h * dth3, dth4 = dth + k.h * a3, dx4 = dx + k.h * b3;
-  accel<SC>(k, th4, dth4, f, a4, b4);
+  const double fm = f * k.inv_m;
+  accel<SC>(k, th, dth, f, fm, a1, b1);
+  // th_{i+1} = th + c h dth_i with dth_i = dth + c h a_{i-1}, as one fma on a_{i-1}
+  const double dth2 = std::fma(k.h2, a1, dth), dx2 = std::fma(k.h2, b1, dx);
+  const double th2 = std::fma(k.h2, dth, th), th3 = std::fma(k.h2h2, a1, th2);
+  accel<SC>(k, th2, dth2, f, fm, a2, b2);
+  const double dth3 = std::fma(k.h2, a2, dth), dx3 = std::fma(k.h2, b2, dx);
+  accel<SC>(k, th3, dth3, f, fm, a3, b3);
+  const double th4 = std::fma(k.hh2, a2, std::fma(k.h, dth, th));
+  const double dth4 = std::fma(k.h, a3, dth), dx4 = std::fma(k.h, b3, dx);
+  accel<SC>(k, th4, dth4, f, fm, a4, b4);
   // without short-circuit branches, which would keep the loop from vectorising
   constexpr double kMax = SC::kMax;
   const bool in_range =
       (std::abs(th) <= kMax) & (std::abs(th2) <= kMax) & (std::abs(th3) <= kMax) & (std::abs(th4) <= kMax);
   // the position's stages: x + h k_i with k_i = dx_i
-  const double nth = th + k.h6 * (dth + 2.0 * dth2 + 2.0 * dth3 + dth4);
-  const double ndth = dth + k.h6 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
-  const double nx = x + k.h6 * (dx + 2.0 * dx2 + 2.0 * dx3 + dx4);
-  const double ndx = dx + k.h6 * (b1 + 2.0 * b2 + 2.0 * b3 + b4);
+  const double nth = std::fma(k.h6, std::fma(2.0, dth2 + dth3, dth + dth4), th);
+  const double ndth = std::fma(k.h6, std::fma(2.0, a2 + a3, a1 + a4), dth);
+  const double nx = std::fma(k.h6, std::fma(2.0, dx2 + dx3, dx + dx4), x);
+  const double ndx = std::fma(k.h6, std::fma(2.0, b2 + b3, b1 + b4), dx);
   th = nth;
   dth = ndth;
   x = nx;
@@ -156,13 +170,17 @@ PGBENCH_SIMD_CLONES __attribute__((optimize("no-tree-loop-distribute-patterns"))
 void cart_pole_step_lanes(const PlantConfig& p, std::size_t n, double* angle, double* omega, double* pos, double* vel,
                           const double* force) {
   Consts k{};
-  k.g = p.gravity;
-  k.m = p.mass_cart + p.mass_pole;
+  const double m = p.mass_cart + p.mass_pole;
+  k.gm = p.gravity * m;
+  k.inv_m = 1.0 / m;
   k.ml = p.mass_pole * p.half_length;
-  k.l43m = 4.0 / 3.0 * p.half_length * k.m;
+  k.ml_m = k.ml / m;
+  k.l43m = 4.0 / 3.0 * p.half_length * m;
   k.h = p.dt / p.rk4_substeps;
   k.h2 = 0.5 * k.h;
   k.h6 = k.h / 6.0;
+  k.h2h2 = k.h2 * k.h2;
+  k.hh2 = k.h * k.h2;
   for (int sub = 0; sub < p.rk4_substeps; ++sub)
     for (std::size_t j = 0; j < n; j += kChunk)
       rk4_chunk(k, std::min(kChunk, n - j), angle + j, omega + j, pos + j, vel + j, force + j);

@@ -5,27 +5,34 @@
 //
 // Method: Cody-Waite reduction x = q pi/2 + r with pi/2 split in three 33-bit parts (exact
 // products for |q| < 2^20), then the minimax polynomials of fdlibm's __kernel_sin and
-// __kernel_cos on |r| <= pi/4. Error: at most 1 ulp against the correctly rounded value for
-// |x| <= 4 (2 ulp up to kSinCosMax), measured over 10^6 uniform arguments per range; within
-// |x| <= 0.7 about 97% of the results equal glibc's. Outside |x| <= kSinCosMax (and for
-// non-finite x) the result is meaningless: callers check the range and use std::sin/std::cos.
+// __kernel_cos on |r| <= pi/4, evaluated by Estrin's scheme in explicit fused multiply-adds
+// (std::fma: one rounding, the same bits on every CPU) for a short dependency chain, with
+// cos r = 1 - r^2/2 + r^4 P(r^2) in two fmas. Error against the long-double value rounded to
+// double, over 10^6 uniform arguments per range: at most 1 ulp for |x| <= 0.7 (73% of the
+// results equal glibc's), 2 ulp for |x| <= 4 and up to kSinCosMax. fdlibm's extra-precise
+// form of cos would keep 1 ulp on |x| <= 4 and costs the kernel about 6% (docs/performance.md).
+// Outside |x| <= kSinCosMax (and for non-finite x) the result is meaningless: callers check
+// the range and use std::sin/std::cos.
 #include <bit>
+#include <cmath>
 #include <cstdint>
 
 namespace pgbench {
 
 inline constexpr double kSinCosMax = 0x1.0p19;  // |x| up to which sincos_poly is valid
 
-// The polynomials of fdlibm's __kernel_sin and __kernel_cos on r, |r| <= pi/4
+// The polynomials of fdlibm's __kernel_sin and __kernel_cos on r, |r| <= pi/4 (see above)
 [[gnu::always_inline]] inline void sincos_kernel(double r, double& ps, double& pc) {
   constexpr double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03, S3 = -1.98412698298579493134e-04,
                    S4 = 2.75573137070700676789e-06, S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
   constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03, C3 = 2.48015872894767294178e-05,
                    C4 = -2.75573143513906633035e-07, C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
-  const double z = r * r;
-  ps = r + (z * r) * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
-  const double hz = 0.5 * z, w = 1.0 - hz;
-  pc = w + (((1.0 - w) - hz) + (z * z) * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
+  const double z = r * r, z2 = z * z;
+  // Estrin's scheme with fused multiply-adds: a shorter dependency chain than Horner's
+  const double sp = std::fma(z2, std::fma(z2, std::fma(z, S6, S5), std::fma(z, S4, S3)), std::fma(z, S2, S1));
+  ps = std::fma(z * r, sp, r);
+  const double cp = std::fma(z2, std::fma(z2, std::fma(z, C6, C5), std::fma(z, C4, C3)), std::fma(z, C2, C1));
+  pc = std::fma(z2, cp, std::fma(z, -0.5, 1.0));  // 1 - z/2 + z^2 cp
 }
 
 inline constexpr double kSinCosSmall = 0.78;  // |x| up to which sincos_small equals sincos_poly
