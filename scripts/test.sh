@@ -34,6 +34,9 @@ if [[ "${PGBENCH_FAST:-0}" != 1 ]]; then
   cmake --preset tsan >/dev/null
   cmake --build --preset tsan -j"$jobs"
   ctest --preset tsan -j"$jobs" -R "runner|determinism"
+  # the tsan build has no SIMD clones (src/core/simd.hpp): the portable code path, with std::fma
+  # as glibc's fma(), must give the golden results of the AVX-512/AVX2 clones bit for bit
+  bash scripts/regression-check.sh build/tsan/pgbench
   # libFuzzer on the preset loader and the --set parser, briefly (docs/cli.md#fuzzing)
   cmake --preset fuzz >/dev/null
   cmake --build --preset fuzz -j"$jobs"

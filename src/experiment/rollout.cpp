@@ -95,12 +95,12 @@ void rollout(const Plant& plant, std::span<const EpisodeSpec> specs, int steps, 
     l.episode[i] = i;
     if (stochastic) l.explore.emplace_back(e.policy_seed);
     if (plant.noisy()) l.noise.emplace_back(e.plant_seed);
-    if (record) {
-      out[i].states.reserve(cap + 1);
-      out[i].actions.reserve(cap);
-      out[i].forces.reserve(cap);
-      out[i].rewards.reserve(cap);
-      out[i].states.push_back(e.start);
+    if (record) {  // sized for the longest episode, written by index, cut to length at the end
+      out[i].states.resize(cap + 1);
+      out[i].actions.resize(cap);
+      out[i].forces.resize(cap);
+      out[i].rewards.resize(cap);
+      out[i].states[0] = e.start;
     }
   }
   std::size_t running = n;
@@ -122,14 +122,16 @@ void rollout(const Plant& plant, std::span<const EpisodeSpec> specs, int steps, 
     plant.judge_lanes(l.s, running, l.region.data());
     std::size_t failures =
         reward_lanes(running, l.region.data(), step_reward(Region::kFailed, t, steps), l.reward.data(), l.ret.data());
-    if (record)
+    if (record) {
+      const auto ti = static_cast<std::size_t>(t);
       for (std::size_t i = 0; i < running; ++i) {
         Trajectory& tr = out[l.episode[i]];
-        tr.states.push_back(l.s.get(i));
-        tr.actions.push_back(l.action[i]);
-        tr.forces.push_back(l.force[i]);
-        tr.rewards.push_back(l.reward[i]);
+        tr.states[ti + 1] = l.s.get(i);
+        tr.actions[ti] = l.action[i];
+        tr.forces[ti] = l.force[i];
+        tr.rewards[ti] = l.reward[i];
       }
+    }
     // finished episodes leave; the last running lane fills the gap
     for (std::size_t i = 0; failures > 0 && i < running;) {
       if (l.region[i] != Region::kFailed) {
@@ -150,6 +152,14 @@ void rollout(const Plant& plant, std::span<const EpisodeSpec> specs, int steps, 
     tr.length = t;
     tr.ret = l.ret[i];
   }
+  if (record)
+    for (Trajectory& tr : out) {
+      const auto len = static_cast<std::size_t>(tr.length);
+      tr.states.resize(len + 1);
+      tr.actions.resize(len);
+      tr.forces.resize(len);
+      tr.rewards.resize(len);
+    }
 }
 
 }  // namespace pgbench
