@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -183,6 +184,35 @@ TEST_CASE("rollout: record=false gives the same results as record=true", "[rollo
   }
   // the zero controller from 0.5 fails, so both paths saw an early stop
   CHECK(with[1].failed);
+}
+
+TEST_CASE("rollout: recorded arrays end at the episode's length, and every step is counted", "[rollout]") {
+  const CartPole plant{PlantConfig{}};
+  std::vector<EpisodeSpec> specs{
+      spec(kStabilising, State{0.1, 0.0, 0.3, 0.0}, 1.0, 3, 4),
+      spec(Vec4::Zero(), State{0.5, 0.0, 0.0, 0.0}, 1.0, 5, 6),  // fails early
+      spec(Vec4(20.0, 5.0, 0.2, 1.0), State{-0.15, 0.0, -0.4, 0.0}, 0.5, 7, 8),
+  };
+  for (const bool record : {true, false}) {
+    INFO("record " << record);
+    std::vector<Trajectory> out;
+    const std::uint64_t before = pgbench::plant_steps_taken();
+    rollout(plant, specs, 200, record, out);
+    std::uint64_t sum = 0;
+    for (const Trajectory& tr : out) {
+      sum += static_cast<std::uint64_t>(tr.length);
+      if (!record) continue;
+      const auto len = static_cast<std::size_t>(tr.length);
+      CHECK(tr.states.size() == len + 1);
+      CHECK(tr.actions.size() == len);
+      CHECK(tr.forces.size() == len);
+      CHECK(tr.rewards.size() == len);
+      CHECK(tr.rewards.back() == (tr.failed ? -2.0 * (200 - tr.length + 1) : tr.rewards.back()));
+    }
+    CHECK(out[1].failed);
+    CHECK(out[1].length < 200);
+    CHECK(pgbench::plant_steps_taken() - before == sum);
+  }
 }
 
 TEST_CASE("rollout: episodes of a batch are independent of each other", "[rollout]") {

@@ -5,6 +5,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cstdlib>
 #include <filesystem>
@@ -13,6 +14,7 @@
 
 #include "cli/common.hpp"
 #include "core/error.hpp"
+#include "experiment/rollout.hpp"
 #include "io/jobfile.hpp"
 #include "runner/progress.hpp"
 #include "runner/signals.hpp"
@@ -163,10 +165,14 @@ void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
                  all.size(), what, todo.size(), selected.size() - todo.size(), threads);
   Progress progress("sweep", todo.size(), episodes);
   const std::atomic<bool>* stop = install_stop_handlers();
+  const std::uint64_t steps0 = plant_steps_taken();
   const std::size_t finished = run_sweep_jobs(m.experiments, todo, dir, m.hash, ctx, threads, &progress, stop);
   if (finished < todo.size())
     throw Interrupted(fmt::format("sweep: interrupted; {} of {} jobs finished and kept in {}; the same command resumes",
                                   finished, todo.size(), (dir / "jobs").string()));
+  const double steps = static_cast<double>(plant_steps_taken() - steps0);
+  spdlog::info("sweep: {:.4g} plant steps in {:.1f} s, {:.3g} per second", steps, progress.elapsed_s(),
+               steps / std::max(progress.elapsed_s(), 1e-9));
   if (!whole) {
     spdlog::info("sweep: {} done; job files in {} ({:.1f} s); pgbench merge {} writes the results", what,
                  (dir / "jobs").string(), progress.elapsed_s(), o.output);

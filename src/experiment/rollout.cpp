@@ -1,10 +1,14 @@
 #include "experiment/rollout.hpp"
 
+#include <atomic>
+
 #include "core/simd.hpp"
 
 namespace pgbench {
 
 namespace {
+
+std::atomic<std::uint64_t> g_plant_steps{0};
 
 // The episodes of a batch as lanes in structure-of-arrays form. The running episodes are kept
 // packed in lanes [0, running): when one ends, the last running lane moves into its place, so
@@ -152,6 +156,9 @@ void rollout(const Plant& plant, std::span<const EpisodeSpec> specs, int steps, 
     tr.length = t;
     tr.ret = l.ret[i];
   }
+  std::uint64_t taken = 0;
+  for (const Trajectory& tr : out) taken += static_cast<std::uint64_t>(tr.length);
+  g_plant_steps.fetch_add(taken, std::memory_order_relaxed);
   if (record)
     for (Trajectory& tr : out) {
       const auto len = static_cast<std::size_t>(tr.length);
@@ -161,5 +168,7 @@ void rollout(const Plant& plant, std::span<const EpisodeSpec> specs, int steps, 
       tr.rewards.resize(len);
     }
 }
+
+std::uint64_t plant_steps_taken() { return g_plant_steps.load(std::memory_order_relaxed); }
 
 }  // namespace pgbench

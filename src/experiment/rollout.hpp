@@ -36,4 +36,8 @@ struct Trajectory {
 void rollout(const Plant& plant, std::span<const EpisodeSpec> specs, int steps, bool record,
              std::vector<Trajectory>& out);
 
+// Episode-steps taken by every rollout of this process so far, on all threads (one atomic add
+// per rollout): the unit of the figures in docs/performance.md. Never reset.
+std::uint64_t plant_steps_taken();
+
 }  // namespace pgbench
