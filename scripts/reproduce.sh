@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates docs/reproduction.md and docs/figures/ from scratch: every experiment of the paper
-# (presets/paper/sweep.json, 20 repeats x 50,000 episodes), then the report. 436 s of CPU time,
-# 3.7 minutes on 2 cores (docs/performance.md). Rerunning resumes from results/paper/jobs. Results go to results/paper/ (not
+# (presets/paper/sweep.json, 20 repeats x 50,000 episodes), then the report. 294 s of CPU time,
+# 2.5 minutes on 2 cores (docs/performance.md). Rerunning resumes from results/paper/jobs. Results go to results/paper/ (not
 # committed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
