@@ -99,6 +99,26 @@ constexpr std::size_t kChunk = 64;
 
 constexpr std::size_t kPad = 8;  // lanes of the widest vector (AVX-512)
 
+// One vector pass of rk4_lane<SC> over lanes [0, padded) from (a0..f0) into (a1..v1); returns
+// nonzero if some lane left the range of SC.
+template <class SC>
+[[gnu::always_inline]] inline std::uint64_t rk4_pass(const Consts& k, std::size_t padded, const double* __restrict a0,
+                                                     const double* __restrict w0, const double* __restrict p0,
+                                                     const double* __restrict v0, const double* __restrict f0,
+                                                     double* __restrict a1, double* __restrict w1,
+                                                     double* __restrict p1, double* __restrict v1) {
+  std::uint64_t out_of_range = 0;
+  for (std::size_t i = 0; i < padded; ++i) {
+    double th = a0[i], dth = w0[i], x = p0[i], dx = v0[i];
+    out_of_range |= static_cast<std::uint64_t>(!rk4_lane<SC>(k, th, dth, x, dx, f0[i]));
+    a1[i] = th;
+    w1[i] = dth;
+    p1[i] = x;
+    v1[i] = dx;
+  }
+  return out_of_range;
+}
+
 // One RK4 step for lanes [0, n), n <= kChunk, in place. The lanes are copied into local
 // arrays padded to a multiple of kPad, so that the vector loop has no scalar remainder; lanes
 // whose angle left the range of the polynomials are redone in tiers (see SmallSinCos).
@@ -121,26 +141,9 @@ PGBENCH_SIMD_CLONES __attribute__((optimize("no-tree-loop-distribute-patterns"))
     v0[i] = in ? v[i] : 0.0;
     f0[i] = in ? f[i] : 0.0;
   }
-  std::uint64_t out_of_range = 0;
-  for (std::size_t i = 0; i < padded; ++i) {
-    double th = a0[i], dth = w0[i], x = p0[i], dx = v0[i];
-    out_of_range |= static_cast<std::uint64_t>(!rk4_lane<SmallSinCos>(k, th, dth, x, dx, f0[i]));
-    a1[i] = th;
-    w1[i] = dth;
-    p1[i] = x;
-    v1[i] = dx;
-  }
-  if (out_of_range != 0) {  // some stage angle past kSinCosSmall: the vector loop with reduction
-    out_of_range = 0;
-    for (std::size_t i = 0; i < padded; ++i) {
-      double th = a0[i], dth = w0[i], x = p0[i], dx = v0[i];
-      out_of_range |= static_cast<std::uint64_t>(!rk4_lane<PolySinCos>(k, th, dth, x, dx, f0[i]));
-      a1[i] = th;
-      w1[i] = dth;
-      p1[i] = x;
-      v1[i] = dx;
-    }
-  }
+  std::uint64_t out_of_range = rk4_pass<SmallSinCos>(k, padded, a0, w0, p0, v0, f0, a1, w1, p1, v1);
+  // some stage angle past kSinCosSmall: the vector loop again, with the reduction
+  if (out_of_range != 0) out_of_range = rk4_pass<PolySinCos>(k, padded, a0, w0, p0, v0, f0, a1, w1, p1, v1);
   if (out_of_range != 0) {  // some stage angle past kSinCosMax (or not finite): those lanes in scalar
     for (std::size_t i = 0; i < n; ++i) {
       double th = a0[i], dth = w0[i], x = p0[i], dx = v0[i];
