@@ -2,12 +2,13 @@
 # Installs the Debian 12 packages pgbench needs, only those that are missing.
 #   scripts/install-deps.sh          build and test dependencies
 #   scripts/install-deps.sh --report also gnuplot-nox, for the figures of `pgbench report`
-#   scripts/install-deps.sh --test   also clang and its fuzzer runtime, for the fuzz targets
+#   scripts/install-deps.sh --test   also clang and its fuzzer runtime, for the fuzz targets, and
+#                                    valgrind, which runs the AVX2 code path (scripts/test.sh)
 set -euo pipefail
 pkgs=(build-essential cmake git clang-format libeigen3-dev libcli11-dev nlohmann-json3-dev libspdlog-dev catch2
       parallel)  # parallel: tests/cluster/run.sh (the Slurm packages are installed by that script)
 [[ "${1:-}" == "--report" ]] && pkgs+=(gnuplot-nox)
-[[ "${1:-}" == "--test" ]] && pkgs+=(clang libclang-rt-14-dev)
+[[ "${1:-}" == "--test" ]] && pkgs+=(clang libclang-rt-14-dev valgrind)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

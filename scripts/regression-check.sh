@@ -4,6 +4,8 @@
 # 1: the results changed; 2: they could not be compared.
 #   scripts/regression-check.sh [PGBENCH] [GOLDEN_DIR] [SWEEP_FILE]
 #   scripts/regression-check.sh --update [PGBENCH]   # after a deliberate change of results
+# PGBENCH_WRAPPER, if set, runs the sweep under it, e.g. PGBENCH_WRAPPER="valgrind -q --tool=none"
+# (valgrind hides AVX-512, so the AVX2+FMA clones run: scripts/test.sh checks every code path).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 update=0
@@ -16,7 +18,8 @@ golden=${2:-tests/golden/ci-sweep}
 sweep=${3:-presets/ci-sweep.json}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-"$exe" -q sweep "$sweep" -o "$out/run" --threads 2
+read -ra wrapper <<<"${PGBENCH_WRAPPER:-}"
+"${wrapper[@]}" "$exe" -q sweep "$sweep" -o "$out/run" --threads 2
 if [[ $update == 1 ]]; then
   rm -rf "$golden"
   mkdir -p "$golden"

@@ -34,9 +34,11 @@ if [[ "${PGBENCH_FAST:-0}" != 1 ]]; then
   cmake --preset tsan >/dev/null
   cmake --build --preset tsan -j"$jobs"
   ctest --preset tsan -j"$jobs" -R "runner|determinism"
-  # the tsan build has no SIMD clones (src/core/simd.hpp): the portable code path, with std::fma
-  # as glibc's fma(), must give the golden results of the AVX-512/AVX2 clones bit for bit
+  # Every SIMD code path gives the golden results (made by the widest clone this CPU has) bit for
+  # bit (src/core/simd.hpp): the tsan build has no clones, so it runs the portable code, with
+  # std::fma as glibc's fma(); under valgrind, which hides AVX-512, the AVX2+FMA clones run.
   bash scripts/regression-check.sh build/tsan/pgbench
+  PGBENCH_WRAPPER="valgrind -q --tool=none" bash scripts/regression-check.sh build/ci/pgbench
   # libFuzzer on the preset loader and the --set parser, briefly (docs/cli.md#fuzzing)
   cmake --preset fuzz >/dev/null
   cmake --build --preset fuzz -j"$jobs"
