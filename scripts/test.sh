@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Quick start, command 2: install what is missing, build with warnings as errors, and run the
 # whole test suite through CTest; then the same suite under AddressSanitizer+UBSan and the
-# thread-pool tests under ThreadSanitizer, and the fuzz targets briefly (skip those with
-# PGBENCH_FAST=1).
+# thread-pool tests under ThreadSanitizer, the results of every SIMD code path against the golden
+# ones, and the fuzz targets briefly (skip those with PGBENCH_FAST=1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+unset PGBENCH_WRAPPER  # set below for the one run under valgrind
 bash scripts/install-deps.sh --test
 jobs=$(nproc)
 # formatting is part of the build: every C++ file must be as clang-format leaves it
@@ -38,6 +39,13 @@ if [[ "${PGBENCH_FAST:-0}" != 1 ]]; then
   # bit (src/core/simd.hpp): the tsan build has no clones, so it runs the portable code, with
   # std::fma as glibc's fma(); under valgrind, which hides AVX-512, the AVX2+FMA clones run.
   bash scripts/regression-check.sh build/tsan/pgbench
+  build/ci/pgbench --version
+  vg_path=$(valgrind -q --tool=none build/ci/pgbench --version)
+  echo "under valgrind: $vg_path"
+  if [[ $vg_path != *"SIMD code path x86-64-v3"* ]]; then
+    echo "test.sh: under valgrind the x86-64-v3 clones should run; the AVX2 path is not checked" >&2
+    exit 1
+  fi
   PGBENCH_WRAPPER="valgrind -q --tool=none" bash scripts/regression-check.sh build/ci/pgbench
   # libFuzzer on the preset loader and the --set parser, briefly (docs/cli.md#fuzzing)
   cmake --preset fuzz >/dev/null

@@ -11,6 +11,7 @@
 #include "cli/common.hpp"
 #include "config/load.hpp"
 #include "core/error.hpp"
+#include "core/simd.hpp"
 #include "pgbench/build_info.hpp"
 
 int main(int argc, char** argv) {
@@ -22,7 +23,8 @@ int main(int argc, char** argv) {
   cli::set_argv(argc, argv);
 
   CLI::App app{"pgbench: policy-gradient methods on the cart-pole benchmark (Riedmiller, Peters, Schaal 2007)"};
-  app.set_version_flag("--version", std::string(build::kVersion) + " (" + build::kGitCommit + ")");
+  app.set_version_flag(
+      "--version", std::string(build::kVersion) + " (" + build::kGitCommit + "), SIMD code path " + simd_code_path());
   app.require_subcommand(1);
   bool quiet = false;
   app.add_flag("-q,--quiet", quiet, "only warnings and errors on stderr");

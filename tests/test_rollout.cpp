@@ -207,7 +207,10 @@ TEST_CASE("rollout: recorded arrays end at the episode's length, and every step 
       CHECK(tr.actions.size() == len);
       CHECK(tr.forces.size() == len);
       CHECK(tr.rewards.size() == len);
-      CHECK(tr.rewards.back() == (tr.failed ? -2.0 * (200 - tr.length + 1) : tr.rewards.back()));
+      if (tr.failed)  // the failure penalty -2 (N - t) of the last step, t = length - 1
+        CHECK(tr.rewards.back() == -2.0 * (200 - (tr.length - 1)));
+      else
+        CHECK((tr.rewards.back() == 0.0 || tr.rewards.back() == -1.0));
     }
     CHECK(out[1].failed);
     CHECK(out[1].length < 200);

@@ -4,7 +4,9 @@
 // and the loader picks the widest the CPU has (an ifunc). With -ffp-contract=off and fused
 // multiply-adds only where the source writes std::fma (a hardware instruction in the v3 and v4
 // clones, glibc's correctly rounded fma() in the baseline one), every clone rounds alike, so
-// the choice changes no result; the baseline clone is only slower.
+// the choice changes no result. The baseline clone of the plant kernel is not vectorised
+// (each fma is a call), several times slower: a CPU without every x86-64-v3 feature (AVX2,
+// BMI1/2, F16C, FMA, LZCNT, MOVBE), or a VM that hides one, gets it.
 // ThreadSanitizer crashes at start-up on ifunc resolvers (they run before its runtime is up),
 // so its builds get the portable version only.
 #if defined(__SANITIZE_THREAD__)
@@ -12,3 +14,8 @@
 #else
 #define PGBENCH_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #endif
+
+namespace pgbench {
+// The clone the loader picks on this CPU, e.g. "x86-64-v4 (AVX-512)"; `pgbench --version` prints it.
+const char* simd_code_path();
+}  // namespace pgbench

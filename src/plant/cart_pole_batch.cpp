@@ -1,12 +1,11 @@
 // The batched cart-pole kernel: one control interval for many episodes in structure-of-arrays
-// form, written so that GCC vectorises the loop over lanes (AVX-512, AVX2 or SSE2, chosen at
-// run time by function multiversioning). It integrates the equations of the scalar reference
-// (cart_pole.cpp), rearranged for a short dependency chain (the loop is bound by latency, not
-// by arithmetic) and written in explicit fused multiply-adds, with sincos_poly for sin and cos.
-// std::fma rounds once by definition, on every CPU (a hardware FMA in the x86-64-v3/v4 clones,
-// glibc's correctly rounded fma() in the portable one), and the project builds with
-// -ffp-contract=off, so no other contraction happens: results do not depend on the
-// instruction set. docs/performance.md gives the tolerance against the reference.
+// form, written so that GCC vectorises the loop over lanes (AVX-512 or AVX2 with FMA, chosen at
+// run time by function multiversioning; the portable clone runs it in scalar, src/core/simd.hpp). It integrates the
+// equations of the scalar reference (cart_pole.cpp), rearranged for a short dependency chain (the loop is bound by
+// latency, not by arithmetic) and written in explicit fused multiply-adds, with sincos_poly for sin and cos. std::fma
+// rounds once by definition, on every CPU (a hardware FMA in the x86-64-v3/v4 clones, glibc's correctly rounded fma()
+// in the portable one), and the project builds with -ffp-contract=off, so no other contraction happens: results do not
+// depend on the instruction set. docs/performance.md gives the tolerance against the reference.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -70,7 +69,8 @@ template <class SC>
   double a1 = 0.0, b1 = 0.0, a2 = 0.0, b2 = 0.0, a3 = 0.0, b3 = 0.0, a4 = 0.0, b4 = 0.0;
   const double fm = f * k.inv_m;
   accel<SC>(k, th, dth, f, fm, a1, b1);
-  // th_{i+1} = th + c h dth_i with dth_i = dth + c h a_{i-1}, as one fma on a_{i-1}
+  // th3 = th + (h/2) dth2 = th2 + (h/2)^2 a1 and th4 = th + h dth3 = (th + h dth) + h (h/2) a2:
+  // one fma on the previous stage's acceleration
   const double dth2 = std::fma(k.h2, a1, dth), dx2 = std::fma(k.h2, b1, dx);
   const double th2 = std::fma(k.h2, dth, th), th3 = std::fma(k.h2h2, a1, th2);
   accel<SC>(k, th2, dth2, f, fm, a2, b2);

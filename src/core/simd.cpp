@@ -1,0 +1,17 @@
+#include "core/simd.hpp"
+
+namespace pgbench {
+
+const char* simd_code_path() {
+#if defined(__SANITIZE_THREAD__)
+  return "default (portable; this build has no clones)";
+#else
+  // the tests of GCC's target_clones resolver for the clones of PGBENCH_SIMD_CLONES, in its order
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("x86-64-v4")) return "x86-64-v4 (AVX-512)";
+  if (__builtin_cpu_supports("x86-64-v3")) return "x86-64-v3 (AVX2, FMA)";
+  return "default (portable, scalar fma calls: slow)";
+#endif
+}
+
+}  // namespace pgbench
