@@ -391,6 +391,10 @@ TEST_CASE("jobs: --list, --shard, --job, Slurm array variables and merge give th
   REQUIRE(sh(exe() + " -q merge " + (d / "s0").string() + " " + (d / "s1").string() + " " + (d / "s2").string() +
              " -o " + (d / "m").string()) == 0);
   check_same_results(d / "full", d / "m", names);
+  // the statistics on one thread give the same files
+  REQUIRE(sh(exe() + " -q merge " + (d / "s0").string() + " " + (d / "s1").string() + " " + (d / "s2").string() +
+             " --threads 1 -o " + (d / "m1").string()) == 0);
+  check_same_results(d / "full", d / "m1", names);
   // a job in two folders is a duplicate; another sweep's folder is refused
   CHECK(sh(exe() + " merge " + (d / "s0").string() + " " + (d / "s1").string() + " " + (d / "s2").string() + " " +
            (d / "one").string() + " -o " + (d / "m2").string() + " 2>" + (d / "dup.log").string()) == 65);

@@ -15,6 +15,7 @@ namespace {
 struct MergeOptions {
   std::vector<std::string> dirs;
   std::string output;
+  int threads = 0;  // 0: all cores
 };
 
 void run_merge(const MergeOptions& o) {
@@ -39,7 +40,7 @@ void run_merge(const MergeOptions& o) {
   fs::create_directories(out_dir, ec);
   if (ec || !fs::is_directory(out_dir)) throw OutputError("cannot create the output folder " + out_dir.string());
   double job_seconds = 0.0;
-  const auto out = gather_sweep(m, dirs, &job_seconds, hardware_threads());
+  const auto out = gather_sweep(m, dirs, &job_seconds, o.threads > 0 ? o.threads : hardware_threads());
   RunContext ctx = make_context(1);
   ctx.wall_time_s = job_seconds;  // the sum of the jobs' wall times
   write_sweep_outputs(out_dir, m, out, ctx);
@@ -55,6 +56,8 @@ void setup_merge(CLI::App& sub) {
   auto o = std::make_shared<MergeOptions>();
   sub.add_option("dirs", o->dirs, "output folders of the shards (each holding jobs/sweep.json)")->required();
   sub.add_option("-o,--output", o->output, "where the results go (default: the first folder)");
+  sub.add_option("--threads", o->threads,
+                 "threads for the statistics (default: all cores); results do not depend on it");
   sub.callback([o] { run_merge(*o); });
 }
 
