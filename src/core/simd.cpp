@@ -5,6 +5,9 @@ namespace pgbench {
 const char* simd_code_path() {
 #if defined(__SANITIZE_THREAD__)
   return "default (portable; this build has no clones)";
+#elif defined(__clang__)
+  // clang 14's __builtin_cpu_supports knows no "x86-64-vN", and its resolver's tests are its own
+  return "chosen by clang's resolver (not reported in clang builds)";
 #else
   // the tests of GCC's target_clones resolver for the clones of PGBENCH_SIMD_CLONES, in its order
   __builtin_cpu_init();
