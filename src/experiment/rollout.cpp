@@ -157,16 +157,16 @@ void rollout(const Plant& plant, std::span<const EpisodeSpec> specs, int steps, 
     tr.ret = l.ret[i];
   }
   std::uint64_t taken = 0;
-  for (const Trajectory& tr : out) taken += static_cast<std::uint64_t>(tr.length);
+  for (Trajectory& tr : out) {
+    const auto len = static_cast<std::size_t>(tr.length);
+    taken += len;
+    if (!record) continue;
+    tr.states.resize(len + 1);
+    tr.actions.resize(len);
+    tr.forces.resize(len);
+    tr.rewards.resize(len);
+  }
   g_plant_steps.fetch_add(taken, std::memory_order_relaxed);
-  if (record)
-    for (Trajectory& tr : out) {
-      const auto len = static_cast<std::size_t>(tr.length);
-      tr.states.resize(len + 1);
-      tr.actions.resize(len);
-      tr.forces.resize(len);
-      tr.rewards.resize(len);
-    }
 }
 
 std::uint64_t plant_steps_taken() { return g_plant_steps.load(std::memory_order_relaxed); }

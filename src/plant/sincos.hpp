@@ -21,6 +21,13 @@ namespace pgbench {
 
 inline constexpr double kSinCosMax = 0x1.0p19;  // |x| up to which sincos_poly is valid
 
+// c0 + c1 z + ... + c5 z^5 by Estrin's scheme in fused multiply-adds (z2 = z^2): a shorter
+// dependency chain than Horner's
+[[gnu::always_inline]] inline double estrin5(double z, double z2, double c0, double c1, double c2, double c3, double c4,
+                                             double c5) {
+  return std::fma(z2, std::fma(z2, std::fma(z, c5, c4), std::fma(z, c3, c2)), std::fma(z, c1, c0));
+}
+
 // The polynomials of fdlibm's __kernel_sin and __kernel_cos on r, |r| <= pi/4 (see above)
 [[gnu::always_inline]] inline void sincos_kernel(double r, double& ps, double& pc) {
   constexpr double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03, S3 = -1.98412698298579493134e-04,
@@ -28,11 +35,8 @@ inline constexpr double kSinCosMax = 0x1.0p19;  // |x| up to which sincos_poly i
   constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03, C3 = 2.48015872894767294178e-05,
                    C4 = -2.75573143513906633035e-07, C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
   const double z = r * r, z2 = z * z;
-  // Estrin's scheme with fused multiply-adds: a shorter dependency chain than Horner's
-  const double sp = std::fma(z2, std::fma(z2, std::fma(z, S6, S5), std::fma(z, S4, S3)), std::fma(z, S2, S1));
-  ps = std::fma(z * r, sp, r);
-  const double cp = std::fma(z2, std::fma(z2, std::fma(z, C6, C5), std::fma(z, C4, C3)), std::fma(z, C2, C1));
-  pc = std::fma(z2, cp, std::fma(z, -0.5, 1.0));  // 1 - z/2 + z^2 cp
+  ps = std::fma(z * r, estrin5(z, z2, S1, S2, S3, S4, S5, S6), r);                    // r + r^3 P(z)
+  pc = std::fma(z2, estrin5(z, z2, C1, C2, C3, C4, C5, C6), std::fma(z, -0.5, 1.0));  // 1 - z/2 + z^2 Q(z)
 }
 
 inline constexpr double kSinCosSmall = 0.78;  // |x| up to which sincos_small equals sincos_poly
