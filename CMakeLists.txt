@@ -61,9 +61,9 @@ add_custom_target(pgbench_git_commit
                   COMMENT "git commit for the build stamp" VERBATIM)
 
 file(GLOB PGBENCH_CORE_SOURCES CONFIGURE_DEPENDS
-     src/core/*.cpp src/config/*.cpp src/plant/*.cpp src/policy/*.cpp src/estimators/*.cpp
-     src/updaters/*.cpp src/experiment/*.cpp src/runner/*.cpp src/stats/*.cpp src/io/*.cpp
-     src/cli/*.cpp src/compare/*.cpp src/registry.cpp)
+     src/core/*.cpp src/runner/*.cpp src/stats/*.cpp src/config/*.cpp src/plant/*.cpp src/policy/*.cpp
+     src/rollout/*.cpp src/estimators/*.cpp src/updaters/*.cpp src/methods/*.cpp src/registry/*.cpp
+     src/experiment/*.cpp src/io/*.cpp src/sweep/*.cpp src/report/*.cpp src/compare/*.cpp src/cli/*.cpp)
 add_library(pgbench_core STATIC ${PGBENCH_CORE_SOURCES})
 add_dependencies(pgbench_core pgbench_git_commit)
 target_include_directories(pgbench_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)

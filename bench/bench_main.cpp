@@ -20,9 +20,9 @@
 #include "config/load.hpp"
 #include "experiment/evaluate.hpp"
 #include "experiment/learn.hpp"
-#include "experiment/rollout.hpp"
-#include "experiment/sweep.hpp"
 #include "plant/cart_pole.hpp"
+#include "rollout/rollout.hpp"
+#include "sweep/sweep.hpp"
 
 using namespace pgbench;
 
@@ -78,9 +78,9 @@ int main(int argc, char** argv) {
   Config cfg;
   PlantConfig scalar_cfg = cfg.plant;
   scalar_cfg.kernel = "scalar";
-  const CartPole batched(cfg.plant), scalar(scalar_cfg);
-  const Vec4 gains(30.61, 7.77, 0.45, 1.72);
-  const TestSet test = make_test_set(cfg.protocol, 0);
+  const CartPole batched(cfg.plant, cfg.protocol.start), scalar(scalar_cfg, cfg.protocol.start);
+  const Vec gains = (Vec(4) << 30.61, 7.77, 0.45, 1.72).finished();
+  const TestSet test = make_test_set(cfg.protocol, batched, 0);
   std::printf("episode-steps per second, per core (one thread); best of 5 alternating rounds\n");
 
   // 1. the plant kernel alone, under a fixed force pattern. In the operating range (the plant as
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
                               KernelCase{32, 100, "plant kernel, 32 lanes, falling pole"}}) {
     const std::size_t lanes = kc.lanes;
     const int steps = 100;
-    BatchState s0(lanes);
+    BatchState s0(4, lanes);
     std::vector<double> force(lanes);
     for (std::size_t i = 0; i < lanes; ++i) {
       s0.set(i, test.starts[i % test.starts.size()]);
@@ -110,17 +110,20 @@ int main(int argc, char** argv) {
           BatchState s = s0;
           for (int t = 0; t < steps; ++t) {
             if (t % kc.restart_every == 0) s = s0;
-            for (std::size_t i = 0; i < lanes; ++i) s.set(i, cart_pole_interval(cfg.plant, s.get(i), force[i]));
-            sink += s.angle[0];
+            for (std::size_t i = 0; i < lanes; ++i) {
+              const CartPoleState y = cart_pole_interval(
+                  cfg.plant, CartPoleState{s.comp(0)[i], s.comp(1)[i], s.comp(2)[i], s.comp(3)[i]}, force[i]);
+              for (std::size_t k = 0; k < 4; ++k) s.comp(k)[i] = y[k];
+            }
+            sink += s.comp(0)[0];
           }
         },
         [&] {
           BatchState s = s0;
           for (int t = 0; t < steps; ++t) {
             if (t % kc.restart_every == 0) s = s0;
-            cart_pole_step_lanes(cfg.plant, lanes, s.angle.data(), s.omega.data(), s.pos.data(), s.vel.data(),
-                                 force.data());
-            sink += s.angle[0];
+            cart_pole_step_lanes(cfg.plant, lanes, s.comp(0), s.comp(1), s.comp(2), s.comp(3), force.data());
+            sink += s.comp(0)[0];
           }
         },
         min_s);

@@ -1,5 +1,5 @@
 // Tests of the batched plant path (plant/sincos.hpp, plant/cart_pole_batch.cpp, the packed lanes
-// of experiment/rollout) against the scalar reference (cart_pole_interval with std::sin/cos).
+// of rollout/rollout) against the scalar reference (cart_pole_interval with std::sin/cos).
 // The tolerances are those stated in docs/performance.md.
 #include <algorithm>
 #include <bit>
@@ -14,19 +14,22 @@
 #include "core/rng.hpp"
 #include "experiment/evaluate.hpp"
 #include "experiment/learn.hpp"
-#include "experiment/rollout.hpp"
 #include "experiment/setup.hpp"
 #include "plant/cart_pole.hpp"
 #include "plant/sincos.hpp"
+#include "registry/registry.hpp"
+#include "rollout/rollout.hpp"
 
 using pgbench::BatchState;
 using pgbench::CartPole;
 using pgbench::Config;
 using pgbench::EpisodeSpec;
 using pgbench::PlantConfig;
-using pgbench::State;
+using pgbench::StartConfig;
 using pgbench::Trajectory;
-using pgbench::Vec4;
+// the cart-pole's own fixed-size state, as its scalar functions take it
+using State = pgbench::CartPoleState;
+using Vec4 = Eigen::Matrix<double, 4, 1>;
 
 namespace {
 
@@ -42,13 +45,16 @@ PlantConfig scalar_config(PlantConfig p = {}) {
   return p;
 }
 
+// A cart-pole state stored at x[0 .. 4).
+State at(const double* x) { return {x[0], x[1], x[2], x[3]}; }
+
 // One interval of the batched kernel for lanes [0, xs.size()).
 std::vector<State> kernel_step(const PlantConfig& p, const std::vector<State>& xs, const std::vector<double>& f) {
-  BatchState s(xs.size());
-  for (std::size_t i = 0; i < xs.size(); ++i) s.set(i, xs[i]);
-  pgbench::cart_pole_step_lanes(p, xs.size(), s.angle.data(), s.omega.data(), s.pos.data(), s.vel.data(), f.data());
+  BatchState s(4, xs.size());
+  for (std::size_t i = 0; i < xs.size(); ++i) s.set(i, xs[i].data());
+  pgbench::cart_pole_step_lanes(p, xs.size(), s.comp(0), s.comp(1), s.comp(2), s.comp(3), f.data());
   std::vector<State> out(xs.size());
-  for (std::size_t i = 0; i < xs.size(); ++i) out[i] = s.get(i);
+  for (std::size_t i = 0; i < xs.size(); ++i) out[i] = at(s.get(i).data());
   return out;
 }
 
@@ -167,13 +173,15 @@ TEST_CASE("batch: batched and scalar rollouts agree on trajectories and exactly 
     cfg.init.kind = "uniform";
     cfg.plant.clip_force = false;
   }
-  const CartPole batched(cfg.plant), scalar(scalar_config(cfg.plant));
+  const CartPole batched(cfg.plant, cfg.protocol.start), scalar(scalar_config(cfg.plant), cfg.protocol.start);
+  const pgbench::ParamLayout layout = pgbench::param_layout(cfg, batched);
   double worst = 0.0;
   int episodes = 0;
   for (std::uint64_t rep = 0; rep < 40; ++rep) {
     pgbench::Rng init(pgbench::derive_seed(1, {rep, pgbench::kStreamInit}));
-    const Vec4 gains = pgbench::draw_initial_gains(cfg, init);
-    const pgbench::TestSet test = pgbench::make_test_set(cfg.protocol, rep);
+    const pgbench::Vec gains = pgbench::draw_initial_gains(cfg, batched, layout, init);
+    REQUIRE(gains.size() == 4);
+    const pgbench::TestSet test = pgbench::make_test_set(cfg.protocol, batched, rep);
     std::vector<EpisodeSpec> specs(test.starts.size());
     for (std::size_t i = 0; i < specs.size(); ++i) {
       specs[i].gains = gains;
@@ -186,8 +194,11 @@ TEST_CASE("batch: batched and scalar rollouts agree on trajectories and exactly 
       INFO("repeat " << rep << ", episode " << i);
       REQUIRE(a[i].length == b[i].length);
       CHECK(a[i].ret == b[i].ret);
+      // every component of every recorded state (flat: (length + 1) x 4)
+      REQUIRE(a[i].states.size() == b[i].states.size());
+      REQUIRE(a[i].states.size() == 4 * static_cast<std::size_t>(a[i].length + 1));
       for (std::size_t t = 0; t < a[i].states.size(); ++t)
-        for (std::size_t k = 0; k < 4; ++k) worst = std::max(worst, std::abs(a[i].states[t][k] - b[i].states[t][k]));
+        worst = std::max(worst, std::abs(a[i].states[t] - b[i].states[t]));
       ++episodes;
     }
     // the evaluation's fast path gives the same mean
@@ -201,8 +212,8 @@ TEST_CASE("batch: batched and scalar rollouts agree on trajectories and exactly 
 TEST_CASE("batch: the noisy plant draws the same noise on either kernel", "[batch]") {
   Config cfg;
   cfg.plant.noise_level = 0.05;
-  const CartPole batched(cfg.plant), scalar(scalar_config(cfg.plant));
-  const pgbench::TestSet test = pgbench::make_test_set(cfg.protocol, 0);
+  const CartPole batched(cfg.plant, cfg.protocol.start), scalar(scalar_config(cfg.plant), cfg.protocol.start);
+  const pgbench::TestSet test = pgbench::make_test_set(cfg.protocol, batched, 0);
   std::vector<EpisodeSpec> specs(test.starts.size());
   for (std::size_t i = 0; i < specs.size(); ++i) {
     specs[i].gains = Vec4(30.61, 7.77, 0.45, 1.72);
@@ -218,6 +229,7 @@ TEST_CASE("batch: the noisy plant draws the same noise on either kernel", "[batc
     INFO("episode " << i);
     REQUIRE(a[i].length == b[i].length);
     CHECK(a[i].ret == b[i].ret);
-    CHECK(max_rel_diff(a[i].states.back(), b[i].states.back()) <= 1e-11);
+    const auto last = static_cast<std::size_t>(a[i].length);
+    CHECK(max_rel_diff(at(a[i].state(last)), at(b[i].state(last))) <= 1e-11);
   }
 }

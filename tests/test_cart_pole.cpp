@@ -17,7 +17,9 @@ using pgbench::BatchState;
 using pgbench::CartPole;
 using pgbench::PlantConfig;
 using pgbench::Region;
-using pgbench::State;
+using pgbench::StartConfig;
+// the cart-pole's own fixed-size state, as its scalar functions take it
+using State = pgbench::CartPoleState;
 
 namespace {
 
@@ -30,6 +32,21 @@ PlantConfig odd_plant() {
   p.gravity = 9.0;
   return p;
 }
+
+// Lane i of a cart-pole batch as the cart-pole's fixed-size state.
+State lane(const BatchState& s, std::size_t i) {
+  const pgbench::State x = s.get(i);
+  REQUIRE(x.size() == 4);
+  return {x[0], x[1], x[2], x[3]};
+}
+
+// Buffers of the outputs of one step_lanes call for n lanes.
+struct StepBuffers {
+  std::vector<double> applied, reward;
+  std::vector<std::uint8_t> ended;
+  explicit StepBuffers(std::size_t n) : applied(n), reward(n), ended(n) {}
+  pgbench::StepOutput out() { return {applied.data(), reward.data(), ended.data()}; }
+};
 
 double max_abs_diff(const State& a, const State& b) {
   double d = 0.0;
@@ -245,7 +262,7 @@ TEST_CASE("cart_pole: one interval is rk4_substeps RK4 steps of dt / rk4_substep
 }
 
 TEST_CASE("cart_pole: judge_lanes (vectorised) judges every lane as judge does", "[cart_pole]") {
-  const CartPole plant{PlantConfig{}};
+  const CartPole plant{PlantConfig{}, StartConfig{}};
   const double up = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
   const std::vector<double> values = {0.0,
                                       -0.0,
@@ -264,21 +281,21 @@ TEST_CASE("cart_pole: judge_lanes (vectorised) judges every lane as judge does",
                                       up,
                                       -up};
   // every pair of angle and position, 256 lanes: several vectors and a ragged end
-  BatchState s(values.size() * values.size());
+  BatchState s(4, values.size() * values.size());
   for (std::size_t i = 0; i < values.size(); ++i)
     for (std::size_t j = 0; j < values.size(); ++j)
-      s.set(i * values.size() + j, State{values[i], 1.0, values[j], -1.0});
+      s.set(i * values.size() + j, State{values[i], 1.0, values[j], -1.0}.data());
   for (std::size_t n : {s.size(), s.size() - 3}) {
     std::vector<Region> out(n, Region::kOther);
     plant.judge_lanes(s, n, out.data());
     int differ = 0;
-    for (std::size_t k = 0; k < n; ++k) differ += out[k] == plant.judge(s.get(k)) ? 0 : 1;
+    for (std::size_t k = 0; k < n; ++k) differ += out[k] == plant.judge(lane(s, k)) ? 0 : 1;
     CHECK(differ == 0);
   }
 }
 
 TEST_CASE("cart_pole: judge boundaries of failure and target", "[cart_pole]") {
-  const CartPole plant{PlantConfig{}};
+  const CartPole plant{PlantConfig{}, StartConfig{}};
   const double up = std::numeric_limits<double>::infinity();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const auto judge = [&](double a, double q) { return plant.judge(State{a, 0.0, q, 0.0}); };
@@ -319,7 +336,7 @@ TEST_CASE("cart_pole: judge boundaries of failure and target", "[cart_pole]") {
   q.fail_position = 1.0;
   q.target_angle = 0.1;
   q.target_position = 0.2;
-  const CartPole other{q};
+  const CartPole other{q, StartConfig{}};
   CHECK(other.judge(State{0.31, 0.0, 0.0, 0.0}) == Region::kFailed);
   CHECK(other.judge(State{0.0, 0.0, 1.01, 0.0}) == Region::kFailed);
   CHECK(other.judge(State{0.1, 0.0, 0.2, 0.0}) == Region::kTarget);
@@ -328,7 +345,7 @@ TEST_CASE("cart_pole: judge boundaries of failure and target", "[cart_pole]") {
 
 TEST_CASE("cart_pole: applied_force clips to the force limit unless disabled", "[cart_pole]") {
   PlantConfig p;
-  const CartPole clipped{p};
+  const CartPole clipped{p, StartConfig{}};
   CHECK(clipped.applied_force(3.3) == 3.3);
   CHECK(clipped.applied_force(-9.99) == -9.99);
   CHECK(clipped.applied_force(10.0) == 10.0);
@@ -337,11 +354,11 @@ TEST_CASE("cart_pole: applied_force clips to the force limit unless disabled", "
   CHECK(clipped.applied_force(0.0) == 0.0);
 
   p.force_limit = 2.5;
-  CHECK(CartPole{p}.applied_force(3.0) == 2.5);
-  CHECK(CartPole{p}.applied_force(-3.0) == -2.5);
+  CHECK(CartPole{p, StartConfig{}}.applied_force(3.0) == 2.5);
+  CHECK(CartPole{p, StartConfig{}}.applied_force(-3.0) == -2.5);
 
   p.clip_force = false;
-  const CartPole unbounded{p};
+  const CartPole unbounded{p, StartConfig{}};
   CHECK(unbounded.applied_force(15.0) == 15.0);
   CHECK(unbounded.applied_force(-1e6) == -1e6);
   CHECK(unbounded.applied_force(0.25) == 0.25);
@@ -365,62 +382,66 @@ TEST_CASE("cart_pole: step_reward values", "[cart_pole]") {
 TEST_CASE("cart_pole: deterministic step equals cart_pole_interval", "[cart_pole]") {
   PlantConfig p;
   p.rk4_substeps = 3;
-  const CartPole plant{p};
+  const CartPole plant{p, StartConfig{}};
   CHECK_FALSE(plant.noisy());
   const std::size_t n = 5;
-  BatchState s(n);
+  // step_lanes steps the dense prefix [0, running) of the batch; the lanes behind it are not
+  // running and must be left alone
+  const std::size_t running = 3;
+  BatchState s(4, n);
   std::vector<State> x0(n);
   std::vector<double> force(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double k = static_cast<double>(i);
     x0[i] = {0.1 * k - 0.2, 0.3 - 0.1 * k, 0.5 * k - 1.0, 0.2 * k};
-    force[i] = 2.0 * k - 4.0;
-    s.set(i, x0[i]);
+    force[i] = 2.0 * k - 4.0;  // within the force limit: applied as commanded
+    s.set(i, x0[i].data());
   }
-  std::vector<std::uint8_t> active{1, 0, 1, 1, 0};
   std::vector<pgbench::Rng> noise;
   for (std::size_t i = 0; i < n; ++i) noise.emplace_back(i + 1);
-  plant.step(s, force.data(), active.data(), noise.data());
+  StepBuffers buf(n);
+  plant.step_lanes(s, running, force.data(), noise.data(), 0, 200, buf.out());
   for (std::size_t i = 0; i < n; ++i) {
     INFO("episode " << i);
-    if (active[i])  // the batched kernel: to a few ulp (tests/test_batch_kernel.cpp)
-      CHECK(max_abs_diff(s.get(i), pgbench::cart_pole_interval(p, x0[i], force[i])) < 1e-14);
+    if (i < running)  // the batched kernel: to a few ulp (tests/test_batch_kernel.cpp)
+      CHECK(max_abs_diff(lane(s, i), pgbench::cart_pole_interval(p, x0[i], force[i])) < 1e-14);
     else
-      CHECK(s.get(i) == x0[i]);  // inactive episodes are left alone
+      CHECK(lane(s, i) == x0[i]);  // lanes that are not running are left alone
   }
+  for (std::size_t i = 0; i < running; ++i) CHECK(buf.applied[i] == force[i]);
   // the plant-noise streams were not consumed by the deterministic plant
   for (std::size_t i = 0; i < n; ++i) CHECK(noise[i].next_u64() == pgbench::Rng(i + 1).next_u64());
   // the scalar reference kernel is cart_pole_interval exactly
   p.kernel = "scalar";
-  const CartPole reference{p};
-  for (std::size_t i = 0; i < n; ++i) s.set(i, x0[i]);
-  reference.step(s, force.data(), active.data(), noise.data());
+  const CartPole reference{p, StartConfig{}};
+  for (std::size_t i = 0; i < n; ++i) s.set(i, x0[i].data());
+  reference.step_lanes(s, running, force.data(), noise.data(), 0, 200, buf.out());
   for (std::size_t i = 0; i < n; ++i)
-    CHECK(s.get(i) == (active[i] ? pgbench::cart_pole_interval(p, x0[i], force[i]) : x0[i]));
+    CHECK(lane(s, i) == (i < running ? pgbench::cart_pole_interval(p, x0[i], force[i]) : x0[i]));
 }
 
 TEST_CASE("cart_pole: plant noise has std noise_level * s_i per component", "[cart_pole]") {
   PlantConfig p;
   p.noise_level = 0.1;
-  const CartPole plant{p};
+  const CartPole plant{p, StartConfig{}};
   CHECK(plant.noisy());
   const std::size_t n = 20000;
   const State x0{0.05, -0.3, 0.4, 0.1};
   const double f = 1.5;
   const State clean = pgbench::cart_pole_interval(p, x0, f);
-  BatchState s(n);
-  for (std::size_t i = 0; i < n; ++i) s.set(i, x0);
+  BatchState s(4, n);
+  for (std::size_t i = 0; i < n; ++i) s.set(i, x0.data());
   std::vector<double> force(n, f);
-  std::vector<std::uint8_t> active(n, 1);
   std::vector<pgbench::Rng> noise;
   noise.reserve(n);
   for (std::size_t i = 0; i < n; ++i) noise.emplace_back(pgbench::derive_seed(99, {pgbench::kStreamTestNoise, i}));
-  plant.step(s, force.data(), active.data(), noise.data());
+  StepBuffers buf(n);
+  plant.step_lanes(s, n, force.data(), noise.data(), 0, 200, buf.out());
 
   std::array<double, 4> sum{}, sum2{};
   double cross01 = 0.0, cross23 = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    const State x = s.get(i);
+    const State x = lane(s, i);
     State d{};
     for (std::size_t k = 0; k < 4; ++k) {
       d[k] = x[k] - clean[k];
@@ -444,12 +465,13 @@ TEST_CASE("cart_pole: plant noise has std noise_level * s_i per component", "[ca
   CHECK(std::abs(cross23 / dn) < 5.0 * 0.2 * 0.2 / std::sqrt(dn));
 
   // the same streams reproduce the same noisy states
-  BatchState s2(3);
+  BatchState s2(4, 3);
   std::vector<pgbench::Rng> noise2;
   for (std::size_t i = 0; i < 3; ++i) {
-    s2.set(i, x0);
+    s2.set(i, x0.data());
     noise2.emplace_back(pgbench::derive_seed(99, {pgbench::kStreamTestNoise, i}));
   }
-  plant.step(s2, force.data(), active.data(), noise2.data());
+  StepBuffers buf2(3);
+  plant.step_lanes(s2, 3, force.data(), noise2.data(), 0, 200, buf2.out());
   for (std::size_t i = 0; i < 3; ++i) CHECK(s2.get(i) == s.get(i));
 }

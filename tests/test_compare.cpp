@@ -13,6 +13,7 @@
 #include "config/load.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "registry/registry.hpp"
 #include "test_support.hpp"
 
 namespace {

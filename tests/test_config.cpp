@@ -12,6 +12,7 @@
 #include "config/config.hpp"
 #include "config/load.hpp"
 #include "core/error.hpp"
+#include "registry/registry.hpp"
 
 using pgbench::Config;
 using pgbench::ConfigError;
@@ -45,6 +46,18 @@ std::string set_error(const std::string& assignment) {
     Config c;
     pgbench::apply_set(assignment, c);
   });
+}
+
+// The ConfigError of the registry's validate() on a config that loaded without error: component
+// names (plant, estimator, updater) are read as any string and checked by validate().
+std::string json_then_validate_error(const std::string& text) {
+  Config c = from_json_text(text);
+  return config_error([&] { pgbench::validate(c); });
+}
+std::string set_then_validate_error(const std::string& assignment) {
+  Config c;
+  pgbench::apply_set(assignment, c);
+  return config_error([&] { pgbench::validate(c); });
 }
 
 std::string validate_error(const std::function<void(Config&)>& change) {
@@ -161,7 +174,7 @@ TEST_CASE("config: to_json and apply_json round-trip", "[config]") {
     CHECK(pgbench::to_json(c) == j);
     CHECK(c.protocol.seed == 18446744073709551557ULL);
     CHECK(c.updater.lr == 0.05);
-    CHECK(c.init.high == std::array<double, 4>{1.0, 2.0, 3.0, 4.0});
+    CHECK(c.init.high == std::vector<double>{1.0, 2.0, 3.0, 4.0});
   }
   // a partial document only touches its keys
   {
@@ -217,16 +230,19 @@ TEST_CASE("config: apply_json rejects wrong types", "[config]") {
   CHECK_THAT(apply_json_error("[1, 2]"), Catch::Contains("object"));
 }
 
-TEST_CASE("config: apply_json rejects a bad choice with a suggestion", "[config]") {
-  const std::string e = apply_json_error(R"({"estimator": {"method": "enak"}})");
+TEST_CASE("config: a bad choice or component name is rejected with a suggestion", "[config]") {
+  // component names are any string to apply_json; the registry's validate() rejects an unknown one
+  CHECK(from_json_text(R"({"estimator": {"method": "enak"}})").estimator.method == "enak");
+  const std::string e = json_then_validate_error(R"({"estimator": {"method": "enak"}})");
   CHECK_THAT(e, Catch::Contains("/estimator/method") && Catch::Contains("\"enak\"") &&
                     Catch::Contains("did you mean \"enac\"") && Catch::Contains("fd, vpg, enac"));
-  CHECK_THAT(apply_json_error(R"({"updater": {"name": "rprp"}})"), Catch::Contains("did you mean \"rprop\""));
-  CHECK_THAT(apply_json_error(R"({"plant": {"name": "acrobot"}})"), Catch::Contains("cartpole"));
+  CHECK_THAT(json_then_validate_error(R"({"updater": {"name": "rprp"}})"), Catch::Contains("did you mean \"rprop\""));
+  CHECK_THAT(json_then_validate_error(R"({"plant": {"name": "acrobot"}})"), Catch::Contains("cartpole"));
+  // a fixed choice is rejected by apply_json itself
   CHECK_THAT(apply_json_error(R"({"estimator": {"fd": {"variant": "regresion"}}})"),
              Catch::Contains("/estimator/fd/variant") && Catch::Contains("did you mean \"regression\""));
   // a choice is case-sensitive
-  CHECK_THAT(apply_json_error(R"({"estimator": {"method": "VPG"}})"), Catch::Contains("/estimator/method"));
+  CHECK_THAT(json_then_validate_error(R"({"estimator": {"method": "VPG"}})"), Catch::Contains("/estimator/method"));
 }
 
 TEST_CASE("config: parse_json_text reports line and column of a syntax error", "[config]") {
@@ -265,7 +281,7 @@ TEST_CASE("config: apply_set with dotted and pointer paths", "[config]") {
   CHECK(c.updater.name == "irprop+");
   // arrays
   pgbench::apply_set("init.gains=[1, 2.5, 3, 4]", c);
-  CHECK(c.init.gains == std::array<double, 4>{1.0, 2.5, 3.0, 4.0});
+  CHECK(c.init.gains == std::vector<double>{1.0, 2.5, 3.0, 4.0});
   // null clears the optional learning rate
   pgbench::apply_set("updater.lr=0.5", c);
   CHECK(c.updater.lr == 0.5);
@@ -295,7 +311,7 @@ TEST_CASE("config: apply_set rejects unknown keys and bad values", "[config]") {
   CHECK_THAT(set_error("=3"), Catch::Contains("key=value"));
   CHECK_THAT(set_error("plant.dt=fast"), Catch::Contains("/plant/dt") && Catch::Contains("expected a number"));
   CHECK_THAT(set_error("plant.rk4_substeps=2.5"), Catch::Contains("integer"));
-  CHECK_THAT(set_error("estimator.method=enak"), Catch::Contains("did you mean \"enac\""));
+  CHECK_THAT(set_then_validate_error("estimator.method=enak"), Catch::Contains("did you mean \"enac\""));
   CHECK_THAT(set_error("plant.clip_force=yes"), Catch::Contains("true or false"));
   // the message names the override
   CHECK_THAT(set_error("plant.dt=fast"), Catch::StartsWith("--set plant.dt=fast"));
@@ -414,7 +430,15 @@ TEST_CASE("config: invalid UTF-8 in a value is rejected with a ConfigError, not 
   // invalid UTF-8; messages now replace such bytes
   pgbench::Config cfg;
   CHECK_THROWS_AS(pgbench::apply_set("init.gains=[\xc6,2,3,4]", cfg), pgbench::ConfigError);
-  CHECK_THROWS_AS(pgbench::apply_set("estimator.method=\xff\xfe", cfg), pgbench::ConfigError);
+  {  // a component name: accepted by apply_set, rejected by the registry's validate()
+    pgbench::Config c;
+    CHECK_THROWS_AS(
+        [&] {
+          pgbench::apply_set("estimator.method=\xff\xfe", c);
+          pgbench::validate(c);
+        }(),
+        pgbench::ConfigError);
+  }
   CHECK_THROWS_AS(
       pgbench::apply_json(pgbench::Json::parse("{\"init\": {\"gains\": [\"\\u00ff\", 1, 2, 3]}}"), cfg, "t"),
       pgbench::ConfigError);

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "config/load.hpp"
-#include "registry.hpp"
+#include "registry/registry.hpp"
 #include "test_support.hpp"
 
 using pgbench::testing::read_text;

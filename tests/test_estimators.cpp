@@ -11,13 +11,29 @@
 #include "config/config.hpp"
 #include "core/rng.hpp"
 #include "estimators/estimator.hpp"
-#include "experiment/rollout.hpp"
 #include "plant/cart_pole.hpp"
-#include "registry.hpp"
+#include "registry/registry.hpp"
+#include "rollout/rollout.hpp"
 
 using namespace pgbench;
+using Vec4 = Eigen::Matrix<double, 4, 1>;
 
 namespace {
+
+Vec4 to_vec(const State& x) { return Vec4(x[0], x[1], x[2], x[3]); }
+double mean_action(const Vec4& gains, const State& x) { return policy_mean(gains.data(), x.data(), 4); }
+
+// The configured plant, and the policy's parameter layout on it, as learning builds them.
+ParamLayout layout_of(const Config& cfg) { return param_layout(cfg, *make_plant(cfg)); }
+std::unique_ptr<Estimator> estimator_of(const Config& cfg) { return make_estimator(cfg, layout_of(cfg)); }
+
+// A recorded trajectory of the cart-pole's dimensions (4 states, 1 action).
+Trajectory cart_pole_trajectory() {
+  Trajectory tr;
+  tr.state_dim = 4;
+  tr.action_dim = 1;
+  return tr;
+}
 
 struct Bandit {
   std::vector<State> x;
@@ -34,7 +50,7 @@ struct Bandit {
   int steps() const { return static_cast<int>(x.size()); }
   Vec4 true_gradient() const {
     Vec4 g = Vec4::Zero();
-    for (std::size_t t = 0; t < x.size(); ++t) g += -2.0 * (policy_mean(theta, x[t]) - a[t]) * to_vec(x[t]);
+    for (std::size_t t = 0; t < x.size(); ++t) g += -2.0 * (mean_action(theta, x[t]) - a[t]) * to_vec(x[t]);
     return g;
   }
   Eigen::Matrix4d fisher() const {
@@ -45,22 +61,22 @@ struct Bandit {
   // One batch of n episodes drawn with rng, in the form the estimators read.
   void batch(int n, Rng& rng, std::vector<EpisodeSpec>& specs, std::vector<Trajectory>& trs) const {
     specs.assign(static_cast<std::size_t>(n), EpisodeSpec{});
-    trs.assign(static_cast<std::size_t>(n), Trajectory{});
+    trs.assign(static_cast<std::size_t>(n), cart_pole_trajectory());
     for (std::size_t p = 0; p < specs.size(); ++p) {
       specs[p].gains = theta;
       specs[p].sigma = sigma;
       Trajectory& tr = trs[p];
       tr.length = steps();
       for (std::size_t t = 0; t < x.size(); ++t) {
-        const double u = policy_mean(theta, x[t]) + sigma * rng.normal();
+        const double u = mean_action(theta, x[t]) + sigma * rng.normal();
         const double r = -(u - a[t]) * (u - a[t]);
-        tr.states.push_back(x[t]);
+        tr.states.insert(tr.states.end(), x[t].begin(), x[t].end());
         tr.actions.push_back(u);
         tr.forces.push_back(u);
         tr.rewards.push_back(r);
         tr.ret += r;
       }
-      tr.states.push_back(x.back());
+      tr.states.insert(tr.states.end(), x.back().begin(), x.back().end());
     }
   }
 };
@@ -89,7 +105,7 @@ Moments moments(const std::vector<Vec>& est) {
 }
 
 std::vector<Vec> repeated_estimates(const Config& cfg, const Bandit& b, int repeats, std::uint64_t seed) {
-  const auto est = make_estimator(cfg);
+  const auto est = estimator_of(cfg);
   Rng rng(seed);
   std::vector<EpisodeSpec> specs;
   std::vector<Trajectory> trs;
@@ -179,14 +195,14 @@ TEST_CASE("estimators: eNAC estimates F^-1 grad J on the bandit", "[estimators]"
 TEST_CASE("estimators: eNAC stays finite on a rank-deficient batch", "[estimators]") {
   // all scores identical (zero exploration residuals): X^T X is singular
   Config cfg = bandit_config("enac", 5, 3);
-  const auto est = make_estimator(cfg);
+  const auto est = estimator_of(cfg);
   std::vector<EpisodeSpec> specs(5);
-  std::vector<Trajectory> trs(5);
+  std::vector<Trajectory> trs(5, cart_pole_trajectory());
   for (std::size_t p = 0; p < 5; ++p) {
     specs[p].gains = Vec4::Zero();
     specs[p].sigma = 1.0;
     trs[p].length = 3;
-    trs[p].states.assign(4, State{1.0, 0.0, 0.0, 0.0});
+    for (int k = 0; k < 4; ++k) trs[p].states.insert(trs[p].states.end(), {1.0, 0.0, 0.0, 0.0});
     trs[p].actions.assign(3, 0.0);
     trs[p].rewards.assign(3, -1.0);
     trs[p].ret = -3.0;
@@ -203,9 +219,10 @@ TEST_CASE("estimators: FD regression recovers a linear return exactly", "[estima
     Config cfg;
     cfg.estimator.method = "fd";
     cfg.estimator.fd.variant = variant;
-    const auto est = make_estimator(cfg);
+    const auto est = estimator_of(cfg);
     const Vec4 theta(30.0, 7.0, 0.5, 1.7);
-    const EpisodeSource source(cfg.protocol.start, 1, 0, 0);
+    const CartPole plant(cfg.plant, cfg.protocol.start);
+    const EpisodeSource source(plant, 1, 0, 0);
     const auto specs = est->design(theta, source);
     REQUIRE(static_cast<int>(specs.size()) == est->episodes());
     CHECK(est->episodes() == (variant == "regression" ? 10 : 9));
@@ -230,9 +247,10 @@ TEST_CASE("estimators: FD perturbations follow the configured law", "[estimators
   cfg.estimator.fd.delta_max = 0.5;
   cfg.estimator.fd.variant = "sequential";
   cfg.estimator.fd.perturbations_per_parameter = 3;
-  const auto est = make_estimator(cfg);
+  const auto est = estimator_of(cfg);
   const Vec4 theta = Vec4::Zero();
-  const auto specs = est->design(theta, EpisodeSource(cfg.protocol.start, 1, 0, 0));
+  const CartPole plant(cfg.plant, cfg.protocol.start);
+  const auto specs = est->design(theta, EpisodeSource(plant, 1, 0, 0));
   REQUIRE(specs.size() == 13u);
   for (std::size_t j = 1; j < specs.size(); ++j) {
     const auto i = static_cast<Eigen::Index>((j - 1) / 3);
@@ -247,7 +265,7 @@ TEST_CASE("estimators: FD perturbations follow the configured law", "[estimators
   }
   // without common random numbers every rollout has its own start
   cfg.estimator.fd.common_random_numbers = false;
-  const auto own = make_estimator(cfg)->design(theta, EpisodeSource(cfg.protocol.start, 1, 0, 0));
+  const auto own = estimator_of(cfg)->design(theta, EpisodeSource(plant, 1, 0, 0));
   CHECK(own[1].start != own[0].start);
 }
 
@@ -255,11 +273,11 @@ TEST_CASE("estimators: FD needs only returns, so learning may skip recording its
   Config cfg;
   cfg.estimator.method = "fd";
   cfg.plant.noise_level = 0.05;
-  const CartPole plant(cfg.plant);
+  const CartPole plant(cfg.plant, cfg.protocol.start);
   const Vec4 theta(25.0, 6.0, 1.0, 3.0);
-  const auto est = make_estimator(cfg);
+  const auto est = estimator_of(cfg);
   CHECK_FALSE(est->needs_trajectories());
-  const EpisodeSource source(cfg.protocol.start, 3, 0, 0);
+  const EpisodeSource source(plant, 3, 0, 0);
   const auto specs = est->design(theta, source);
   std::vector<Trajectory> recorded, bare;
   rollout(plant, specs, cfg.protocol.train_steps, true, recorded);
@@ -271,7 +289,7 @@ TEST_CASE("estimators: FD needs only returns, so learning may skip recording its
   // the likelihood-ratio estimators read the trajectories
   for (const char* m : {"vpg", "enac"}) {
     cfg.estimator.method = m;
-    CHECK(make_estimator(cfg)->needs_trajectories());
+    CHECK(estimator_of(cfg)->needs_trajectories());
   }
 }
 
@@ -282,10 +300,10 @@ TEST_CASE("estimators: FD on the cart-pole agrees with brute-force central diffe
   cfg.estimator.method = "fd";
   cfg.estimator.fd.delta_max = 2.0;
   cfg.protocol.episodes_per_update = 41;
-  const CartPole plant(cfg.plant);
+  const CartPole plant(cfg.plant, cfg.protocol.start);
   const Vec4 theta(25.0, 6.0, 1.0, 3.0);
-  const auto est = make_estimator(cfg);
-  const EpisodeSource source(cfg.protocol.start, 3, 0, 0);
+  const auto est = estimator_of(cfg);
+  const EpisodeSource source(plant, 3, 0, 0);
   const auto specs = est->design(theta, source);
   std::vector<Trajectory> trs;
   rollout(plant, specs, cfg.protocol.train_steps, true, trs);
@@ -314,7 +332,8 @@ TEST_CASE("estimators: VPG learns sigma as a fifth parameter when asked", "[esti
   Config cfg = bandit_config("vpg", 100, b.steps());
   cfg.policy.learn_sigma = true;
   cfg.policy.sigma = b.sigma;
-  const auto est = make_estimator(cfg);
+  REQUIRE(layout_of(cfg).size() == 5);
+  const auto est = estimator_of(cfg);
   Rng rng(17);
   std::vector<EpisodeSpec> specs;
   std::vector<Trajectory> trs;

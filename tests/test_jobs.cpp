@@ -19,9 +19,10 @@
 
 #include "config/load.hpp"
 #include "core/error.hpp"
-#include "experiment/sweep.hpp"
 #include "io/jobfile.hpp"
+#include "registry/registry.hpp"
 #include "runner/thread_pool.hpp"
+#include "sweep/sweep.hpp"
 #include "test_support.hpp"
 
 using namespace pgbench;

@@ -12,9 +12,11 @@
 #include "experiment/train.hpp"
 #include "io/results.hpp"
 #include "plant/cart_pole.hpp"
+#include "registry/registry.hpp"
 #include "runner/thread_pool.hpp"
 
 using namespace pgbench;
+using Vec4 = Eigen::Matrix<double, 4, 1>;
 
 namespace {
 Config short_config(const std::string& method, const std::string& updater, int episodes) {
@@ -59,17 +61,18 @@ TEST_CASE("learn: FD's sequential variant spends 1 + 4K episodes per update", "[
 TEST_CASE("learn: the first evaluation is the initial controller on the repeat's fixed test set", "[learn]") {
   Config cfg = short_config("enac", "gd", 100);
   const RunResult r = run_learning(cfg, 1);
-  const TestSet test = make_test_set(cfg.protocol, 1);
-  const CartPole plant(cfg.plant);
+  const CartPole plant(cfg.plant, cfg.protocol.start);
+  const TestSet test = make_test_set(cfg.protocol, plant, 1);
   const EvalResult ev = evaluate_controller(plant, r.initial_params.head<4>(), test.starts, test.noise_seeds, 500);
   CHECK(r.eval_costs.front() == ev.mean_cost);
   // the last evaluation reuses the same test set with the final controller
   const EvalResult last = evaluate_controller(plant, r.final_params.head<4>(), test.starts, test.noise_seeds, 500);
   CHECK(r.eval_costs.back() == last.mean_cost);
   // test sets are fixed per repeat and differ between repeats
-  CHECK(make_test_set(cfg.protocol, 1).starts == test.starts);
-  CHECK(make_test_set(cfg.protocol, 2).starts != test.starts);
+  CHECK(make_test_set(cfg.protocol, plant, 1).starts == test.starts);
+  CHECK(make_test_set(cfg.protocol, plant, 2).starts != test.starts);
   for (const auto& s : test.starts) {
+    REQUIRE(s.size() == 4);
     CHECK(std::abs(s[0]) <= 0.2);
     CHECK(std::abs(s[2]) <= 0.5);
     CHECK(s[1] == 0.0);
@@ -79,25 +82,29 @@ TEST_CASE("learn: the first evaluation is the initial controller on the repeat's
 
 TEST_CASE("learn: initial controllers", "[learn]") {
   Config cfg;
+  const CartPole plant(cfg.plant, cfg.protocol.start);
+  const ParamLayout layout = param_layout(cfg, plant);
   Rng rng(5);
   for (int i = 0; i < 50; ++i) {
-    const Vec4 g = draw_initial_gains(cfg, rng);
-    CHECK(is_stabilising(cfg.plant, g));
+    const Vec g = draw_initial_gains(cfg, plant, layout, rng);
+    REQUIRE(g.size() == 4);
+    CHECK(is_stabilising(plant, g));
     for (Eigen::Index k = 0; k < 4; ++k) {
       CHECK(g(k) >= cfg.init.stab_low[static_cast<std::size_t>(k)]);
       CHECK(g(k) <= cfg.init.stab_high[static_cast<std::size_t>(k)]);
     }
   }
-  CHECK(is_stabilising(cfg.plant, Vec4(30.61, 7.77, 0.45, 1.72)));
-  CHECK_FALSE(is_stabilising(cfg.plant, Vec4::Zero()));
-  CHECK_FALSE(is_stabilising(cfg.plant, Vec4(-30.61, -7.77, -0.45, -1.72)));
+  CHECK(is_stabilising(plant, Vec4(30.61, 7.77, 0.45, 1.72)));
+  CHECK_FALSE(is_stabilising(plant, Vec4::Zero()));
+  CHECK_FALSE(is_stabilising(plant, Vec4(-30.61, -7.77, -0.45, -1.72)));
   cfg.init.kind = "zero";
-  CHECK(draw_initial_gains(cfg, rng) == Vec4::Zero());
+  CHECK(draw_initial_gains(cfg, plant, layout, rng) == Vec4::Zero());
   cfg.init.kind = "uniform";
-  const Vec4 u = draw_initial_gains(cfg, rng);
+  const Vec u = draw_initial_gains(cfg, plant, layout, rng);
+  REQUIRE(u.size() == 4);
   CHECK(u.cwiseAbs().maxCoeff() <= 50.0);
   cfg.init.kind = "fixed";
-  CHECK(draw_initial_gains(cfg, rng) == Vec4(30.61, 7.77, 0.45, 1.72));
+  CHECK(draw_initial_gains(cfg, plant, layout, rng) == Vec4(30.61, 7.77, 0.45, 1.72));
 }
 
 TEST_CASE("learn: the calibrated initial controllers cost about -245.7 on average", "[learn][slow]") {

@@ -1,4 +1,4 @@
-// Tests of experiment/rollout: episode logic of Section III-A on batches run in lockstep.
+// Tests of rollout/rollout: episode logic of Section III-A on batches run in lockstep.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -8,20 +8,29 @@
 
 #include "config/config.hpp"
 #include "core/rng.hpp"
-#include "experiment/rollout.hpp"
 #include "plant/cart_pole.hpp"
+#include "rollout/rollout.hpp"
 
 using pgbench::CartPole;
+using pgbench::CartPoleState;
 using pgbench::EpisodeSpec;
 using pgbench::PlantConfig;
 using pgbench::Region;
+using pgbench::StartConfig;
 using pgbench::State;
 using pgbench::Trajectory;
-using pgbench::Vec4;
+using Vec4 = Eigen::Matrix<double, 4, 1>;
 
 namespace {
 
 const Vec4 kStabilising(30.61, 7.77, 0.45, 1.72);
+// the cart-pole's state components: a recorded trajectory holds (length + 1) x kDim doubles
+constexpr std::size_t kDim = 4;
+
+// The cart-pole state stored at x[0 .. 4).
+CartPoleState cp(const double* x) { return {x[0], x[1], x[2], x[3]}; }
+Vec4 to_vec(const State& x) { return Vec4(x[0], x[1], x[2], x[3]); }
+double mean_action(const Vec4& gains, const double* x) { return pgbench::policy_mean(gains.data(), x, kDim); }
 
 EpisodeSpec spec(const Vec4& gains, const State& start, double sigma = 0.0, std::uint64_t policy_seed = 0,
                  std::uint64_t plant_seed = 0) {
@@ -48,22 +57,24 @@ double sum(const std::vector<double>& v) {
 }
 
 // Checks the invariants every recorded trajectory satisfies.
-void check_consistent(const pgbench::Plant& plant, const EpisodeSpec& e, const Trajectory& tr, int steps) {
+void check_consistent(const CartPole& plant, const EpisodeSpec& e, const Trajectory& tr, int steps) {
   const auto len = static_cast<std::size_t>(tr.length);
-  REQUIRE(tr.states.size() == len + 1);
+  REQUIRE(tr.state_dim == kDim);
+  REQUIRE(tr.action_dim == 1);
+  REQUIRE(tr.states.size() == (len + 1) * kDim);
   REQUIRE(tr.actions.size() == len);
   REQUIRE(tr.forces.size() == len);
   REQUIRE(tr.rewards.size() == len);
-  CHECK(tr.states[0] == e.start);
+  CHECK(State(tr.state(0), tr.state(0) + kDim) == e.start);
   CHECK(tr.ret == sum(tr.rewards));
   for (std::size_t t = 0; t < len; ++t) {
-    const Region region = plant.judge(tr.states[t + 1]);
+    const Region region = plant.judge(cp(tr.state(t + 1)));
     CHECK(tr.rewards[t] == pgbench::step_reward(region, static_cast<int>(t), steps));
     CHECK(tr.forces[t] == plant.applied_force(tr.actions[t]));
     // only the last state may be failed
     if (t + 1 < len) CHECK(region != Region::kFailed);
   }
-  CHECK(tr.failed == (plant.judge(tr.states[len]) == Region::kFailed));
+  CHECK(tr.failed == (plant.judge(cp(tr.state(len))) == Region::kFailed));
   CHECK(tr.length == (tr.failed ? tr.length : steps));
 }
 
@@ -71,15 +82,15 @@ void check_consistent(const pgbench::Plant& plant, const EpisodeSpec& e, const T
 
 TEST_CASE("rollout: a stabilising controller runs the full episode into the target", "[rollout]") {
   const PlantConfig p;
-  const CartPole plant{p};
+  const CartPole plant{p, StartConfig{}};
   const EpisodeSpec e = spec(kStabilising, State{0.1, 0.0, 0.3, 0.0});
   const int steps = 500;
   const Trajectory tr = run_one(plant, e, steps);
   check_consistent(plant, e, tr, steps);
   CHECK_FALSE(tr.failed);
   CHECK(tr.length == steps);
-  CHECK(tr.states.size() == static_cast<std::size_t>(tr.length) + 1);
-  CHECK(plant.judge(tr.states.back()) == Region::kTarget);
+  CHECK(tr.states.size() == (static_cast<std::size_t>(tr.length) + 1) * kDim);
+  CHECK(plant.judge(cp(tr.state(static_cast<std::size_t>(tr.length)))) == Region::kTarget);
   CHECK(tr.rewards.back() == 0.0);
   // the cost is the number of steps spent outside the target: between 1 and N - 1
   CHECK(tr.ret < -1.0);
@@ -87,15 +98,15 @@ TEST_CASE("rollout: a stabilising controller runs the full episode into the targ
   CHECK(tr.ret == std::floor(tr.ret));
   // the deterministic policy applies exactly its mean, and the plant follows the RK4 model
   for (std::size_t t = 0; t < 5; ++t) {
-    CHECK(tr.actions[t] == pgbench::policy_mean(kStabilising, tr.states[t]));
+    CHECK(tr.actions[t] == mean_action(kStabilising, tr.state(t)));
     // the batched kernel agrees with the scalar reference to a few ulp (tests/test_batch_kernel.cpp)
-    const State ref = pgbench::cart_pole_interval(p, tr.states[t], tr.forces[t]);
-    for (std::size_t k = 0; k < 4; ++k) CHECK(tr.states[t + 1][k] == Approx(ref[k]).margin(1e-14));
+    const CartPoleState ref = pgbench::cart_pole_interval(p, cp(tr.state(t)), tr.forces[t]);
+    for (std::size_t k = 0; k < 4; ++k) CHECK(tr.state(t + 1)[k] == Approx(ref[k]).margin(1e-14));
   }
 }
 
 TEST_CASE("rollout: a failing episode stops with the failure penalty", "[rollout]") {
-  const CartPole plant{PlantConfig{}};
+  const CartPole plant{PlantConfig{}, StartConfig{}};
   const EpisodeSpec e = spec(Vec4::Zero(), State{0.6, 0.0, 0.0, 0.0});
   const int steps = 200;
   const Trajectory tr = run_one(plant, e, steps);
@@ -104,8 +115,8 @@ TEST_CASE("rollout: a failing episode stops with the failure penalty", "[rollout
   REQUIRE(tr.length > 1);
   CHECK(tr.length < steps);
   const int t_fail = tr.length - 1;
-  CHECK(std::abs(tr.states.back()[0]) > 0.7);
-  CHECK(std::abs(tr.states[tr.states.size() - 2][0]) <= 0.7);
+  CHECK(std::abs(tr.state(static_cast<std::size_t>(tr.length))[0]) > 0.7);
+  CHECK(std::abs(tr.state(static_cast<std::size_t>(tr.length) - 1)[0]) <= 0.7);
   CHECK(tr.rewards.back() == -2.0 * (steps - t_fail));
   // every earlier step is outside the target (|angle| >= 0.6) and costs -1
   CHECK(tr.ret == -static_cast<double>(t_fail) - 2.0 * (steps - t_fail));
@@ -117,7 +128,7 @@ TEST_CASE("rollout: a failing episode stops with the failure penalty", "[rollout
 }
 
 TEST_CASE("rollout: a failure on the first step costs -2N", "[rollout]") {
-  const CartPole plant{PlantConfig{}};
+  const CartPole plant{PlantConfig{}, StartConfig{}};
   // fast enough to leave [-0.7, 0.7] within one 0.02 s interval
   const EpisodeSpec e = spec(Vec4::Zero(), State{0.69, 5.0, 0.0, 0.0});
   const int steps = 300;
@@ -125,33 +136,33 @@ TEST_CASE("rollout: a failure on the first step costs -2N", "[rollout]") {
   CHECK(tr.failed);
   CHECK(tr.length == 1);
   CHECK(tr.ret == -600.0);
-  CHECK(tr.states.size() == 2);
+  CHECK(tr.states.size() == 2 * kDim);
 }
 
 TEST_CASE("rollout: rewards are judged on the state after each step, not the start", "[rollout]") {
-  const CartPole plant{PlantConfig{}};
+  const CartPole plant{PlantConfig{}, StartConfig{}};
   const int steps = 3;
   // start inside the target, moving out of it within one interval
   {
     const EpisodeSpec e = spec(Vec4::Zero(), State{0.04, 2.0, 0.0, 0.0});
-    REQUIRE(plant.judge(e.start) == Region::kTarget);
+    REQUIRE(plant.judge(cp(e.start.data())) == Region::kTarget);
     const Trajectory tr = run_one(plant, e, steps);
     check_consistent(plant, e, tr, steps);
-    REQUIRE(plant.judge(tr.states[1]) == Region::kOther);
+    REQUIRE(plant.judge(cp(tr.state(1))) == Region::kOther);
     CHECK(tr.rewards[0] == -1.0);
   }
   // start outside the target, moving into it within one interval
   {
     const EpisodeSpec e = spec(Vec4::Zero(), State{0.06, -2.0, 0.0, 0.0});
-    REQUIRE(plant.judge(e.start) == Region::kOther);
+    REQUIRE(plant.judge(cp(e.start.data())) == Region::kOther);
     const Trajectory tr = run_one(plant, e, steps);
     check_consistent(plant, e, tr, steps);
-    REQUIRE(plant.judge(tr.states[1]) == Region::kTarget);
+    REQUIRE(plant.judge(cp(tr.state(1))) == Region::kTarget);
     CHECK(tr.rewards[0] == 0.0);
   }
   // a start at rest on the equilibrium stays in the target: cost 0
   {
-    const Trajectory tr = run_one(plant, spec(Vec4::Zero(), State{}), 50);
+    const Trajectory tr = run_one(plant, spec(Vec4::Zero(), State(kDim, 0.0)), 50);
     CHECK(tr.ret == 0.0);
     CHECK(tr.length == 50);
     CHECK_FALSE(tr.failed);
@@ -161,7 +172,7 @@ TEST_CASE("rollout: rewards are judged on the state after each step, not the sta
 TEST_CASE("rollout: record=false gives the same results as record=true", "[rollout]") {
   PlantConfig p;
   p.noise_level = 0.05;
-  const CartPole plant{p};
+  const CartPole plant{p, StartConfig{}};
   std::vector<EpisodeSpec> specs{
       spec(kStabilising, State{0.1, 0.0, 0.3, 0.0}, 1.0, 3, 4),
       spec(Vec4::Zero(), State{0.5, 0.0, 0.0, 0.0}, 1.0, 5, 6),
@@ -187,7 +198,7 @@ TEST_CASE("rollout: record=false gives the same results as record=true", "[rollo
 }
 
 TEST_CASE("rollout: recorded arrays end at the episode's length, and every step is counted", "[rollout]") {
-  const CartPole plant{PlantConfig{}};
+  const CartPole plant{PlantConfig{}, StartConfig{}};
   std::vector<EpisodeSpec> specs{
       spec(kStabilising, State{0.1, 0.0, 0.3, 0.0}, 1.0, 3, 4),
       spec(Vec4::Zero(), State{0.5, 0.0, 0.0, 0.0}, 1.0, 5, 6),  // fails early
@@ -203,7 +214,7 @@ TEST_CASE("rollout: recorded arrays end at the episode's length, and every step 
       sum += static_cast<std::uint64_t>(tr.length);
       if (!record) continue;
       const auto len = static_cast<std::size_t>(tr.length);
-      CHECK(tr.states.size() == len + 1);
+      CHECK(tr.states.size() == (len + 1) * kDim);
       CHECK(tr.actions.size() == len);
       CHECK(tr.forces.size() == len);
       CHECK(tr.rewards.size() == len);
@@ -221,14 +232,14 @@ TEST_CASE("rollout: recorded arrays end at the episode's length, and every step 
 TEST_CASE("rollout: episodes of a batch are independent of each other", "[rollout]") {
   PlantConfig p;
   p.noise_level = 0.01;
-  const CartPole plant{p};
+  const CartPole plant{p, StartConfig{}};
   const int steps = 300;
   std::vector<EpisodeSpec> specs;
   pgbench::Rng r(2007);
   for (std::uint64_t i = 0; i < 12; ++i) {
     // braced lists fix the order of the draws (function arguments would not)
     const State k{r.uniform(0.0, 40.0), r.uniform(0.0, 10.0), r.uniform(0.0, 3.0), r.uniform(0.0, 6.0)};
-    const Vec4 g = pgbench::to_vec(k);
+    const Vec4 g = to_vec(k);
     const State x{r.uniform(-0.2, 0.2), 0.0, r.uniform(-0.5, 0.5), 0.0};
     specs.push_back(spec(g, x, i % 3 == 0 ? 0.0 : 0.5 * static_cast<double>(i % 3), 100 + i, 200 + i));
   }
@@ -275,7 +286,7 @@ TEST_CASE("rollout: episodes of a batch are independent of each other", "[rollou
 }
 
 TEST_CASE("rollout: sampled actions explore around the mean and forces are clipped", "[rollout]") {
-  const CartPole plant{PlantConfig{}};
+  const CartPole plant{PlantConfig{}, StartConfig{}};
   const double sigma = 20.0;
   const EpisodeSpec e = spec(kStabilising, State{0.0, 0.0, 0.0, 0.0}, sigma, 4242, 0);
   const int steps = 40;
@@ -287,7 +298,7 @@ TEST_CASE("rollout: sampled actions explore around the mean and forces are clipp
   int clipped = 0;
   double max_force = 0.0;
   for (std::size_t t = 0; t < static_cast<std::size_t>(tr.length); ++t) {
-    const double mean = pgbench::policy_mean(kStabilising, tr.states[t]);
+    const double mean = mean_action(kStabilising, tr.state(t));
     CHECK(tr.actions[t] != mean);
     CHECK(tr.actions[t] - mean == Approx(sigma * explore.normal()).margin(1e-9));
     max_force = std::max(max_force, std::abs(tr.forces[t]));
@@ -312,7 +323,7 @@ TEST_CASE("rollout: sampled actions explore around the mean and forces are clipp
 }
 
 TEST_CASE("rollout: zero steps and an empty batch", "[rollout]") {
-  const CartPole plant{PlantConfig{}};
+  const CartPole plant{PlantConfig{}, StartConfig{}};
   std::vector<Trajectory> out(3);
   rollout(plant, std::span<const EpisodeSpec>(), 100, true, out);
   CHECK(out.empty());
@@ -321,5 +332,5 @@ TEST_CASE("rollout: zero steps and an empty batch", "[rollout]") {
   CHECK(tr.length == 0);
   CHECK(tr.ret == 0.0);
   CHECK_FALSE(tr.failed);
-  CHECK(tr.states.size() == 1);
+  CHECK(tr.states.size() == 1 * kDim);
 }

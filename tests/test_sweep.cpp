@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
-#include "experiment/sweep.hpp"
+#include "sweep/sweep.hpp"
 #include "test_support.hpp"
 
 using namespace pgbench;

@@ -35,8 +35,11 @@ Config rprop_config() {
   return cfg;
 }
 
+// A policy whose parameters are exactly `params`: that many gains, no learned sigma.
+pgbench::ParamLayout gains_only(const Vec& params) { return {static_cast<std::size_t>(params.size()), 1, false}; }
+
 std::unique_ptr<Updater> rprop(const std::string& variant, const Vec& params, const Config& cfg = rprop_config()) {
-  auto u = pgbench::make_rprop_updater(cfg, variant);
+  auto u = pgbench::make_rprop_updater(cfg, gains_only(params), variant);
   u->reset(params);
   return u;
 }
@@ -48,8 +51,8 @@ std::unique_ptr<Updater> rprop(const std::string& variant, const Vec& params, co
 TEST_CASE("gd: theta += lr * g exactly", "[updaters]") {
   Config cfg;
   cfg.updater.lr = 0.25;
-  auto u = pgbench::make_gd_updater(cfg);
   Vec p = vec({1.0, 2.0, 3.0, 4.0});
+  auto u = pgbench::make_gd_updater(cfg, gains_only(p));
   u->reset(p);
   // (1, 2, 3, 4) + 0.25 * (4, -8, 0, 0.5) = (1 + 1, 2 - 2, 3 + 0, 4 + 0.125)
   u->update(p, vec({4.0, -8.0, 0.0, 0.5}), -100.0);
@@ -63,9 +66,10 @@ TEST_CASE("gd: the step ignores the value and scales with lr", "[updaters]") {
   Config a, b;
   a.updater.lr = 0.5;
   b.updater.lr = 2.0;
-  auto ua = pgbench::make_gd_updater(a);
-  auto ub = pgbench::make_gd_updater(b);
-  Vec pa = vec({0.0, 0.0, 0.0, 0.0, 1.0});  // also with a fifth (sigma) parameter
+  const pgbench::ParamLayout with_sigma{4, 1, true};  // also with a fifth (sigma) parameter
+  auto ua = pgbench::make_gd_updater(a, with_sigma);
+  auto ub = pgbench::make_gd_updater(b, with_sigma);
+  Vec pa = vec({0.0, 0.0, 0.0, 0.0, 1.0});
   Vec pb = pa;
   ua->reset(pa);
   ub->reset(pb);

@@ -8,7 +8,7 @@
 
 #include "config/load.hpp"
 #include "core/error.hpp"
-#include "io/input.hpp"
+#include "core/input.hpp"
 
 namespace pgbench::cli {
 namespace {
@@ -48,37 +48,48 @@ Config build_config(const ConfigOptions& o, const std::function<void(Config&)>& 
   return cfg;
 }
 
-std::array<double, 4> parse_four(const std::string& text, const std::string& flag) {
-  std::array<double, 4> v{};
-  std::size_t count = 0;
+std::vector<double> parse_numbers(const std::string& text, const std::string& flag, std::size_t count,
+                                  const std::string& what) {
+  std::vector<double> v;
   std::stringstream ss(text);
   std::string item;
+  const auto bad = [&] {
+    return ConfigError(flag + " " + text + ": expected " + std::to_string(count) +
+                       " finite numbers separated by commas (" + what + ")");
+  };
   while (std::getline(ss, item, ',')) {
     double x = 0.0;
     const char* b = item.data();
     const char* e = b + item.size();
     while (b < e && *b == ' ') ++b;
     const auto res = std::from_chars(b, e, x);
-    if (res.ec != std::errc() || res.ptr != e || !std::isfinite(x) || count >= 4)
-      throw ConfigError(flag + " " + text + ": expected four finite numbers separated by commas");
-    v[count++] = x;
+    if (res.ec != std::errc() || res.ptr != e || !std::isfinite(x) || v.size() >= count) throw bad();
+    v.push_back(x);
   }
-  if (count != 4) throw ConfigError(flag + " " + text + ": expected four finite numbers separated by commas");
+  if (v.size() != count) throw bad();
   return v;
 }
 
-Vec4 parse_gains(const std::string& text) {
-  const auto g = parse_four(text, "--gains");
-  return Vec4(g[0], g[1], g[2], g[3]);
+Vec parse_gains(const std::string& text, const ParamLayout& layout, const std::string& plant) {
+  const auto g = parse_numbers(text, "--gains", layout.gains(),
+                               "the gains of plant " + plant + ": " + std::to_string(layout.action_dim) + " action x " +
+                                   std::to_string(layout.state_dim) + " states, row-major");
+  return Eigen::Map<const Vec>(g.data(), layout.gains_i());
 }
 
-std::vector<State> read_starts_csv(const std::string& path) {
+State parse_state(const std::string& text, const PlantSpec& spec, const std::string& plant) {
+  return parse_numbers(text, "--state", spec.state_dim(), "the state of plant " + plant + ": " + state_header(spec));
+}
+
+std::string state_header(const PlantSpec& spec) { return join_names(spec.state_names, ","); }
+
+std::vector<State> read_starts_csv(const std::string& path, const PlantSpec& spec) {
   std::istringstream in(read_input_file(path));
   std::string line;
+  const std::string header = state_header(spec);
   if (!std::getline(in, line)) throw ConfigError(path + ": empty file (expected a header)");
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != "angle,angular_velocity,position,velocity")
-    throw ConfigError(path + ":1: expected the header angle,angular_velocity,position,velocity, got \"" + line + "\"");
+  if (line != header) throw ConfigError(path + ":1: expected the header " + header + ", got \"" + line + "\"");
   std::vector<State> starts;
   int lineno = 1;
   while (std::getline(in, line)) {
@@ -86,9 +97,10 @@ std::vector<State> read_starts_csv(const std::string& path) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     try {
-      starts.push_back(parse_four(line, "row"));
+      starts.push_back(parse_numbers(line, "row", spec.state_dim(), header));
     } catch (const ConfigError&) {
-      throw ConfigError(path + ":" + std::to_string(lineno) + ": expected four finite numbers, got \"" + line + "\"");
+      throw ConfigError(path + ":" + std::to_string(lineno) + ": expected " + std::to_string(spec.state_dim()) +
+                        " finite numbers, got \"" + line + "\"");
     }
   }
   if (starts.empty()) throw ConfigError(path + ": no start states");

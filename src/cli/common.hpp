@@ -10,6 +10,7 @@
 #include "io/context.hpp"
 #include "plant/plant.hpp"
 #include "policy/linear_policy.hpp"
+#include "registry/registry.hpp"
 
 namespace pgbench::cli {
 
@@ -24,12 +25,19 @@ void add_config_options(CLI::App& app, ConfigOptions& o);
 // defaults < preset < --set < dedicated flags (`apply_flags`), then resolve and validate.
 Config build_config(const ConfigOptions& o, const std::function<void(Config&)>& apply_flags, Use use = Use::kLearning);
 
-// "a,b,c,d" -> 4 numbers; ConfigError naming the flag otherwise.
-std::array<double, 4> parse_four(const std::string& text, const std::string& flag);
-Vec4 parse_gains(const std::string& text);
+// "a,b,c" -> `count` finite numbers; ConfigError naming the flag and the expected count otherwise
+// (`what` says what they are, e.g. "the gains of plant cartpole").
+std::vector<double> parse_numbers(const std::string& text, const std::string& flag, std::size_t count,
+                                  const std::string& what);
+// --gains: one per gain of the layout (action_dim x state_dim, row-major).
+Vec parse_gains(const std::string& text, const ParamLayout& layout, const std::string& plant);
+// --state: one per state component.
+State parse_state(const std::string& text, const PlantSpec& spec, const std::string& plant);
 
-// CSV with header angle,angular_velocity,position,velocity.
-std::vector<State> read_starts_csv(const std::string& path);
+// The plant's state names as a CSV header, e.g. angle,angular_velocity,position,velocity.
+std::string state_header(const PlantSpec& spec);
+// CSV of start states with the header state_header(spec).
+std::vector<State> read_starts_csv(const std::string& path, const PlantSpec& spec);
 
 void set_argv(int argc, char** argv);
 RunContext make_context(int threads);

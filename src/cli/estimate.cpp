@@ -7,9 +7,10 @@
 #include "cli/common.hpp"
 #include "config/load.hpp"
 #include "estimators/estimator.hpp"
-#include "experiment/rollout.hpp"
 #include "io/results.hpp"
-#include "registry.hpp"
+#include "registry/registry.hpp"
+#include "rollout/episode_source.hpp"
+#include "rollout/rollout.hpp"
 
 namespace pgbench::cli {
 namespace {
@@ -22,18 +23,19 @@ struct EstimateOptions {
   double noise = 0.0;
 };
 
-Json trajectory_json(const EpisodeSpec& spec, const Trajectory& tr, const Vec4& theta) {
+Json trajectory_json(const EpisodeSpec& spec, const Trajectory& tr, const Vec& theta) {
   Json j;
-  j["gains"] = {spec.gains[0], spec.gains[1], spec.gains[2], spec.gains[3]};
-  const Vec4 d = spec.gains - theta;
-  j["perturbation"] = {d[0], d[1], d[2], d[3]};
+  j["gains"] = std::vector<double>(spec.gains.begin(), spec.gains.end());
+  const Vec d = spec.gains - theta;
+  j["perturbation"] = std::vector<double>(d.begin(), d.end());
   j["sigma"] = spec.sigma;
   j["start"] = spec.start;
   j["return"] = tr.ret;
   j["length"] = tr.length;
   j["failed"] = tr.failed;
   Json states = Json::array();
-  for (const auto& x : tr.states) states.push_back(x);
+  for (std::size_t t = 0; t <= static_cast<std::size_t>(tr.length); ++t)
+    states.push_back(std::vector<double>(tr.state(t), tr.state(t) + tr.state_dim));
   j["states"] = states;
   j["actions"] = tr.actions;
   j["forces"] = tr.forces;
@@ -51,15 +53,13 @@ void run_estimate(const EstimateOptions& o, const CLI::App& sub) {
         if (sub.count("--noise")) c.plant.noise_level = o.noise;
       },
       Use::kFixedController);
-  const Vec4 theta = parse_gains(o.gains);
+  const auto plant = make_plant(cfg);
+  const ParamLayout layout = param_layout(cfg, *plant);
+  const Vec theta = parse_gains(o.gains, layout, cfg.plant.name);
   check_writable(o.output);
   if (!o.dump.empty()) check_writable(o.dump);
-  const auto plant = make_plant(cfg.plant);
-  const auto estimator = make_estimator(cfg);
-  const bool with_sigma = cfg.policy.learn_sigma && estimator->stochastic();
-  Vec params(with_sigma ? 5 : 4);
-  params.head<4>() = theta;
-  if (with_sigma) params[4] = cfg.policy.sigma;
+  const auto estimator = make_estimator(cfg, layout);
+  const Vec params = layout.params(theta, cfg.policy.sigma);
 
   const auto r = static_cast<std::size_t>(o.repeats);
   Eigen::MatrixXd g(params.size(), static_cast<Eigen::Index>(r));
@@ -67,7 +67,7 @@ void run_estimate(const EstimateOptions& o, const CLI::App& sub) {
   std::vector<Trajectory> batch;
   for (std::size_t k = 0; k < r; ++k) {
     // estimate k uses the streams of update k of repeat 0
-    const EpisodeSource source(cfg.protocol.start, cfg.protocol.seed, 0, k);
+    const EpisodeSource source(*plant, cfg.protocol.seed, 0, k);
     const auto specs = estimator->design(params, source);
     rollout(*plant, specs, cfg.protocol.train_steps, true, batch);
     const GradientEstimate est = estimator->estimate(params, specs, batch);
@@ -92,7 +92,7 @@ void run_estimate(const EstimateOptions& o, const CLI::App& sub) {
   Json j;
   j["context"] = context_json(make_context(1));
   j["config"] = to_json(cfg);
-  j["params"] = params_json(params);
+  j["params"] = params_json(params, layout);
   j["repeats"] = o.repeats;
   Json m = Json::array(), c = Json::array(), se = Json::array();
   for (Eigen::Index i = 0; i < mean.size(); ++i) {
@@ -111,7 +111,7 @@ void run_estimate(const EstimateOptions& o, const CLI::App& sub) {
   if (!o.dump.empty()) {
     Json d;
     d["config"] = to_json(cfg);
-    d["params"] = params_json(params);
+    d["params"] = params_json(params, layout);
     d["estimates"] = dump;
     outputs.emplace_back(o.dump, dump_json(d));
   }
@@ -124,7 +124,7 @@ void run_estimate(const EstimateOptions& o, const CLI::App& sub) {
 
 void setup_estimate(CLI::App& sub) {
   auto o = std::make_shared<EstimateOptions>();
-  sub.add_option("--method", o->method, "gradient estimator: fd, vpg or enac (estimator.method)");
+  sub.add_option("--method", o->method, "gradient estimator: " + names_or(estimator_names()) + " (estimator.method)");
   sub.add_option("--gains", o->gains, "the controller at which to estimate")->required();
   sub.add_option("--repeats", o->repeats, "number of independent estimates (default 100)")
       ->check(CLI::Range(1, 100000000));

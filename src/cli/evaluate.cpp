@@ -10,7 +10,7 @@
 #include "config/load.hpp"
 #include "experiment/learn.hpp"
 #include "io/output.hpp"
-#include "registry.hpp"
+#include "registry/registry.hpp"
 #include "stats/stats.hpp"
 
 namespace pgbench::cli {
@@ -36,24 +36,25 @@ void run_evaluate(const EvaluateOptions& o, const CLI::App& sub) {
         if (o.no_clip) c.plant.clip_force = false;
       },
       Use::kFixedController);
-  const Vec4 gains = parse_gains(o.gains);
-  TestSet test = make_test_set(cfg.protocol, 0);
+  const auto plant = make_plant(cfg);
+  const PlantSpec& ps = plant->spec();
+  const Vec gains = parse_gains(o.gains, param_layout(cfg, *plant), cfg.plant.name);
+  TestSet test = make_test_set(cfg.protocol, *plant, 0);
   if (!o.starts_file.empty()) {
-    test.starts = read_starts_csv(o.starts_file);
+    test.starts = read_starts_csv(o.starts_file, ps);
     test.noise_seeds.clear();
     for (std::size_t i = 0; i < test.starts.size(); ++i)
       test.noise_seeds.push_back(derive_seed(cfg.protocol.seed, {0, kStreamTestNoise, i}));
   }
   check_writable(o.output);
 
-  const auto plant = make_plant(cfg.plant);
   const auto t0 = std::chrono::steady_clock::now();
   const EvalResult r = evaluate_controller(*plant, gains, test.starts, test.noise_seeds, cfg.protocol.test_steps);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   std::string text;
   if (o.format == "csv") {
-    text = "episode,angle,angular_velocity,position,velocity,cost,length,failed\n";
+    text = "episode," + state_header(ps) + ",cost,length,failed\n";
     for (std::size_t i = 0; i < r.costs.size(); ++i) {
       text += std::to_string(i);
       for (double v : test.starts[i]) text += "," + format_double(v);
@@ -66,7 +67,7 @@ void run_evaluate(const EvaluateOptions& o, const CLI::App& sub) {
     ctx.wall_time_s = secs;
     j["context"] = context_json(ctx);
     j["config"] = to_json(cfg);
-    j["gains"] = {gains[0], gains[1], gains[2], gains[3]};
+    j["gains"] = std::vector<double>(gains.begin(), gains.end());
     j["mean_cost"] = r.mean_cost;
     j["std_cost"] = stddev(r.costs);
     j["failures"] = r.failures;
@@ -86,12 +87,14 @@ void run_evaluate(const EvaluateOptions& o, const CLI::App& sub) {
 
 void setup_evaluate(CLI::App& sub) {
   auto o = std::make_shared<EvaluateOptions>();
-  sub.add_option("--gains", o->gains, "controller gains theta (angle, angular velocity, position, velocity)")
+  sub.add_option("--gains", o->gains,
+                 "controller gains K, one per action and state component, row-major, states in `pgbench list` order")
       ->required();
   sub.add_option("--episodes", o->episodes, "test episodes M (protocol.test_episodes, default 50)");
   sub.add_option("--steps", o->steps, "steps per episode N (protocol.test_steps, default 500)");
   sub.add_option("--seed", o->seed, "root seed of the test set (protocol.seed; repeat 0's test set of train)");
-  sub.add_option("--starts", o->starts_file, "CSV of start states (header angle,angular_velocity,position,velocity)");
+  sub.add_option("--starts", o->starts_file,
+                 "CSV of start states: a header of the plant's state names, comma-separated, in `pgbench list` order");
   sub.add_option("--noise", o->noise, "plant noise level (plant.noise_level)");
   sub.add_flag("--no-clip", o->no_clip, "unbounded force (plant.clip_force = false)");
   sub.add_option("--format", o->format, "json or csv")->check(CLI::IsMember({"json", "csv"}));

@@ -5,9 +5,10 @@
 #include <memory>
 
 #include "cli/common.hpp"
+#include "cli/progress.hpp"
 #include "core/error.hpp"
-#include "experiment/sweep.hpp"
 #include "runner/thread_pool.hpp"
+#include "sweep/sweep.hpp"
 
 namespace pgbench::cli {
 namespace {
@@ -40,7 +41,8 @@ void run_merge(const MergeOptions& o) {
   fs::create_directories(out_dir, ec);
   if (ec || !fs::is_directory(out_dir)) throw OutputError("cannot create the output folder " + out_dir.string());
   double job_seconds = 0.0;
-  const auto out = gather_sweep(m, dirs, &job_seconds, o.threads > 0 ? o.threads : hardware_threads());
+  LogObserver log;
+  const auto out = gather_sweep(m, dirs, &job_seconds, o.threads > 0 ? o.threads : hardware_threads(), &log);
   RunContext ctx = make_context(1);
   ctx.wall_time_s = job_seconds;  // the sum of the jobs' wall times
   write_sweep_outputs(out_dir, m, out, ctx);

@@ -4,9 +4,9 @@
 
 #include "cli/common.hpp"
 #include "config/load.hpp"
-#include "experiment/sweep.hpp"
 #include "io/output.hpp"
-#include "registry.hpp"
+#include "registry/registry.hpp"
+#include "sweep/sweep.hpp"
 
 namespace pgbench::cli {
 
@@ -44,7 +44,21 @@ void setup_config(CLI::App& sub) {
 void setup_list(CLI::App& sub) {
   sub.callback([] {
     std::cout << "plants:\n";
-    for (const auto& e : plant_table()) std::cout << "  " << e.name << "  " << e.description << "\n";
+    for (const auto& e : plant_table()) {
+      std::cout << "  " << e.name << "  " << e.description << "\n";
+      // its state and action components with their units, in the order of --gains and --state
+      Config cfg;
+      cfg.plant.name = e.name;
+      const auto plant = e.make(cfg);
+      const PlantSpec& s = plant->spec();
+      std::cout << "    state:";
+      for (std::size_t k = 0; k < s.state_dim(); ++k)
+        std::cout << " " << s.state_names[k] << " [" << s.state_units[k] << "]";
+      std::cout << "\n    action:";
+      for (std::size_t k = 0; k < s.action_dim(); ++k)
+        std::cout << " " << s.action_names[k] << " [" << s.action_units[k] << "]";
+      std::cout << "\n";
+    }
     std::cout << "estimators (--method):\n";
     for (const auto& e : estimator_table()) std::cout << "  " << e.name << "  " << e.description << "\n";
     std::cout << "updaters (--update):\n";

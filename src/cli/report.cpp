@@ -1,13 +1,39 @@
 // pgbench report: docs-ready Markdown from a sweep's result files.
-#include "io/report.hpp"
+#include "report/report.hpp"
 
+#include <fcntl.h>
+#include <spawn.h>
 #include <spdlog/spdlog.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <memory>
 
 #include "cli/common.hpp"
 
+extern char** environ;
+
 namespace pgbench::cli {
+namespace {
+
+// gnuplot SCRIPT, without a shell (the path needs no quoting), its stderr discarded; true when
+// it ran and exited with 0
+bool run_gnuplot(const std::string& script) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  std::string prog = "gnuplot", arg = script;
+  char* argv[] = {prog.data(), arg.data(), nullptr};
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) return false;
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid) return false;
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+}  // namespace
 
 void setup_report(CLI::App& sub) {
   auto o = std::make_shared<ReportOptions>();
@@ -24,7 +50,7 @@ void setup_report(CLI::App& sub) {
   sub.add_option("--notes", o->notes_file, "hand-written Markdown appended to the report (the discussion)");
   sub.add_flag("--no-gnuplot", *no_gnuplot, "write data and scripts but do not call gnuplot");
   sub.callback([o, no_gnuplot] {
-    o->use_gnuplot = !*no_gnuplot;
+    if (!*no_gnuplot) o->render = run_gnuplot;
     const int figures = write_report(*o);
     spdlog::info("report: wrote {} with {} figures in {}", o->output, figures, o->figures_dir);
   });

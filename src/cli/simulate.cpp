@@ -7,9 +7,9 @@
 #include "config/load.hpp"
 #include "core/error.hpp"
 #include "experiment/learn.hpp"
-#include "experiment/rollout.hpp"
 #include "io/output.hpp"
-#include "registry.hpp"
+#include "registry/registry.hpp"
+#include "rollout/rollout.hpp"
 
 namespace pgbench::cli {
 namespace {
@@ -33,13 +33,14 @@ void run_simulate(const SimulateOptions& o, const CLI::App& sub) {
         if (o.no_clip) c.plant.clip_force = false;
       },
       Use::kFixedController);
-  const Vec4 gains = parse_gains(o.gains);
+  const auto plant = make_plant(cfg);
+  const PlantSpec& ps = plant->spec();
+  const Vec gains = parse_gains(o.gains, param_layout(cfg, *plant), cfg.plant.name);
   // without --state: the first start of the test set of repeat 0 (as `evaluate` draws it)
-  const TestSet test = make_test_set(cfg.protocol, 0);
-  const State start = o.state.empty() ? test.starts.front() : parse_four(o.state, "--state");
+  const TestSet test = make_test_set(cfg.protocol, *plant, 0);
+  const State start = o.state.empty() ? test.starts.front() : parse_state(o.state, ps, cfg.plant.name);
   check_writable(o.output);
 
-  const auto plant = make_plant(cfg.plant);
   EpisodeSpec spec;
   spec.gains = gains;
   spec.start = start;
@@ -52,35 +53,39 @@ void run_simulate(const SimulateOptions& o, const CLI::App& sub) {
   if (o.format == "json") {
     Json j;
     j["config"] = to_json(cfg);
-    j["gains"] = {gains[0], gains[1], gains[2], gains[3]};
+    j["gains"] = std::vector<double>(gains.begin(), gains.end());
     j["total_cost"] = tr.ret;
     j["length"] = tr.length;
     j["failed"] = tr.failed;
     Json cols;
-    const char* names[] = {"angle", "angular_velocity", "position", "velocity"};
-    Json steps = Json::array(), force = Json::array(), reward = Json::array();
-    for (std::size_t t = 0; t < tr.states.size(); ++t) {
+    const auto len = static_cast<std::size_t>(tr.length);
+    Json steps = Json::array(), reward = Json::array();
+    for (std::size_t t = 0; t <= len; ++t) {
       steps.push_back(t);
-      force.push_back(t == 0 ? Json(nullptr) : Json(tr.forces[t - 1]));
       reward.push_back(t == 0 ? Json(nullptr) : Json(tr.rewards[t - 1]));
     }
     cols["step"] = steps;
-    for (std::size_t k = 0; k < 4; ++k) {
+    for (std::size_t k = 0; k < ps.state_dim(); ++k) {
       Json c = Json::array();
-      for (const auto& x : tr.states) c.push_back(finite_or_null(x[k]));
-      cols[names[k]] = c;
+      for (std::size_t t = 0; t <= len; ++t) c.push_back(finite_or_null(tr.state(t)[k]));
+      cols[ps.state_names[k]] = c;
     }
-    cols["force"] = force;
+    for (std::size_t a = 0; a < ps.action_dim(); ++a) {
+      Json c = Json::array();
+      for (std::size_t t = 0; t <= len; ++t) c.push_back(t == 0 ? Json(nullptr) : Json(tr.applied(t - 1)[a]));
+      cols[ps.action_names[a]] = c;
+    }
     cols["reward"] = reward;
     j["columns"] = cols;
     text = dump_json(j);
   } else {
-    text = "step,angle,angular_velocity,position,velocity,force,reward\n";
-    for (std::size_t t = 0; t < tr.states.size(); ++t) {
-      const State& x = tr.states[t];
+    text = "step," + state_header(ps) + "," + join_names(ps.action_names, ",") + ",reward\n";
+    for (std::size_t t = 0; t <= static_cast<std::size_t>(tr.length); ++t) {
       text += std::to_string(t);
-      for (double v : x) text += "," + format_double(v);
-      text += t == 0 ? ",," : "," + format_double(tr.forces[t - 1]) + "," + format_double(tr.rewards[t - 1]);
+      for (std::size_t k = 0; k < ps.state_dim(); ++k) text += "," + format_double(tr.state(t)[k]);
+      for (std::size_t a = 0; a < ps.action_dim(); ++a)
+        text += t == 0 ? "," : "," + format_double(tr.applied(t - 1)[a]);
+      text += t == 0 ? "," : "," + format_double(tr.rewards[t - 1]);
       text += "\n";
     }
   }
@@ -95,10 +100,12 @@ void run_simulate(const SimulateOptions& o, const CLI::App& sub) {
 
 void setup_simulate(CLI::App& sub) {
   auto o = std::make_shared<SimulateOptions>();
-  sub.add_option("--gains", o->gains, "controller gains theta (angle, angular velocity, position, velocity)")
+  sub.add_option("--gains", o->gains,
+                 "controller gains K, one per action and state component, row-major, states in `pgbench list` order")
       ->required();
   sub.add_option("--state", o->state,
-                 "start state angle,angular_velocity,position,velocity (default: first test start of --seed)");
+                 "start state, one number per state component in `pgbench list` order (default: first test start of "
+                 "--seed)");
   sub.add_option("--steps", o->steps, "episode length N (protocol.test_steps, default 500)");
   sub.add_option("--noise", o->noise, "plant noise level (plant.noise_level)");
   sub.add_option("--seed", o->seed, "root seed (protocol.seed): default start state and plant noise");

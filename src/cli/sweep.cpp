@@ -1,7 +1,7 @@
 // pgbench sweep: many experiments as one job list on the thread pool. Every finished job is kept
 // as its own file, so a sweep resumes where it stopped, runs in shards (--shard, Slurm job
 // arrays, GNU parallel) and is merged by `pgbench merge` (docs/cluster.md).
-#include "experiment/sweep.hpp"
+#include "sweep/sweep.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -13,10 +13,10 @@
 #include <memory>
 
 #include "cli/common.hpp"
+#include "cli/progress.hpp"
 #include "core/error.hpp"
-#include "experiment/rollout.hpp"
 #include "io/jobfile.hpp"
-#include "runner/progress.hpp"
+#include "rollout/rollout.hpp"
 #include "runner/signals.hpp"
 #include "runner/thread_pool.hpp"
 
@@ -151,11 +151,12 @@ void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
   // every result file must be writable before hours of work go into it
   if (whole)
     for (const auto& e : m.experiments) check_writable((dir / (e.name + ".json")).string());
-  write_sweep_manifest(dir, m);
+  LogObserver log;
+  write_sweep_manifest(dir, m, &log);
   if (const auto n = remove_stale_temporaries(dir, std::chrono::seconds(60)))
     spdlog::info("sweep: removed {} temporary files left by a killed run", n);
 
-  const auto todo = pending_jobs(m.experiments, selected, dir);
+  const auto todo = pending_jobs(m.experiments, selected, dir, &log);
   std::int64_t episodes = 0;
   for (const auto& j : todo) episodes += m.experiments[j.experiment].config.protocol.episodes;
   if (whole && todo.size() == all.size())
@@ -167,6 +168,7 @@ void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
   const std::atomic<bool>* stop = install_stop_handlers();
   const std::uint64_t steps0 = plant_steps_taken();
   const std::size_t finished = run_sweep_jobs(m.experiments, todo, dir, m.hash, ctx, threads, &progress, stop);
+  progress.finish();
   if (finished < todo.size())
     throw Interrupted(fmt::format("sweep: interrupted; {} of {} jobs finished and kept in {}; the same command resumes",
                                   finished, todo.size(), (dir / "jobs").string()));
@@ -179,7 +181,7 @@ void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
     return;
   }
   // the whole list: merge this folder's job files into the results
-  const auto out = gather_sweep(m, {dir}, nullptr, threads);
+  const auto out = gather_sweep(m, {dir}, nullptr, threads, &log);
   ctx.wall_time_s = progress.elapsed_s();
   write_sweep_outputs(dir, m, out, ctx);
   spdlog::info("sweep: wrote {} result files, index.json, summary.md and summary.csv to {} ({:.1f} s)",

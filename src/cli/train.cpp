@@ -7,10 +7,11 @@
 #include <memory>
 
 #include "cli/common.hpp"
+#include "cli/progress.hpp"
 #include "config/load.hpp"
 #include "core/error.hpp"
 #include "io/results.hpp"
-#include "runner/progress.hpp"
+#include "registry/registry.hpp"
 #include "runner/signals.hpp"
 #include "runner/thread_pool.hpp"
 
@@ -51,6 +52,7 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
   // SIGINT/SIGTERM: stop at the next evaluation point and write nothing (a partial result
   // would look like a finished one); a second signal quits at once
   const TrainOutput out = train(cfg, threads, &progress, install_stop_handlers());
+  progress.finish();
   if (out.runs.empty()) throw Interrupted("train: interrupted; no result written");
   ctx.wall_time_s = progress.elapsed_s();
 
@@ -69,8 +71,8 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
 
 void setup_train(CLI::App& sub) {
   auto o = std::make_shared<TrainOptions>();
-  sub.add_option("--method", o->method, "gradient estimator: fd, vpg or enac (estimator.method)");
-  sub.add_option("--update", o->update, "update rule: gd, rprop, irprop- or irprop+ (updater.name)");
+  sub.add_option("--method", o->method, "gradient estimator: " + names_or(estimator_names()) + " (estimator.method)");
+  sub.add_option("--update", o->update, "update rule: " + names_or(updater_names()) + " (updater.name)");
   sub.add_option("--seeds", o->seeds, "independent repeats (protocol.repeats, default 20)");
   sub.add_option("--episodes", o->episodes, "training episodes per repeat (protocol.episodes, default 50000)");
   sub.add_option("--seed", o->seed, "root seed (protocol.seed, default 1)");

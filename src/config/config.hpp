@@ -2,32 +2,30 @@
 // Every setting of pgbench in one tree of plain structs. Defaults are the paper's values; each
 // field's unit and meaning is stated once, in describe() below, which drives JSON loading,
 // JSON echoing, validation and the generated preset reference (docs/presets.md).
-#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
-
-#include "registry_names.hpp"
+#include <vector>
 
 namespace pgbench {
 
 struct PlantConfig {
-  std::string name = "cartpole";                                // registry name of the plant
-  double mass_cart = 1.0;                                       // kg
-  double mass_pole = 0.1;                                       // kg
-  double half_length = 0.5;                                     // m, pivot to the pole's centre of mass
-  double gravity = 9.81;                                        // m/s^2
-  double dt = 0.02;                                             // s, control interval
-  int rk4_substeps = 1;                                         // RK4 steps per control interval
-  std::string kernel = "batched";                               // batched (vectorised) | scalar (reference)
-  bool clip_force = true;                                       // false: the force is unbounded
-  double force_limit = 10.0;                                    // N, |F| <= force_limit when clip_force
-  double fail_angle = 0.7;                                      // rad, failure when |angle| > fail_angle
-  double fail_position = 2.4;                                   // m, failure when |position| > fail_position
-  double target_angle = 0.05;                                   // rad, target when |angle| <= target_angle ...
-  double target_position = 0.05;                                // m, ... and |position| <= target_position
-  double noise_level = 0.0;                                     // dimensionless; 0 is the deterministic plant
-  std::array<double, 4> noise_std_factors{0.5, 2.0, 2.0, 2.0};  // state units per noise_level
+  std::string name = "cartpole";                              // registry name of the plant
+  double mass_cart = 1.0;                                     // kg
+  double mass_pole = 0.1;                                     // kg
+  double half_length = 0.5;                                   // m, pivot to the pole's centre of mass
+  double gravity = 9.81;                                      // m/s^2
+  double dt = 0.02;                                           // s, control interval
+  int rk4_substeps = 1;                                       // RK4 steps per control interval
+  std::string kernel = "batched";                             // batched (vectorised) | scalar (reference)
+  bool clip_force = true;                                     // false: the force is unbounded
+  double force_limit = 10.0;                                  // N, |F| <= force_limit when clip_force
+  double fail_angle = 0.7;                                    // rad, failure when |angle| > fail_angle
+  double fail_position = 2.4;                                 // m, failure when |position| > fail_position
+  double target_angle = 0.05;                                 // rad, target when |angle| <= target_angle ...
+  double target_position = 0.05;                              // m, ... and |position| <= target_position
+  double noise_level = 0.0;                                   // dimensionless; 0 is the deterministic plant
+  std::vector<double> noise_std_factors{0.5, 2.0, 2.0, 2.0};  // state units per noise_level, per component
 };
 
 struct PolicyConfig {
@@ -79,14 +77,15 @@ struct UpdaterConfig {
 };
 
 struct InitConfig {
-  std::string kind = "random_stabilising";                // random_stabilising | zero | uniform | fixed
-  std::array<double, 4> low{-50.0, -50.0, -50.0, -50.0};  // uniform: lower corner
-  std::array<double, 4> high{50.0, 50.0, 50.0, 50.0};     // uniform: upper corner
-  std::array<double, 4> gains{30.61, 7.77, 0.45, 1.72};   // fixed: the gains
+  std::string kind = "random_stabilising";  // random_stabilising | zero | uniform | fixed
+  // every vector has one entry per gain (action_dim x state_dim, row-major), checked against the plant
+  std::vector<double> low{-50.0, -50.0, -50.0, -50.0};  // uniform: lower corner
+  std::vector<double> high{50.0, 50.0, 50.0, 50.0};     // uniform: upper corner
+  std::vector<double> gains{30.61, 7.77, 0.45, 1.72};   // fixed: the gains
   // random_stabilising: gains ~ U[stab_low, stab_high], redrawn until the linearised closed
   // loop is stable. The box is calibrated so that the mean initial test cost is near -245.7.
-  std::array<double, 4> stab_low{5.0, 0.5, 0.5, 0.5};
-  std::array<double, 4> stab_high{45.0, 10.0, 4.0, 8.0};
+  std::vector<double> stab_low{5.0, 0.5, 0.5, 0.5};
+  std::vector<double> stab_high{45.0, 10.0, 4.0, 8.0};
 };
 
 struct ProtocolConfig {
@@ -126,11 +125,12 @@ struct Range {
 //   v.field(key, ref, unit, doc, range)          for double, int, uint64, optional<double>
 //   v.flag(key, ref, doc)                        for bool
 //   v.choice(key, ref, {choices...}, doc)        for strings from a fixed set
-//   v.vec4(key, ref, unit, doc, range)           for std::array<double, 4>
+//   v.component(key, ref, kind, doc)             for the name of a registered component (checked by the registry)
+//   v.vec(key, ref, unit, doc, range, size)      for std::vector<double> (size 0: any length, checked later)
 //   v.section(key, sub, doc)                     for a nested struct
 template <class V>
 void describe(PlantConfig& c, V& v) {
-  v.choice("name", c.name, plant_names(), "plant from the registry (`pgbench list`)");
+  v.component("name", c.name, "plant", "plant from the registry (`pgbench list`)");
   v.field("mass_cart", c.mass_cart, "kg", "mass of the cart (mc)", Range::positive());
   v.field("mass_pole", c.mass_pole, "kg", "mass of the pole (mp; the appendix's second 'mc' and its 'ms')",
           Range::positive());
@@ -153,8 +153,8 @@ void describe(PlantConfig& c, V& v) {
   v.field("noise_level", c.noise_level, "1",
           "noisy plant: after each step add N(0, (noise_level*s_i)^2) to state component i; 0 is deterministic",
           Range::non_negative());
-  v.vec4("noise_std_factors", c.noise_std_factors, "state units",
-         "s_i: noise standard deviation per unit noise_level, per state component", Range::non_negative());
+  v.vec("noise_std_factors", c.noise_std_factors, "state units",
+        "s_i: noise standard deviation per unit noise_level, per state component", Range::non_negative(), 4);
 }
 
 template <class V>
@@ -201,7 +201,7 @@ void describe(EnacConfig& c, V& v) {
 
 template <class V>
 void describe(EstimatorConfig& c, V& v) {
-  v.choice("method", c.method, estimator_names(), "gradient estimator from the registry (`pgbench list`)");
+  v.component("method", c.method, "estimator", "gradient estimator from the registry (`pgbench list`)");
   v.choice("scale", c.scale, {"episode_mean", "sum", "step_mean"},
            "scaling of VPG's gradient: mean over episodes of per-episode sums over steps (the paper's 1/s), plain sum "
            "over episodes, or additionally divided by the episode length N");
@@ -221,7 +221,7 @@ void describe(RpropConfig& c, V& v) {
 
 template <class V>
 void describe(UpdaterConfig& c, V& v) {
-  v.choice("name", c.name, updater_names(), "update rule from the registry (`pgbench list`)");
+  v.component("name", c.name, "updater", "update rule from the registry (`pgbench list`)");
   v.field("lr", c.lr, "gain units per gradient unit",
           "learning rate alpha of gd; null: the paper's rate for the method (fd 0.001, vpg 0.2, enac 0.01)",
           Range::positive());
@@ -231,11 +231,12 @@ void describe(UpdaterConfig& c, V& v) {
 template <class V>
 void describe(InitConfig& c, V& v) {
   v.choice("kind", c.kind, {"random_stabilising", "zero", "uniform", "fixed"}, "initial controller of each repeat");
-  v.vec4("low", c.low, "gain units", "uniform: lower corner of the box", Range::any());
-  v.vec4("high", c.high, "gain units", "uniform: upper corner of the box", Range::any());
-  v.vec4("gains", c.gains, "gain units", "fixed: the initial gains", Range::any());
-  v.vec4("stab_low", c.stab_low, "gain units", "random_stabilising: lower corner of the proposal box", Range::any());
-  v.vec4("stab_high", c.stab_high, "gain units", "random_stabilising: upper corner of the proposal box", Range::any());
+  v.vec("low", c.low, "gain units", "uniform: lower corner of the box", Range::any(), 0);
+  v.vec("high", c.high, "gain units", "uniform: upper corner of the box", Range::any(), 0);
+  v.vec("gains", c.gains, "gain units", "fixed: the initial gains", Range::any(), 0);
+  v.vec("stab_low", c.stab_low, "gain units", "random_stabilising: lower corner of the proposal box", Range::any(), 0);
+  v.vec("stab_high", c.stab_high, "gain units", "random_stabilising: upper corner of the proposal box", Range::any(),
+        0);
 }
 
 template <class V>

@@ -7,8 +7,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
-#include "io/input.hpp"
-#include "io/output.hpp"
+#include "core/input.hpp"
 
 namespace pgbench {
 namespace {
@@ -33,11 +32,7 @@ bool in_range(double x, const Range& r) {
   return true;
 }
 
-std::string join(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-  return s;
-}
+std::string join(const std::vector<std::string>& v) { return join_names(v); }
 
 // --- to JSON -------------------------------------------------------------------------------
 struct ToJson {
@@ -54,7 +49,10 @@ struct ToJson {
   }
   void flag(const char* k, bool& x, const char*) { (*out)[k] = x; }
   void choice(const char* k, std::string& x, const std::vector<std::string>&, const char*) { (*out)[k] = x; }
-  void vec4(const char* k, std::array<double, 4>& x, const char*, const char*, const Range&) { (*out)[k] = x; }
+  void component(const char* k, std::string& x, const char*, const char*) { (*out)[k] = x; }
+  void vec(const char* k, std::vector<double>& x, const char*, const char*, const Range&, std::size_t) {
+    (*out)[k] = x;
+  }
   template <class S>
   void section(const char* k, S& s, const char*) {
     Json sub = Json::object();
@@ -124,17 +122,25 @@ struct FromJson {
       if (!j->is_string()) fail(k, std::string("expected a string, got ") + j->type_name());
       const auto s = j->get<std::string>();
       if (std::find(choices.begin(), choices.end(), s) == choices.end()) {
-        const std::string hint = did_you_mean(s, choices);
-        fail(k, "unknown value \"" + s + "\"" + (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") +
-                    "; choose one of: " + join(choices));
+        fail(k, "unknown value \"" + s + "\"" + did_you_mean_suffix(s, choices) + "; choose one of: " + join(choices));
       }
       x = s;
     }
   }
-  void vec4(const char* k, std::array<double, 4>& x, const char*, const char*, const Range&) {
+  // a component's name: the registry checks it (registry/registry.hpp validate)
+  void component(const char* k, std::string& x, const char*, const char*) {
     if (const Json* j = find(k)) {
-      if (!j->is_array() || j->size() != 4) fail(k, "expected an array of 4 numbers, got " + compact_json(*j));
-      for (std::size_t i = 0; i < 4; ++i) {
+      if (!j->is_string()) fail(k, std::string("expected a string, got ") + j->type_name());
+      x = j->get<std::string>();
+    }
+  }
+  void vec(const char* k, std::vector<double>& x, const char*, const char*, const Range&, std::size_t size) {
+    if (const Json* j = find(k)) {
+      if (size > 0 && (!j->is_array() || j->size() != size))
+        fail(k, "expected an array of " + std::to_string(size) + " numbers, got " + compact_json(*j));
+      if (!j->is_array() || j->empty()) fail(k, "expected a non-empty array of numbers, got " + compact_json(*j));
+      x.resize(j->size());
+      for (std::size_t i = 0; i < x.size(); ++i) {
         const Json& e = (*j)[i];
         if (!e.is_number() || !std::isfinite(e.get<double>()))
           throw ConfigError(source + ": " + path + "/" + k + "/" + std::to_string(i) +
@@ -156,9 +162,7 @@ struct FromJson {
     for (auto it = in->begin(); it != in->end(); ++it) {
       if (std::find(keys.begin(), keys.end(), it.key()) != keys.end()) continue;
       if (path.empty() && (it.key() == "$schema" || it.key() == "description")) continue;
-      const std::string hint = did_you_mean(it.key(), keys);
-      throw ConfigError(source + ": " + path + "/" + it.key() + ": unknown key" +
-                        (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
+      throw ConfigError(source + ": " + path + "/" + it.key() + ": unknown key" + did_you_mean_suffix(it.key(), keys));
     }
   }
 };
@@ -181,14 +185,17 @@ struct Validate {
   void flag(const char*, bool&, const char*) {}
   void choice(const char* k, std::string& x, const std::vector<std::string>& choices, const char*) {
     if (std::find(choices.begin(), choices.end(), x) == choices.end()) {
-      const std::string hint = did_you_mean(x, choices);
-      throw ConfigError(path + "/" + k + ": unknown value \"" + x + "\"" +
-                        (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") +
+      throw ConfigError(path + "/" + k + ": unknown value \"" + x + "\"" + did_you_mean_suffix(x, choices) +
                         "; choose one of: " + join(choices));
     }
   }
-  void vec4(const char* k, std::array<double, 4>& x, const char*, const char*, const Range& r) {
-    for (std::size_t i = 0; i < 4; ++i) check((std::string(k) + "/" + std::to_string(i)).c_str(), x[i], r);
+  void component(const char*, std::string&, const char*, const char*) {}
+  void vec(const char* k, std::vector<double>& x, const char*, const char*, const Range& r, std::size_t size) {
+    if (size > 0 && x.size() != size)
+      throw ConfigError(path + "/" + k + ": expected " + std::to_string(size) + " numbers, got " +
+                        std::to_string(x.size()));
+    if (x.empty()) throw ConfigError(path + "/" + k + ": expected at least one number");
+    for (std::size_t i = 0; i < x.size(); ++i) check((std::string(k) + "/" + std::to_string(i)).c_str(), x[i], r);
   }
   template <class S>
   void section(const char* k, S& s, const char*) {
@@ -202,6 +209,7 @@ struct DocWriter {
   std::string path;
   std::ostringstream* os;
   const Json* defaults;
+  const ComponentNames* names;
   template <class T>
   void field(const char* k, T&, const char* unit, const char* doc, const Range& r) {
     row(k, "number", unit, doc, range_text(r));
@@ -219,8 +227,12 @@ struct DocWriter {
   void choice(const char* k, std::string&, const std::vector<std::string>& choices, const char* doc) {
     row(k, "string", "", doc, "one of " + join(choices));
   }
-  void vec4(const char* k, std::array<double, 4>&, const char* unit, const char* doc, const Range& r) {
-    row(k, "4 numbers", unit, doc, range_text(r));
+  void component(const char* k, std::string&, const char* kind, const char* doc) {
+    const auto it = names->find(kind);
+    row(k, "string", "", doc, it == names->end() ? std::string("a registered ") + kind : "one of " + join(it->second));
+  }
+  void vec(const char* k, std::vector<double>&, const char* unit, const char* doc, const Range& r, std::size_t size) {
+    row(k, size > 0 ? std::to_string(size) + " numbers" : "array of numbers, one per gain", unit, doc, range_text(r));
   }
   void row(const char* k, const std::string& type, const std::string& unit, const std::string& doc,
            const std::string& range) {
@@ -235,7 +247,7 @@ struct DocWriter {
   void section(const char* k, S& s, const char* doc) {
     *os << "\n### `" << path << "/" << k << "`: " << doc << "\n\n"
         << "| key | type | unit | default | allowed | meaning |\n|---|---|---|---|---|---|\n";
-    DocWriter inner{path + "/" + k, os, defaults};
+    DocWriter inner{path + "/" + k, os, defaults, names};
     describe(s, inner);
   }
 };
@@ -250,7 +262,8 @@ struct Leaves {
   }
   void flag(const char* k, bool&, const char*) { add(k); }
   void choice(const char* k, std::string&, const std::vector<std::string>&, const char*) { add(k); }
-  void vec4(const char* k, std::array<double, 4>&, const char*, const char*, const Range&) { add(k); }
+  void component(const char* k, std::string&, const char*, const char*) { add(k); }
+  void vec(const char* k, std::vector<double>&, const char*, const char*, const Range&, std::size_t) { add(k); }
   void add(const char* k) { out->push_back(path + "/" + k); }
   template <class S>
   void section(const char* k, S& s, const char*) {
@@ -260,34 +273,6 @@ struct Leaves {
 };
 
 }  // namespace
-
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
-    }
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
-
-std::string did_you_mean(const std::string& key, const std::vector<std::string>& candidates) {
-  std::string best;
-  std::size_t best_d = std::numeric_limits<std::size_t>::max();
-  for (const auto& c : candidates) {
-    const std::size_t d = edit_distance(key, c);
-    if (d < best_d) {
-      best_d = d;
-      best = c;
-    }
-  }
-  // accept a suggestion within a third of the key's length (at least 2 edits)
-  return best_d <= std::max<std::size_t>(2, key.size() / 3) ? best : std::string();
-}
 
 Json to_json(const Config& cfg) {
   Json j = Json::object();
@@ -377,9 +362,7 @@ void apply_set(const std::string& assignment, Config& cfg) {
   Leaves collect{"", &leaves};
   describe(cfg, collect);
   if (std::find(leaves.begin(), leaves.end(), ptr) == leaves.end()) {
-    const std::string hint = did_you_mean(ptr, leaves);
-    throw ConfigError(source + ": " + ptr + ": unknown key" +
-                      (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
+    throw ConfigError(source + ": " + ptr + ": unknown key" + did_you_mean_suffix(ptr, leaves));
   }
   Json v;
   try {
@@ -394,42 +377,33 @@ void apply_set(const std::string& assignment, Config& cfg) {
   apply_json(patch, cfg, source);
 }
 
-void resolve(Config& cfg) {
-  if (!cfg.updater.lr) {
-    const std::string& m = cfg.estimator.method;
-    cfg.updater.lr = m == "fd" ? 0.001 : m == "enac" ? 0.01 : 0.2;
-  }
-}
-
-void validate(Config& cfg, Use use) {
+void validate_fields(Config& cfg) {
   Validate v{""};
   describe(cfg, v);
-  const auto& p = cfg.plant;
-  if (p.target_angle >= p.fail_angle) throw ConfigError("/plant/target_angle: must be below /plant/fail_angle");
-  if (p.target_position >= p.fail_position)
-    throw ConfigError("/plant/target_position: must be below /plant/fail_position");
-  for (std::size_t i = 0; i < 4; ++i)
+  if (cfg.init.low.size() != cfg.init.high.size())
+    throw ConfigError("/init/high: expected as many numbers as /init/low (" + std::to_string(cfg.init.low.size()) +
+                      "), got " + std::to_string(cfg.init.high.size()));
+  if (cfg.init.stab_low.size() != cfg.init.stab_high.size())
+    throw ConfigError("/init/stab_high: expected as many numbers as /init/stab_low (" +
+                      std::to_string(cfg.init.stab_low.size()) + "), got " + std::to_string(cfg.init.stab_high.size()));
+  for (std::size_t i = 0; i < cfg.init.low.size(); ++i)
     if (cfg.init.low[i] > cfg.init.high[i])
       throw ConfigError("/init/low/" + std::to_string(i) + ": must not exceed /init/high/" + std::to_string(i));
-  for (std::size_t i = 0; i < 4; ++i)
+  for (std::size_t i = 0; i < cfg.init.stab_low.size(); ++i)
     if (cfg.init.stab_low[i] > cfg.init.stab_high[i])
       throw ConfigError("/init/stab_low/" + std::to_string(i) + ": must not exceed /init/stab_high/" +
                         std::to_string(i));
-  if (cfg.estimator.method == "fd" && cfg.estimator.fd.variant == "regression" && cfg.protocol.episodes_per_update < 2)
-    throw ConfigError("/protocol/episodes_per_update: FD's regression needs at least 2 rollouts per estimate");
-  const auto& r = cfg.updater.rprop;
-  if (r.delta_min > r.delta_max)
-    throw ConfigError("/updater/rprop/delta_min: must not exceed /updater/rprop/delta_max");
-  if (r.delta0 < r.delta_min || r.delta0 > r.delta_max)
-    throw ConfigError("/updater/rprop/delta0: must lie in [delta_min, delta_max]");
   if (cfg.policy.sigma < cfg.policy.sigma_min && cfg.policy.learn_sigma)
     throw ConfigError("/policy/sigma: must not be below /policy/sigma_min when learn_sigma is true");
+}
 
+void validate_protocol(const Config& cfg, int per_update, const std::string& per_key, double recorded_doubles_per_step,
+                       Use use) {
   const auto& pr = cfg.protocol;
-  const int per = episodes_per_estimate(cfg);
-  const double bytes = static_cast<double>(per) * (pr.train_steps + 1.0) * 7.0 * sizeof(double);
+  const double bytes = static_cast<double>(per_update) * (pr.train_steps + 1.0) * recorded_doubles_per_step *
+                       static_cast<double>(sizeof(double));
   if (bytes > kMaxRecordedBytes)
-    throw ConfigError("/protocol/episodes_per_update: too large: a recorded batch of " + format_number(per) +
+    throw ConfigError("/protocol/episodes_per_update: too large: a recorded batch of " + format_number(per_update) +
                       " episodes x " + format_number(pr.train_steps) + " steps needs " +
                       format_number(bytes / (1u << 30)) + " GiB (at most " +
                       format_number(kMaxRecordedBytes / (1u << 30)) + " GiB); lower it or /protocol/train_steps");
@@ -437,14 +411,10 @@ void validate(Config& cfg, Use use) {
 
   // the protocol must be able to honour its evaluation points: each one falls on an update
   // boundary, so the curve at episode e is the controller after exactly e training episodes
-  const std::string per_key =
-      cfg.estimator.method == "fd" && cfg.estimator.fd.variant == "sequential"
-          ? "/estimator/fd/perturbations_per_parameter (1 + 4K = " + std::to_string(per) + " episodes per update)"
-          : "/protocol/episodes_per_update (" + std::to_string(per) + ")";
-  if (pr.eval_every % per != 0)
+  if (pr.eval_every % per_update != 0)
     throw ConfigError("/protocol/eval_every: " + std::to_string(pr.eval_every) + " is not a multiple of " + per_key +
                       ", so evaluations would fall inside an update");
-  if (pr.episodes % per != 0)
+  if (pr.episodes % per_update != 0)
     throw ConfigError("/protocol/episodes: " + std::to_string(pr.episodes) + " is not a multiple of " + per_key +
                       ", so the last update would not fit");
   // sizes: refuse what cannot be held in memory rather than allocate blindly
@@ -456,12 +426,6 @@ void validate(Config& cfg, Use use) {
                       format_number(kMaxCurveValues) + "); raise /protocol/eval_every or lower /protocol/repeats");
 }
 
-int episodes_per_estimate(const Config& cfg) {
-  if (cfg.estimator.method == "fd" && cfg.estimator.fd.variant == "sequential")
-    return 1 + 4 * cfg.estimator.fd.perturbations_per_parameter;
-  return cfg.protocol.episodes_per_update;
-}
-
 Config load_config(const std::string& preset_path, const std::vector<std::string>& sets) {
   Config cfg;
   if (!preset_path.empty()) apply_json(read_json_file(preset_path), cfg, preset_path);
@@ -469,13 +433,11 @@ Config load_config(const std::string& preset_path, const std::vector<std::string
   return cfg;
 }
 
-std::string config_reference_markdown() {
+std::string config_reference_markdown(const ComponentNames& names) {
   Config cfg;
-  resolve(cfg);
-  cfg.updater.lr.reset();
   const Json defaults = to_json(cfg);
   std::ostringstream os;
-  DocWriter w{"", &os, &defaults};
+  DocWriter w{"", &os, &defaults, &names};
   describe(cfg, w);
   return os.str();
 }

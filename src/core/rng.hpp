@@ -29,6 +29,7 @@ enum Stream : std::uint64_t {
   kStreamTrain = 4,       // start states, exploration and plant noise of training episodes
   kStreamEstimator = 5,   // estimator-internal draws (FD perturbations)
   kStreamBootstrap = 6,   // bootstrap resampling in the statistics
+  kStreamMethod = 7,      // a method's own draws over a whole repeat (Method::reset)
 };
 
 namespace detail {

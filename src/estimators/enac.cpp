@@ -12,9 +12,9 @@ namespace {
 
 class EnacEstimator final : public Estimator {
  public:
-  explicit EnacEstimator(const Config& cfg)
+  EnacEstimator(const Config& cfg, const ParamLayout& layout)
       : ridge_(cfg.estimator.enac.ridge),
-        learn_sigma_(cfg.policy.learn_sigma),
+        layout_(layout),
         sigma_(cfg.policy.sigma),
         n_episodes_(cfg.protocol.episodes_per_update),
         scale_(gradient_scale(cfg.estimator.scale, n_episodes_, cfg.protocol.train_steps, false)) {}
@@ -23,20 +23,20 @@ class EnacEstimator final : public Estimator {
   bool stochastic() const override { return true; }
 
   std::vector<EpisodeSpec> design(const Vec& params, const EpisodeSource& source) const override {
-    return design_on_policy(params, sigma_, n_episodes_, source);
+    return design_on_policy(params, layout_, sigma_, n_episodes_, source);
   }
 
   GradientEstimate estimate(const Vec& params, std::span<const EpisodeSpec>,
                             std::span<const Trajectory> batch) const override {
-    const Vec4 gains = gains_of(params);
-    const double sigma = sigma_of(params, sigma_);
-    const Eigen::Index d = learn_sigma_ ? 5 : 4;
+    const Vec gains = layout_.gains_of(params);
+    const double sigma = layout_.sigma_of(params, sigma_);
+    const Eigen::Index d = layout_.size_i();
     const auto s = static_cast<Eigen::Index>(batch.size());
     Eigen::MatrixXd x(s, d + 1);
     Eigen::VectorXd y(s);
     for (Eigen::Index p = 0; p < s; ++p) {
       const Trajectory& tr = batch[static_cast<std::size_t>(p)];
-      x.row(p).head(d) = episode_score(tr, gains, sigma, learn_sigma_).transpose();
+      x.row(p).head(d) = episode_score(tr, layout_, gains, sigma).transpose();
       x(p, d) = 1.0;
       y(p) = tr.ret;
     }
@@ -49,7 +49,7 @@ class EnacEstimator final : public Estimator {
 
  private:
   double ridge_;
-  bool learn_sigma_;
+  ParamLayout layout_;
   double sigma_;
   int n_episodes_;
   double scale_;
@@ -57,6 +57,8 @@ class EnacEstimator final : public Estimator {
 
 }  // namespace
 
-std::unique_ptr<Estimator> make_enac_estimator(const Config& cfg) { return std::make_unique<EnacEstimator>(cfg); }
+std::unique_ptr<Estimator> make_enac_estimator(const Config& cfg, const ParamLayout& layout) {
+  return std::make_unique<EnacEstimator>(cfg, layout);
+}
 
 }  // namespace pgbench

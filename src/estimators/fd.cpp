@@ -4,13 +4,12 @@
 //               the least-squares fit of dJ_j = J_j - J_0 on dTheta (eq. 3).
 //   sequential: the paper's pseudocode: one reference rollout, then K perturbations of each gain
 //               in turn; g_i = sum_k dtheta_ik (J_ik - J_0) / sum_k dtheta_ik^2. The pseudocode's
-//               per-parameter J_0 is the same rollout (same seed), so it is run once: 1 + 4K
-//               rollouts per estimate.
+//               per-parameter J_0 is the same rollout (same seed), so it is run once: 1 + nK
+//               rollouts per estimate for n gains (1 + 4K on the cart-pole).
 // With common random numbers, every rollout of an estimate starts from the same state and sees
 // the same plant noise (the paper's "set seed of random generator to fixed value").
 #include <Eigen/QR>
 
-#include "config/load.hpp"
 #include "estimators/factories.hpp"
 
 namespace pgbench {
@@ -18,9 +17,10 @@ namespace {
 
 class FdEstimator final : public Estimator {
  public:
-  explicit FdEstimator(const Config& cfg)
+  FdEstimator(const Config& cfg, const ParamLayout& layout)
       : c_(cfg.estimator.fd),
-        n_episodes_(episodes_per_estimate(cfg)),
+        layout_(layout),
+        n_episodes_(fd_episodes_per_estimate(cfg.estimator.fd, cfg.protocol.episodes_per_update, layout.gains())),
         scale_(gradient_scale(cfg.estimator.scale, n_episodes_, cfg.protocol.train_steps, false)) {}
 
   int episodes() const override { return n_episodes_; }
@@ -29,7 +29,8 @@ class FdEstimator final : public Estimator {
   bool needs_trajectories() const override { return false; }
 
   std::vector<EpisodeSpec> design(const Vec& params, const EpisodeSource& source) const override {
-    const Vec4 theta = gains_of(params);
+    const Vec theta = layout_.gains_of(params);
+    const Eigen::Index n = layout_.gains_i();
     Rng rng(source.estimator_seed());
     std::vector<EpisodeSpec> specs(static_cast<std::size_t>(n_episodes_));
     for (std::size_t j = 0; j < specs.size(); ++j) {
@@ -37,14 +38,14 @@ class FdEstimator final : public Estimator {
       specs[j].start = source.start(src);
       specs[j].plant_seed = source.plant_seed(src);
       specs[j].sigma = 0.0;
-      Vec4 delta = Vec4::Zero();
+      Vec delta = Vec::Zero(n);
       if (j > 0) {
         if (c_.variant == "sequential") {
           // rollouts 1..K perturb gain 0, K+1..2K gain 1, ...
           const auto k = static_cast<std::size_t>(c_.perturbations_per_parameter);
           delta(static_cast<Eigen::Index>((j - 1) / k)) = rng.uniform(-c_.delta_max, c_.delta_max);
         } else {
-          for (Eigen::Index i = 0; i < 4; ++i) delta(i) = rng.uniform(-c_.delta_max, c_.delta_max);
+          for (Eigen::Index i = 0; i < n; ++i) delta(i) = rng.uniform(-c_.delta_max, c_.delta_max);
         }
       }
       specs[j].gains = theta + delta;
@@ -54,9 +55,10 @@ class FdEstimator final : public Estimator {
 
   GradientEstimate estimate(const Vec& params, std::span<const EpisodeSpec> specs,
                             std::span<const Trajectory> batch) const override {
-    const Vec4 theta = gains_of(params);
+    const Vec theta = layout_.gains_of(params);
+    const Eigen::Index n = layout_.gains_i();
     const Eigen::Index m = static_cast<Eigen::Index>(specs.size()) - 1;
-    Eigen::MatrixXd dtheta(m, 4);
+    Eigen::MatrixXd dtheta(m, n);
     Eigen::VectorXd dj(m);
     for (Eigen::Index j = 0; j < m; ++j) {
       const auto s = static_cast<std::size_t>(j + 1);
@@ -66,13 +68,13 @@ class FdEstimator final : public Estimator {
     Vec g = Vec::Zero(params.size());
     if (c_.variant == "sequential") {
       // per-component ratio of the pseudocode
-      for (Eigen::Index i = 0; i < 4; ++i) {
+      for (Eigen::Index i = 0; i < n; ++i) {
         const double den = dtheta.col(i).squaredNorm();
         g(i) = den > 0.0 ? dtheta.col(i).dot(dj) / den : 0.0;
       }
     } else {
       // least squares (dTheta^T dTheta)^-1 dTheta^T dJ, minimum-norm when rank-deficient
-      g.head<4>() = dtheta.completeOrthogonalDecomposition().solve(dj);
+      g.head(n) = dtheta.completeOrthogonalDecomposition().solve(dj);
     }
     g *= scale_;
     return {g, batch[0].ret};
@@ -80,12 +82,20 @@ class FdEstimator final : public Estimator {
 
  private:
   FdConfig c_;
+  ParamLayout layout_;
   int n_episodes_;
   double scale_;
 };
 
 }  // namespace
 
-std::unique_ptr<Estimator> make_fd_estimator(const Config& cfg) { return std::make_unique<FdEstimator>(cfg); }
+int fd_episodes_per_estimate(const FdConfig& c, int episodes_per_update, std::size_t gains) {
+  if (c.variant == "sequential") return 1 + static_cast<int>(gains) * c.perturbations_per_parameter;
+  return episodes_per_update;
+}
+
+std::unique_ptr<Estimator> make_fd_estimator(const Config& cfg, const ParamLayout& layout) {
+  return std::make_unique<FdEstimator>(cfg, layout);
+}
 
 }  // namespace pgbench

@@ -10,7 +10,6 @@
 // shrinks the estimate by O(1/s) (about 25% at s = 10 on the test bandit); leave-one-out is
 // unbiased.
 #include <algorithm>
-#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -21,10 +20,10 @@ namespace {
 
 class VpgEstimator final : public Estimator {
  public:
-  explicit VpgEstimator(const Config& cfg)
+  VpgEstimator(const Config& cfg, const ParamLayout& layout)
       : optimal_baseline_(cfg.estimator.vpg.baseline != "none"),
         leave_one_out_(cfg.estimator.vpg.baseline == "optimal_loo"),
-        learn_sigma_(cfg.policy.learn_sigma),
+        layout_(layout),
         sigma_(cfg.policy.sigma),
         n_episodes_(cfg.protocol.episodes_per_update),
         steps_(cfg.protocol.train_steps),
@@ -34,44 +33,45 @@ class VpgEstimator final : public Estimator {
   bool stochastic() const override { return true; }
 
   std::vector<EpisodeSpec> design(const Vec& params, const EpisodeSource& source) const override {
-    return design_on_policy(params, sigma_, n_episodes_, source);
+    return design_on_policy(params, layout_, sigma_, n_episodes_, source);
   }
 
   GradientEstimate estimate(const Vec& params, std::span<const EpisodeSpec>,
                             std::span<const Trajectory> batch) const override {
-    const Vec4 gains = gains_of(params);
-    const double sigma = sigma_of(params, sigma_);
-    const Eigen::Index d = learn_sigma_ ? 5 : 4;
+    const Vec gains = layout_.gains_of(params);
+    const double sigma = layout_.sigma_of(params, sigma_);
+    const Eigen::Index d = layout_.size_i();
     std::size_t horizon = 0;
     for (const auto& tr : batch) horizon = std::max(horizon, static_cast<std::size_t>(tr.length));
 
-    // cumulative scores G_{p,t}: 5 components per step (the fifth, sigma's, stays 0 unless
-    // sigma is learned), episode p's steps from offset[p]; plain arrays rather than Eigen's
-    // dynamic vectors, whose per-step overhead dominated this estimator
-    constexpr std::size_t kD = 5;
+    // cumulative scores G_{p,t}: gains + 1 components per step (the last, sigma's, stays 0
+    // unless sigma is learned), episode p's steps from offset[p]; plain arrays rather than
+    // Eigen's dynamic vectors, whose per-step overhead dominated this estimator
+    const std::size_t kD = layout_.gains() + 1, ng = layout_.gains();
     const auto dim = static_cast<std::size_t>(d);
     std::vector<std::size_t> offset(batch.size() + 1, 0);
     for (std::size_t p = 0; p < batch.size(); ++p)
       offset[p + 1] = offset[p] + kD * static_cast<std::size_t>(batch[p].length);
     std::vector<double> cum(offset.back());
+    std::vector<double> run(kD);
     for (std::size_t p = 0; p < batch.size(); ++p) {
       const Trajectory& tr = batch[p];
-      std::array<double, kD> run{};
+      run.assign(kD, 0.0);
       for (std::size_t t = 0; t < static_cast<std::size_t>(tr.length); ++t) {
-        const Vec4 gl = grad_log_gains(gains, sigma, tr.states[t], tr.actions[t]);
-        for (int i = 0; i < 4; ++i) run[static_cast<std::size_t>(i)] += gl[i];
-        if (learn_sigma_) run[4] += grad_log_sigma(gains, sigma, tr.states[t], tr.actions[t]);
+        // run += grad log pi: the same sums as run_i += c x_i of add_grad_log_gains
+        add_grad_log_gains(layout_, gains.data(), sigma, tr.state(t), tr.action(t), run.data());
+        if (layout_.learn_sigma) run[ng] += grad_log_sigma(layout_, gains.data(), sigma, tr.state(t), tr.action(t));
         std::copy(run.begin(), run.end(), cum.begin() + static_cast<std::ptrdiff_t>(offset[p] + kD * t));
       }
     }
 
-    std::array<double, kD> g{}, num{}, den{}, b{};
+    std::vector<double> g(kD, 0.0), num(kD), den(kD), b(kD);
     for (std::size_t t = 0; t < horizon; ++t) {
       // optimal baseline over the episodes running at t
-      b.fill(0.0);
+      std::fill(b.begin(), b.end(), 0.0);
       if (optimal_baseline_) {
-        num.fill(0.0);
-        den.fill(0.0);
+        std::fill(num.begin(), num.end(), 0.0);
+        std::fill(den.begin(), den.end(), 0.0);
         for (std::size_t p = 0; p < batch.size(); ++p) {
           if (t >= static_cast<std::size_t>(batch[p].length)) continue;
           const double* gp = cum.data() + offset[p] + kD * t;
@@ -112,7 +112,7 @@ class VpgEstimator final : public Estimator {
  private:
   bool optimal_baseline_;
   bool leave_one_out_;
-  bool learn_sigma_;
+  ParamLayout layout_;
   double sigma_;
   int n_episodes_;
   int steps_;
@@ -121,6 +121,8 @@ class VpgEstimator final : public Estimator {
 
 }  // namespace
 
-std::unique_ptr<Estimator> make_vpg_estimator(const Config& cfg) { return std::make_unique<VpgEstimator>(cfg); }
+std::unique_ptr<Estimator> make_vpg_estimator(const Config& cfg, const ParamLayout& layout) {
+  return std::make_unique<VpgEstimator>(cfg, layout);
+}
 
 }  // namespace pgbench

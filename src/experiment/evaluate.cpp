@@ -1,10 +1,10 @@
 #include "experiment/evaluate.hpp"
 
-#include "experiment/rollout.hpp"
+#include "rollout/rollout.hpp"
 
 namespace pgbench {
 
-std::vector<EpisodeSpec> test_specs(const Vec4& gains, const std::vector<State>& starts,
+std::vector<EpisodeSpec> test_specs(const Vec& gains, const std::vector<State>& starts,
                                     const std::vector<std::uint64_t>& plant_seeds) {
   std::vector<EpisodeSpec> specs(starts.size());
   for (std::size_t i = 0; i < starts.size(); ++i) {
@@ -31,7 +31,7 @@ EvalResult summarize_test(std::span<const Trajectory> episodes) {
   return r;
 }
 
-EvalResult evaluate_controller(const Plant& plant, const Vec4& gains, const std::vector<State>& starts,
+EvalResult evaluate_controller(const Plant& plant, const Vec& gains, const std::vector<State>& starts,
                                const std::vector<std::uint64_t>& plant_seeds, int steps) {
   std::vector<Trajectory> out;
   rollout(plant, test_specs(gains, starts, plant_seeds), steps, false, out);

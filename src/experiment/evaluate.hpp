@@ -5,9 +5,9 @@
 #include <span>
 #include <vector>
 
-#include "experiment/rollout.hpp"
 #include "plant/plant.hpp"
 #include "policy/linear_policy.hpp"
+#include "rollout/rollout.hpp"
 
 namespace pgbench {
 
@@ -21,14 +21,14 @@ struct EvalResult {
 
 // The specs of a test: the noise-free policy with these gains from each start, episode i's plant
 // noise seeded by plant_seeds[i] (0 when plant_seeds is shorter).
-std::vector<EpisodeSpec> test_specs(const Vec4& gains, const std::vector<State>& starts,
+std::vector<EpisodeSpec> test_specs(const Vec& gains, const std::vector<State>& starts,
                                     const std::vector<std::uint64_t>& plant_seeds);
 // The costs of a test's episodes, in order, and their mean (summed in order).
 EvalResult summarize_test(std::span<const Trajectory> episodes);
 
 // plant_seeds[i] seeds the plant noise of episode i (ignored by a deterministic plant); it may
 // be empty for a deterministic plant.
-EvalResult evaluate_controller(const Plant& plant, const Vec4& gains, const std::vector<State>& starts,
+EvalResult evaluate_controller(const Plant& plant, const Vec& gains, const std::vector<State>& starts,
                                const std::vector<std::uint64_t>& plant_seeds, int steps);
 
 }  // namespace pgbench

@@ -6,18 +6,19 @@
 #include <memory>
 
 #include "core/rng.hpp"
-#include "estimators/estimator.hpp"
 #include "experiment/evaluate.hpp"
-#include "experiment/rollout.hpp"
 #include "experiment/setup.hpp"
-#include "registry.hpp"
-#include "updaters/updater.hpp"
+#include "methods/method.hpp"
+#include "registry/registry.hpp"
+#include "rollout/episode_source.hpp"
+#include "rollout/rollout.hpp"
 
 namespace pgbench {
 
 namespace {
-bool bitwise_equal(const Vec4& a, const Vec4& b) {
-  for (int i = 0; i < 4; ++i)
+bool bitwise_equal(const Vec& a, const Vec& b) {
+  if (a.size() != b.size()) return false;
+  for (Eigen::Index i = 0; i < a.size(); ++i)
     if (std::bit_cast<std::uint64_t>(a[i]) != std::bit_cast<std::uint64_t>(b[i])) return false;
   return true;
 }
@@ -25,10 +26,10 @@ bool bitwise_equal(const Vec4& a, const Vec4& b) {
 
 std::uint64_t repeat_seed(std::uint64_t root, std::uint64_t repeat) { return derive_seed(root, {repeat}); }
 
-TestSet make_test_set(const ProtocolConfig& protocol, std::uint64_t repeat) {
+TestSet make_test_set(const ProtocolConfig& protocol, const Plant& plant, std::uint64_t repeat) {
   TestSet t;
   Rng rng(derive_seed(protocol.seed, {repeat, kStreamTestStarts}));
-  t.starts = draw_starts(protocol.start, protocol.test_episodes, rng);
+  t.starts = draw_starts(plant, protocol.test_episodes, rng);
   for (std::size_t i = 0; i < t.starts.size(); ++i)
     t.noise_seeds.push_back(derive_seed(protocol.seed, {repeat, kStreamTestNoise, i}));
   return t;
@@ -64,15 +65,13 @@ namespace {
 // One repeat of a group: its result so far and everything that carries over between updates
 struct Repeat {
   RunResult r;
-  std::unique_ptr<Estimator> estimator;
-  std::unique_ptr<Updater> updater;
-  Vec params;
+  std::unique_ptr<Method> method;
   TestSet test;
   // the last evaluation: a test cost is a pure function of the gains, since the starts and the
   // test noise streams are fixed per repeat, so unchanged gains (a diverged run, a zero step)
   // reuse it exactly
   bool have_last = false;
-  Vec4 last_gains = Vec4::Zero();
+  Vec last_gains;
   double last_cost = 0.0;
   int used = 0;
   int update = 0;
@@ -83,28 +82,25 @@ struct Repeat {
 std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int> repeats,
                                           std::atomic<std::int64_t>* episodes_done, const std::atomic<bool>* stop) {
   const std::uint64_t root = cfg.protocol.seed;
-  const auto plant = make_plant(cfg.plant);
+  const auto plant = make_plant(cfg);
+  const ParamLayout layout = param_layout(cfg, *plant);
   std::vector<Repeat> group(repeats.size());
-  bool with_sigma = false;
   int per_update = 0;
+  bool record = true;
   for (std::size_t g = 0; g < repeats.size(); ++g) {
     Repeat& x = group[g];
     const auto rep = static_cast<std::uint64_t>(repeats[g]);
-    x.estimator = make_estimator(cfg);
-    x.updater = make_updater(cfg);
+    x.method = make_method(cfg, layout);
     x.r.repeat = repeats[g];
     x.r.seed = repeat_seed(root, rep);
     // initial controller (and sigma, when it is learned)
     Rng init_rng(derive_seed(root, {rep, kStreamInit}));
-    const Vec4 gains0 = draw_initial_gains(cfg, init_rng);
-    with_sigma = cfg.policy.learn_sigma && x.estimator->stochastic();
-    x.params.resize(with_sigma ? 5 : 4);
-    x.params.head<4>() = gains0;
-    if (with_sigma) x.params[4] = cfg.policy.sigma;
-    x.r.initial_params = x.params;
-    x.updater->reset(x.params);
-    x.test = make_test_set(cfg.protocol, rep);
-    per_update = x.estimator->episodes();
+    const Vec params0 = layout.params(draw_initial_gains(cfg, *plant, layout, init_rng), cfg.policy.sigma);
+    x.r.initial_params = params0;
+    x.method->reset(params0, derive_seed(root, {rep, kStreamMethod}));
+    x.test = make_test_set(cfg.protocol, *plant, rep);
+    per_update = x.method->episodes();
+    record = x.method->needs_trajectories();
   }
 
   // the repeats step together: one rollout holds the episodes of every repeat that trains (or
@@ -126,28 +122,25 @@ std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int
       first.clear();
       for (auto& x : group) {
         if (x.r.diverged || static_cast<std::int64_t>(x.used) + per_update > point) continue;
-        const EpisodeSource source(cfg.protocol.start, root, static_cast<std::uint64_t>(x.r.repeat),
+        const EpisodeSource source(*plant, root, static_cast<std::uint64_t>(x.r.repeat),
                                    static_cast<std::uint64_t>(x.update));
-        const auto mine = x.estimator->design(x.params, source);
+        const auto mine = x.method->ask(source);
         active.push_back(&x);
         first.push_back(specs.size());
         specs.insert(specs.end(), mine.begin(), mine.end());
       }
       if (active.empty()) break;
       first.push_back(specs.size());
-      rollout(*plant, specs, cfg.protocol.train_steps, group.front().estimator->needs_trajectories(), batch);
+      rollout(*plant, specs, cfg.protocol.train_steps, record, batch);
       for (std::size_t a = 0; a < active.size(); ++a) {
         Repeat& x = *active[a];
         const std::size_t lo = first[a], len = first[a + 1] - first[a];
-        const GradientEstimate est =
-            x.estimator->estimate(x.params, std::span<const EpisodeSpec>(specs).subspan(lo, len),
-                                  std::span<const Trajectory>(batch).subspan(lo, len));
-        if (est.gradient.allFinite()) x.updater->update(x.params, est.gradient, est.value);
-        if (with_sigma) x.params[4] = std::max(x.params[4], cfg.policy.sigma_min);
+        const bool finite = x.method->tell(std::span<const EpisodeSpec>(specs).subspan(lo, len),
+                                           std::span<const Trajectory>(batch).subspan(lo, len));
         x.used += per_update;
         ++x.update;
         if (episodes_done) episodes_done->fetch_add(per_update, std::memory_order_relaxed);
-        if (!est.gradient.allFinite() || !x.params.allFinite()) {
+        if (!finite) {
           x.r.diverged = true;
           x.r.diverged_at_episode = x.used;
         }
@@ -159,9 +152,9 @@ std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int
     first.clear();
     for (auto& x : group) {
       // a non-finite controller counts as failing at the first step of every test episode
-      double cost = step_reward(Region::kFailed, 0, cfg.protocol.test_steps);
-      if (x.params.allFinite()) {
-        const Vec4 gains = gains_of(x.params);
+      double cost = plant->worst_return(cfg.protocol.test_steps);
+      if (x.method->current().allFinite()) {
+        const Vec gains = layout.gains_of(x.method->current());
         if (x.have_last && bitwise_equal(gains, x.last_gains)) {
           cost = x.last_cost;
         } else {
@@ -192,7 +185,7 @@ std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int
   for (auto& x : group) {
     if (episodes_done && x.r.diverged)
       episodes_done->fetch_add(cfg.protocol.episodes - x.used, std::memory_order_relaxed);
-    x.r.final_params = x.params;
+    x.r.final_params = x.method->current();
     x.r.updates = x.update;
     x.r.episodes_used = x.used;
     out.push_back(std::move(x.r));

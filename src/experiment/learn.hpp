@@ -20,7 +20,7 @@ struct TestSet {
   std::vector<State> starts;
   std::vector<std::uint64_t> noise_seeds;
 };
-TestSet make_test_set(const ProtocolConfig& protocol, std::uint64_t repeat);
+TestSet make_test_set(const ProtocolConfig& protocol, const Plant& plant, std::uint64_t repeat);
 
 // The seed reported for a repeat (the root of its streams).
 std::uint64_t repeat_seed(std::uint64_t root, std::uint64_t repeat);
@@ -28,7 +28,7 @@ std::uint64_t repeat_seed(std::uint64_t root, std::uint64_t repeat);
 struct RunResult {
   int repeat = 0;
   std::uint64_t seed = 0;
-  Vec initial_params;  // gains (and sigma when learned)
+  Vec initial_params;  // gains (and sigma when learned), as ParamLayout
   Vec final_params;
   bool diverged = false;  // parameters became non-finite; learning stopped there
   int diverged_at_episode = -1;

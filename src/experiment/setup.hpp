@@ -1,5 +1,5 @@
 #pragma once
-// Start states, test sets, initial controllers and the stability test used to draw them.
+// Initial controllers and the stability test used to draw them, for any plant.
 #include <vector>
 
 #include "config/config.hpp"
@@ -9,19 +9,24 @@
 
 namespace pgbench {
 
-// angle ~ U[-angle, angle], then position ~ U[-position, position]; velocities 0.
-State draw_start(const StartConfig& c, Rng& rng);
-std::vector<State> draw_starts(const StartConfig& c, int count, Rng& rng);
+// Discrete-time linearisation x' = A x + B u of one noise-free control interval around the
+// origin (every plant's equilibrium), by central differences of Plant::interval.
+struct Linearisation {
+  Eigen::MatrixXd a;  // state_dim x state_dim
+  Eigen::MatrixXd b;  // state_dim x action_dim
+};
+Linearisation linearise(const Plant& plant);
 
-// Discrete-time linearisation x' = A x + B F of one control interval around the upright rest
-// state (central differences of the RK4 map) and the spectral radius of A + B theta^T.
-double closed_loop_spectral_radius(const PlantConfig& p, const Vec4& gains);
-// True when the linearised closed loop under u = theta^T x is asymptotically stable.
-bool is_stabilising(const PlantConfig& p, const Vec4& gains);
+// The spectral radius of A + B K for the gains K (row-major, ParamLayout) of a linearisation.
+double closed_loop_spectral_radius(const Linearisation& lin, const Vec& gains);
+double closed_loop_spectral_radius(const Plant& plant, const Vec& gains);
+// True when the linearised closed loop under u = K x is asymptotically stable.
+bool is_stabilising(const Plant& plant, const Vec& gains);
 
-// The initial controller of a repeat, per InitConfig::kind. random_stabilising redraws from its
-// box until is_stabilising (at most 10,000 draws; then it returns the last draw, which the
-// caller's tests flag as unstable: the box is then misconfigured).
-Vec4 draw_initial_gains(const Config& cfg, Rng& rng);
+// The initial gains of a repeat, per InitConfig::kind, one per gain of `layout`.
+// random_stabilising redraws from its box until is_stabilising (at most 10,000 draws; then it
+// returns the last draw, which the caller's tests flag as unstable: the box is then
+// misconfigured).
+Vec draw_initial_gains(const Config& cfg, const Plant& plant, const ParamLayout& layout, Rng& rng);
 
 }  // namespace pgbench

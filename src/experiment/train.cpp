@@ -1,8 +1,7 @@
 #include "experiment/train.hpp"
 
-#include <spdlog/spdlog.h>
+#include <cstdio>
 
-#include "runner/progress.hpp"
 #include "runner/thread_pool.hpp"
 
 namespace pgbench {
@@ -18,10 +17,9 @@ TrainOutput aggregate_runs(const Config& cfg, std::vector<RunResult> runs) {
   return out;
 }
 
-TrainOutput train(const Config& cfg, int threads, Progress* progress, const std::atomic<bool>* stop) {
+TrainOutput train(const Config& cfg, int threads, Observer* observer, const std::atomic<bool>* stop) {
   const auto n = static_cast<std::size_t>(cfg.protocol.repeats);
   std::vector<RunResult> runs(n);
-  const bool log_each = !stderr_is_terminal();
   std::atomic<std::size_t> finished{0};
   // repeats step together in groups (which keeps the plant's lanes full); the results do not
   // depend on the grouping
@@ -31,23 +29,24 @@ TrainOutput train(const Config& cfg, int threads, Progress* progress, const std:
       [&](std::size_t g) {
         std::vector<int> repeats;
         for (std::size_t i : groups[g]) repeats.push_back(static_cast<int>(i));
-        auto results = run_learning_group(cfg, repeats, progress ? &progress->episodes() : nullptr, stop);
+        auto results = run_learning_group(cfg, repeats, observer ? &observer->episodes() : nullptr, stop);
         for (std::size_t k = 0; k < groups[g].size(); ++k) {
           const std::size_t i = groups[g][k];
           runs[i] = std::move(results[k]);
           if (runs[i].stopped) continue;
           finished.fetch_add(1);
-          if (progress) progress->job_done();
-          if (log_each)
-            spdlog::info("repeat {} done: initial {:.1f}, final {:.1f}{}", i, runs[i].eval_costs.front(),
-                         runs[i].eval_costs.back(), runs[i].diverged ? " (diverged)" : "");
+          if (!observer) continue;
+          observer->job_done();
+          char line[160];
+          std::snprintf(line, sizeof line, "repeat %zu done: initial %.1f, final %.1f%s", i, runs[i].eval_costs.front(),
+                        runs[i].eval_costs.back(), runs[i].diverged ? " (diverged)" : "");
+          observer->done(line);
         }
       },
       [&] {
-        if (progress) progress->draw();
+        if (observer) observer->tick();
       },
       250, stop);
-  if (progress) progress->finish();
   if (finished.load() < n) return {};  // stopped: no partial result
   return aggregate_runs(cfg, std::move(runs));
 }

@@ -5,11 +5,10 @@
 
 #include "config/config.hpp"
 #include "experiment/learn.hpp"
+#include "runner/observer.hpp"
 #include "stats/stats.hpp"
 
 namespace pgbench {
-
-class Progress;
 
 struct TrainOutput {
   std::vector<RunResult> runs;    // in repeat order
@@ -20,9 +19,10 @@ struct TrainOutput {
 // Aggregates finished runs (used by train and sweep).
 TrainOutput aggregate_runs(const Config& cfg, std::vector<RunResult> runs);
 
-// Runs cfg.protocol.repeats repeats on `threads` threads. When `*stop` becomes true before every
-// repeat has finished, the run ends early and returns an empty output (no runs).
-TrainOutput train(const Config& cfg, int threads, Progress* progress = nullptr,
+// Runs cfg.protocol.repeats repeats on `threads` threads, telling `observer` (if given) of
+// episodes and finished repeats. When `*stop` becomes true before every repeat has finished, the
+// run ends early and returns an empty output (no runs).
+TrainOutput train(const Config& cfg, int threads, Observer* observer = nullptr,
                   const std::atomic<bool>* stop = nullptr);
 
 }  // namespace pgbench

@@ -5,7 +5,7 @@
 
 #include "config/load.hpp"
 #include "core/error.hpp"
-#include "io/input.hpp"
+#include "core/input.hpp"
 
 namespace pgbench {
 namespace {

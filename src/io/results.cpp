@@ -1,15 +1,16 @@
 #include "io/results.hpp"
 
 #include "config/load.hpp"
+#include "registry/registry.hpp"
 
 namespace pgbench {
 
-Json params_json(const Vec& params) {
+Json params_json(const Vec& params, const ParamLayout& layout) {
   Json j = Json::object();
   Json g = Json::array();
-  for (Eigen::Index i = 0; i < 4; ++i) g.push_back(finite_or_null(params(i)));
+  for (Eigen::Index i = 0; i < layout.gains_i(); ++i) g.push_back(finite_or_null(params(i)));
   j["gains"] = g;
-  if (params.size() > 4) j["sigma"] = finite_or_null(params(4));
+  if (params.size() > layout.gains_i()) j["sigma"] = finite_or_null(params(layout.gains_i()));
   return j;
 }
 
@@ -43,13 +44,14 @@ Json train_result_json(const Config& cfg, const TrainOutput& out, const RunConte
   Json j;
   j["context"] = context_json(ctx);
   j["config"] = to_json(cfg);
+  const ParamLayout layout = param_layout(cfg, *make_plant(cfg));
   Json runs = Json::array();
   for (const auto& r : out.runs) {
     Json e;
     e["repeat"] = r.repeat;
     e["seed"] = r.seed;
-    e["initial"] = params_json(r.initial_params);
-    e["final"] = params_json(r.final_params);
+    e["initial"] = params_json(r.initial_params, layout);
+    e["final"] = params_json(r.final_params, layout);
     e["status"] = r.diverged ? "diverged" : "ok";
     e["diverged_at_episode"] = r.diverged ? Json(r.diverged_at_episode) : Json(nullptr);
     e["updates"] = r.updates;

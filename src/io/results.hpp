@@ -9,7 +9,8 @@
 
 namespace pgbench {
 
-Json params_json(const Vec& params);
+// gains (and sigma, when the layout learns it)
+Json params_json(const Vec& params, const ParamLayout& layout);
 Json summary_json(const CurveSummary& s);
 Json curve_json(const std::vector<CurvePoint>& curve);
 // context, config, runs, curve, summary

@@ -7,7 +7,7 @@
 
 namespace pgbench {
 
-State cart_pole_derivative(const PlantConfig& p, const State& x, double f) {
+CartPoleState cart_pole_derivative(const PlantConfig& p, const CartPoleState& x, double f) {
   const double th = x[0], dth = x[1], dx = x[3];
   const double s = std::sin(th), c = std::cos(th);
   const double m = p.mass_cart + p.mass_pole, ml = p.mass_pole * p.half_length;
@@ -19,29 +19,29 @@ State cart_pole_derivative(const PlantConfig& p, const State& x, double f) {
 }
 
 namespace {
-inline State axpy(const State& x, double h, const State& k) {
+inline CartPoleState axpy(const CartPoleState& x, double h, const CartPoleState& k) {
   return {x[0] + h * k[0], x[1] + h * k[1], x[2] + h * k[2], x[3] + h * k[3]};
 }
 }  // namespace
 
-State cart_pole_rk4(const PlantConfig& p, const State& x, double f, double h) {
-  const State k1 = cart_pole_derivative(p, x, f);
-  const State k2 = cart_pole_derivative(p, axpy(x, 0.5 * h, k1), f);
-  const State k3 = cart_pole_derivative(p, axpy(x, 0.5 * h, k2), f);
-  const State k4 = cart_pole_derivative(p, axpy(x, h, k3), f);
-  State y;
+CartPoleState cart_pole_rk4(const PlantConfig& p, const CartPoleState& x, double f, double h) {
+  const CartPoleState k1 = cart_pole_derivative(p, x, f);
+  const CartPoleState k2 = cart_pole_derivative(p, axpy(x, 0.5 * h, k1), f);
+  const CartPoleState k3 = cart_pole_derivative(p, axpy(x, 0.5 * h, k2), f);
+  const CartPoleState k4 = cart_pole_derivative(p, axpy(x, h, k3), f);
+  CartPoleState y;
   for (std::size_t i = 0; i < y.size(); ++i) y[i] = x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
   return y;
 }
 
-State cart_pole_interval(const PlantConfig& p, const State& x, double f) {
+CartPoleState cart_pole_interval(const PlantConfig& p, const CartPoleState& x, double f) {
   const double h = p.dt / p.rk4_substeps;
-  State y = x;
+  CartPoleState y = x;
   for (int k = 0; k < p.rk4_substeps; ++k) y = cart_pole_rk4(p, y, f, h);
   return y;
 }
 
-double cart_pole_energy(const PlantConfig& p, const State& x) {
+double cart_pole_energy(const PlantConfig& p, const CartPoleState& x) {
   const double th = x[0], dth = x[1], dx = x[3];
   const double l = p.half_length;
   // pole centre of mass at (x + l sin th, l cos th); pole inertia about its centre m l^2 / 3
@@ -51,58 +51,24 @@ double cart_pole_energy(const PlantConfig& p, const State& x) {
   return kinetic + p.mass_pole * p.gravity * l * std::cos(th);
 }
 
-void CartPole::add_noise(BatchState& s, std::size_t i, Rng& noise) const {
-  // noisy plant: x(t+1) = f(x(t), u(t)) + xi, xi_k ~ N(0, (noise_level * s_k)^2)
-  const auto& f = p_.noise_std_factors;
-  s.angle[i] += p_.noise_level * f[0] * noise.normal();
-  s.omega[i] += p_.noise_level * f[1] * noise.normal();
-  s.pos[i] += p_.noise_level * f[2] * noise.normal();
-  s.vel[i] += p_.noise_level * f[3] * noise.normal();
+CartPole::CartPole(const PlantConfig& p, const StartConfig& start)
+    : p_(p),
+      start_(start),
+      spec_{{"angle", "angular_velocity", "position", "velocity"}, {"rad", "rad/s", "m", "m/s"}, {"force"}, {"N"}},
+      scalar_(p.kernel == "scalar") {}
+
+void CartPole::draw_start(Rng& rng, double* x) const {
+  const double angle = rng.uniform(-start_.angle, start_.angle);
+  const double position = rng.uniform(-start_.position, start_.position);
+  x[0] = angle;
+  x[1] = 0.0;
+  x[2] = position;
+  x[3] = 0.0;
 }
 
-void CartPole::step_lanes(BatchState& s, std::size_t n, const double* force, Rng* noise) const {
-  if (scalar_) {
-    for (std::size_t i = 0; i < n; ++i) s.set(i, cart_pole_interval(p_, s.get(i), force[i]));
-  } else {
-    cart_pole_step_lanes(p_, n, s.angle.data(), s.omega.data(), s.pos.data(), s.vel.data(), force);
-  }
-  if (noisy()) {
-    // as add_noise for every lane: each lane's engine draws the angle's, the angular
-    // velocity's, the position's and the velocity's normal, in that order
-    const auto& f = p_.noise_std_factors;
-    thread_local std::vector<double> xi;
-    xi.resize(4 * n);
-    double* const draws[] = {xi.data(), xi.data() + n, xi.data() + 2 * n, xi.data() + 3 * n};
-    normal_lanes(noise, n, draws);
-    std::vector<double>* comp[] = {&s.angle, &s.omega, &s.pos, &s.vel};
-    for (std::size_t k = 0; k < 4; ++k) {
-      double* v = comp[k]->data();
-      const double* d = draws[k];
-      const double scale = p_.noise_level * f[k];
-      for (std::size_t i = 0; i < n; ++i) v[i] += scale * d[i];
-    }
-  }
-}
-
-void CartPole::step(BatchState& s, const double* force, const std::uint8_t* active, Rng* noise) const {
-  // gathers the active episodes into a dense batch, steps it and scatters it back
-  std::vector<std::size_t> lanes;
-  for (std::size_t i = 0; i < s.size(); ++i)
-    if (active[i]) lanes.push_back(i);
-  BatchState d(lanes.size());
-  std::vector<double> f(lanes.size());
-  std::vector<Rng> rngs;
-  rngs.reserve(noisy() ? lanes.size() : 0);
-  for (std::size_t j = 0; j < lanes.size(); ++j) {
-    d.set(j, s.get(lanes[j]));
-    f[j] = force[lanes[j]];
-    if (noisy()) rngs.push_back(noise[lanes[j]]);
-  }
-  step_lanes(d, lanes.size(), f.data(), rngs.data());
-  for (std::size_t j = 0; j < lanes.size(); ++j) {
-    s.set(lanes[j], d.get(j));
-    if (noisy()) noise[lanes[j]] = rngs[j];
-  }
+void CartPole::interval(const double* x, const double* f, double* next) const {
+  const CartPoleState y = cart_pole_interval(p_, CartPoleState{x[0], x[1], x[2], x[3]}, f[0]);
+  std::copy(y.begin(), y.end(), next);
 }
 
 namespace {
@@ -125,25 +91,74 @@ PGBENCH_SIMD_CLONES void judge_loop(const double* __restrict angle, const double
     out[i] = static_cast<Region>(static_cast<std::uint8_t>(alive * (2 - target)));
   }
 }
+
+// r_i = step_reward(region_i, t, N), ended_i = failed; returns the number of failed lanes
+PGBENCH_SIMD_CLONES std::size_t reward_loop(std::size_t n, const Region* __restrict region, double penalty,
+                                            double* __restrict reward, std::uint8_t* __restrict ended) {
+  std::size_t failures = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Region r = region[i];
+    reward[i] = r == Region::kFailed ? penalty : (r == Region::kTarget ? 0.0 : -1.0);
+    ended[i] = r == Region::kFailed ? 1U : 0U;
+    failures += r == Region::kFailed ? 1U : 0U;
+  }
+  return failures;
+}
 }  // namespace
 
-void CartPole::applied_force_lanes(const double* u, double* f, std::size_t n) const {
+std::size_t CartPole::step_lanes(BatchState& s, std::size_t n, const double* u, Rng* noise, int t, int steps,
+                                 const StepOutput& out) const {
+  // the applied force: clipped, or the commanded one
+  double* const force = out.applied;
   if (p_.clip_force)
-    clamp_lanes(u, f, n, -p_.force_limit, p_.force_limit);
+    clamp_lanes(u, force, n, -p_.force_limit, p_.force_limit);
   else
-    std::copy(u, u + n, f);
+    std::copy(u, u + n, force);
+  double *const angle = s.comp(0), *const omega = s.comp(1), *const pos = s.comp(2), *const vel = s.comp(3);
+  // one control interval
+  if (scalar_) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const CartPoleState y = cart_pole_interval(p_, CartPoleState{angle[i], omega[i], pos[i], vel[i]}, force[i]);
+      angle[i] = y[0];
+      omega[i] = y[1];
+      pos[i] = y[2];
+      vel[i] = y[3];
+    }
+  } else {
+    cart_pole_step_lanes(p_, n, angle, omega, pos, vel, force);
+  }
+  if (noisy()) {
+    // noisy plant: x(t+1) = f(x(t), u(t)) + xi, xi_k ~ N(0, (noise_level * s_k)^2); each lane's
+    // engine draws the angle's, the angular velocity's, the position's and the velocity's
+    // normal, in that order
+    const auto& f = p_.noise_std_factors;
+    thread_local std::vector<double> xi;
+    xi.resize(4 * n);
+    double* const draws[] = {xi.data(), xi.data() + n, xi.data() + 2 * n, xi.data() + 3 * n};
+    normal_lanes(noise, n, draws);
+    for (std::size_t k = 0; k < 4; ++k) {
+      double* v = s.comp(k);
+      const double* d = draws[k];
+      const double scale = p_.noise_level * f[k];
+      for (std::size_t i = 0; i < n; ++i) v[i] += scale * d[i];
+    }
+  }
+  // the reward, judged on the state after the step
+  thread_local std::vector<Region> region;
+  region.resize(n);
+  judge_loop(angle, pos, n, p_.fail_angle, p_.fail_position, p_.target_angle, p_.target_position, region.data());
+  return reward_loop(n, region.data(), step_reward(Region::kFailed, t, steps), out.reward, out.ended);
 }
 
 void CartPole::judge_lanes(const BatchState& s, std::size_t n, Region* out) const {
-  judge_loop(s.angle.data(), s.pos.data(), n, p_.fail_angle, p_.fail_position, p_.target_angle, p_.target_position,
-             out);
+  judge_loop(s.comp(0), s.comp(2), n, p_.fail_angle, p_.fail_position, p_.target_angle, p_.target_position, out);
 }
 
 double CartPole::applied_force(double u) const {
   return p_.clip_force ? std::clamp(u, -p_.force_limit, p_.force_limit) : u;
 }
 
-Region CartPole::judge(const State& x) const {
+Region CartPole::judge(const CartPoleState& x) const {
   const double a = std::abs(x[0]), q = std::abs(x[2]);
   // written so that a non-finite state counts as failed
   if (!(a <= p_.fail_angle) || !(q <= p_.fail_position)) return Region::kFailed;

@@ -1,17 +1,24 @@
 #pragma once
 // The cart-pole of the paper's Appendix VI, integrated by classical fourth-order Runge-Kutta
-// with the force held constant over each control interval.
+// with the force held constant over each control interval. State x = (angle [rad], angular
+// velocity [rad/s], cart position [m], cart velocity [m/s]); one action, the force [N].
+#include <array>
+
 #include "config/config.hpp"
 #include "plant/plant.hpp"
+#include "plant/pole_reward.hpp"
 
 namespace pgbench {
 
+// The cart-pole's own fixed-size state, for its scalar reference functions.
+using CartPoleState = std::array<double, 4>;
+
 // Time derivative of the state under force f [N].
-State cart_pole_derivative(const PlantConfig& p, const State& x, double f);
+CartPoleState cart_pole_derivative(const PlantConfig& p, const CartPoleState& x, double f);
 // One RK4 step of length h [s] under force f.
-State cart_pole_rk4(const PlantConfig& p, const State& x, double f, double h);
+CartPoleState cart_pole_rk4(const PlantConfig& p, const CartPoleState& x, double f, double h);
 // One control interval: p.rk4_substeps RK4 steps of length p.dt / p.rk4_substeps, no noise.
-State cart_pole_interval(const PlantConfig& p, const State& x, double f);
+CartPoleState cart_pole_interval(const PlantConfig& p, const CartPoleState& x, double f);
 // The batched kernel (cart_pole_batch.cpp): one control interval, no noise, for lanes [0, n)
 // of the arrays, in place, under force[i]. It integrates the equations of cart_pole_interval,
 // rearranged into fused multiply-adds, with sincos_poly (plant/sincos.hpp) for std::sin/cos,
@@ -19,26 +26,33 @@ State cart_pole_interval(const PlantConfig& p, const State& x, double f);
 void cart_pole_step_lanes(const PlantConfig& p, std::size_t n, double* angle, double* omega, double* pos, double* vel,
                           const double* force);
 // Total mechanical energy [J] (kinetic + potential of the pole's centre of mass, pivot height 0).
-double cart_pole_energy(const PlantConfig& p, const State& x);
+double cart_pole_energy(const PlantConfig& p, const CartPoleState& x);
 
 class CartPole final : public Plant {
  public:
-  explicit CartPole(const PlantConfig& p) : p_(p), scalar_(p.kernel == "scalar") {}
   // plant.kernel selects the batched kernel (the default) or the scalar reference
-  // cart_pole_interval, for every method below.
-  void step(BatchState& s, const double* force, const std::uint8_t* active, Rng* noise) const override;
-  double applied_force(double u) const override;
-  Region judge(const State& x) const override;
-  void step_lanes(BatchState& s, std::size_t n, const double* force, Rng* noise) const override;
-  void applied_force_lanes(const double* u, double* f, std::size_t n) const override;
-  void judge_lanes(const BatchState& s, std::size_t n, Region* out) const override;
+  // cart_pole_interval in step_lanes; start states follow `start`.
+  CartPole(const PlantConfig& p, const StartConfig& start);
+  const PlantSpec& spec() const override { return spec_; }
   bool noisy() const override { return p_.noise_level > 0.0; }
+  // angle ~ U[-angle, angle], then position ~ U[-position, position]; velocities 0
+  void draw_start(Rng& rng, double* x) const override;
+  std::size_t step_lanes(BatchState& s, std::size_t n, const double* u, Rng* noise, int t, int steps,
+                         const StepOutput& out) const override;
+  void interval(const double* x, const double* f, double* next) const override;
+  double worst_return(int steps) const override { return step_reward(Region::kFailed, 0, steps); }
+
+  // The pieces of step_lanes, for tests: the force the plant receives for a commanded u
+  // (clipping), a state's region, and the vectorised judge over lanes [0, n).
+  double applied_force(double u) const;
+  Region judge(const CartPoleState& x) const;
+  void judge_lanes(const BatchState& s, std::size_t n, Region* out) const;
   const PlantConfig& config() const { return p_; }
 
  private:
-  void add_noise(BatchState& s, std::size_t i, Rng& noise) const;
-
   PlantConfig p_;
+  StartConfig start_;
+  PlantSpec spec_;
   bool scalar_;
 };
 

@@ -1,83 +1,86 @@
 #pragma once
 // The plant interface: a batch of episodes stepped in lockstep, in structure-of-arrays form.
-// A plant knows nothing of learning; policies, rewards over time and threading live outside.
-#include <algorithm>
-#include <array>
+// A plant declares its dimensions, names and units at run time (PlantSpec), draws its start
+// states and judges its own rewards; policies, returns over time and threading live outside.
+// Every plant puts its equilibrium (the state the controllers regulate to) at the origin.
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/rng.hpp"
 
 namespace pgbench {
 
-inline constexpr int kStateDim = 4;
-// x = (angle [rad], angular velocity [rad/s], cart position [m], cart velocity [m/s])
-using State = std::array<double, kStateDim>;
+// One state of a plant, spec().state_dim() components.
+using State = std::vector<double>;
 
-// Per-episode state of a batch, one array per component (structure of arrays).
-struct BatchState {
-  std::vector<double> angle, omega, pos, vel;
-  explicit BatchState(std::size_t n = 0) : angle(n), omega(n), pos(n), vel(n) {}
-  std::size_t size() const { return angle.size(); }
-  State get(std::size_t i) const { return {angle[i], omega[i], pos[i], vel[i]}; }
-  void set(std::size_t i, const State& x) {
-    angle[i] = x[0];
-    omega[i] = x[1];
-    pos[i] = x[2];
-    vel[i] = x[3];
-  }
+// What a plant is, for everything outside it: dimensions, and the names and units of the state
+// and action components (CSV headers, flags, docs).
+struct PlantSpec {
+  std::vector<std::string> state_names, state_units;    // one per state component
+  std::vector<std::string> action_names, action_units;  // one per action component
+  std::size_t state_dim() const { return state_names.size(); }
+  std::size_t action_dim() const { return action_names.size(); }
+  // The index of a state component by name; state_dim() when there is none.
+  std::size_t state_index(const std::string& name) const;
 };
 
-// How a state is judged after a step (Section III-A).
-enum class Region : std::uint8_t { kFailed, kTarget, kOther };
+// The states of a batch: component k of lane i at comp(k)[i] (dim x lanes, structure of arrays).
+class BatchState {
+ public:
+  BatchState() = default;
+  BatchState(std::size_t dim, std::size_t lanes) : dim_(dim), n_(lanes), x_(dim * lanes) {}
+  std::size_t dim() const { return dim_; }
+  std::size_t size() const { return n_; }
+  double* comp(std::size_t k) { return x_.data() + k * n_; }
+  const double* comp(std::size_t k) const { return x_.data() + k * n_; }
+  State get(std::size_t i) const {
+    State x(dim_);
+    for (std::size_t k = 0; k < dim_; ++k) x[k] = x_[k * n_ + i];
+    return x;
+  }
+  void set(std::size_t i, const double* x) {
+    for (std::size_t k = 0; k < dim_; ++k) x_[k * n_ + i] = x[k];
+  }
+  void set(std::size_t i, const State& x) { set(i, x.data()); }
+  // lane `to` takes lane `from`'s state
+  void move(std::size_t from, std::size_t to) {
+    for (std::size_t k = 0; k < dim_; ++k) x_[k * n_ + to] = x_[k * n_ + from];
+  }
+
+ private:
+  std::size_t dim_ = 0, n_ = 0;
+  std::vector<double> x_;
+};
+
+// The outcome of one control interval for lanes [0, n) of a batch.
+struct StepOutput {
+  double* applied;      // action_dim x n (stride n): the action the plant received (e.g. clipped)
+  double* reward;       // n: the reward of the step, the plant's own
+  std::uint8_t* ended;  // n: 1 when the episode ends with this step (failure), else 0
+};
 
 class Plant {
  public:
   virtual ~Plant() = default;
-  // Advances every episode i with active[i] != 0 by one control interval under the applied
-  // force force[i] (already clipped), then adds the plant noise drawn from noise[i].
-  virtual void step(BatchState& s, const double* force, const std::uint8_t* active, Rng* noise) const = 0;
-  // The force the plant receives for a commanded action u (clipping).
-  virtual double applied_force(double u) const = 0;
-  virtual Region judge(const State& x) const = 0;
+  virtual const PlantSpec& spec() const = 0;
+  // Whether step_lanes adds random plant noise (it then reads noise[i] of each lane).
   virtual bool noisy() const = 0;
-
-  // Batched forms of the above for the dense prefix [0, n) of a batch, every lane running: the
-  // hot path of rollout, which keeps its running episodes packed at the front. The defaults
-  // loop over the per-episode forms; CartPole overrides them with vectorised loops.
-  // step_lanes: one control interval under force[i], then plant noise from noise[i].
-  virtual void step_lanes(BatchState& s, std::size_t n, const double* force, Rng* noise) const;
-  // f[i] = applied_force(u[i])
-  virtual void applied_force_lanes(const double* u, double* f, std::size_t n) const;
-  // out[i] = judge(s.get(i))
-  virtual void judge_lanes(const BatchState& s, std::size_t n, Region* out) const;
+  // A start state from the plant's start distribution, written to x[0 .. state_dim).
+  virtual void draw_start(Rng& rng, double* x) const = 0;
+  // One control interval, step t (0-based) of an N-step episode, for the dense prefix [0, n) of
+  // a batch, every lane running: the commanded actions u (action_dim x n, stride n) become the
+  // applied ones, the state advances (plus noise from noise[i]), and each lane's reward and end
+  // are judged. Returns the number of lanes that ended. Never throws; a non-finite state ends
+  // its episode.
+  virtual std::size_t step_lanes(BatchState& s, std::size_t n, const double* u, Rng* noise, int t, int steps,
+                                 const StepOutput& out) const = 0;
+  // One noise-free control interval of one state under the applied action f (the scalar
+  // reference path): used for linearisations and tests, not for learning.
+  virtual void interval(const double* x, const double* f, double* next) const = 0;
+  // The return of an episode that ends at its first step: what a non-finite controller scores.
+  virtual double worst_return(int steps) const = 0;
 };
-
-inline void Plant::step_lanes(BatchState& s, std::size_t n, const double* force, Rng* noise) const {
-  std::vector<std::uint8_t> active(s.size(), 0);
-  std::fill(active.begin(), active.begin() + static_cast<std::ptrdiff_t>(n), std::uint8_t{1});
-  step(s, force, active.data(), noise);
-}
-inline void Plant::applied_force_lanes(const double* u, double* f, std::size_t n) const {
-  for (std::size_t i = 0; i < n; ++i) f[i] = applied_force(u[i]);
-}
-inline void Plant::judge_lanes(const BatchState& s, std::size_t n, Region* out) const {
-  for (std::size_t i = 0; i < n; ++i) out[i] = judge(s.get(i));
-}
-
-// The reward of a step t (0-based) of an N-step episode whose resulting state lies in `region`:
-// -2 (N - t) on failure (the episode then stops), 0 in the target, -1 otherwise.
-inline double step_reward(Region region, int t, int n) {
-  switch (region) {
-    case Region::kFailed:
-      return -2.0 * static_cast<double>(n - t);
-    case Region::kTarget:
-      return 0.0;
-    case Region::kOther:
-      break;
-  }
-  return -1.0;
-}
 
 }  // namespace pgbench

@@ -1,34 +1,75 @@
 #pragma once
-// The linear policy u = theta^T x + eps, eps ~ N(0, sigma^2) (eps = 0 for a deterministic
-// policy). The plant receives the clipped force; the likelihood is that of the sampled,
-// unclipped action u.
+// The linear policy u = K x + eps over a plant's dimensions: K has action_dim rows and
+// state_dim columns, eps ~ N(0, sigma^2 I) (eps = 0 for a deterministic policy). The plant
+// receives the applied (e.g. clipped) action; the likelihood is that of the sampled u.
+// A parameter vector holds K row-major (gain (a, j) at a * state_dim + j), then sigma when the
+// policy learns it; ParamLayout is the one place that says so.
 #include <Eigen/Core>
-
-#include "plant/plant.hpp"
+#include <cstddef>
 
 namespace pgbench {
 
-using Vec4 = Eigen::Matrix<double, 4, 1>;
 using Vec = Eigen::VectorXd;
 
-inline Vec4 to_vec(const State& x) { return Vec4(x[0], x[1], x[2], x[3]); }
+struct ParamLayout {
+  std::size_t state_dim = 0;
+  std::size_t action_dim = 1;
+  bool learn_sigma = false;
 
-inline double policy_mean(const Vec4& gains, const State& x) {
-  return gains[0] * x[0] + gains[1] * x[1] + gains[2] * x[2] + gains[3] * x[3];
+  std::size_t gains() const { return state_dim * action_dim; }
+  // gains, then sigma when it is learned
+  std::size_t size() const { return gains() + (learn_sigma ? 1 : 0); }
+  std::size_t sigma_index() const { return gains(); }
+  Eigen::Index sigma_index_i() const { return static_cast<Eigen::Index>(gains()); }
+  Eigen::Index gains_i() const { return static_cast<Eigen::Index>(gains()); }
+  Eigen::Index size_i() const { return static_cast<Eigen::Index>(size()); }
+
+  // the gains of a parameter vector, and its sigma (`fixed_sigma` when it holds none)
+  Vec gains_of(const Vec& params) const { return params.head(gains_i()); }
+  double sigma_of(const Vec& params, double fixed_sigma) const {
+    return params.size() > gains_i() ? params[gains_i()] : fixed_sigma;
+  }
+  // gains and, when learned, sigma as one parameter vector
+  Vec params(const Vec& gains, double sigma) const {
+    Vec p(size_i());
+    p.head(gains_i()) = gains;
+    if (learn_sigma) p[gains_i()] = sigma;
+    return p;
+  }
+};
+
+// u_a = sum_j K(a, j) x_j, summed in order j = 0, 1, ...
+inline double policy_mean(const double* gains_row, const double* x, std::size_t n) {
+  double u = gains_row[0] * x[0];
+  for (std::size_t j = 1; j < n; ++j) u = u + gains_row[j] * x[j];
+  return u;
 }
 
-// d/dtheta log N(u; theta^T x, sigma^2) = (u - theta^T x) x / sigma^2
-inline Vec4 grad_log_gains(const Vec4& gains, double sigma, const State& x, double u) {
-  return ((u - policy_mean(gains, x)) / (sigma * sigma)) * to_vec(x);
+// d/dK log N(u; K x, sigma^2 I): row a is (u_a - K_a x) x^T / sigma^2, added into `out`
+// (layout.gains() entries)
+inline void add_grad_log_gains(const ParamLayout& l, const double* gains, double sigma, const double* x,
+                               const double* u, double* out) {
+  const std::size_t n = l.state_dim;
+  for (std::size_t a = 0; a < l.action_dim; ++a) {
+    const double c = (u[a] - policy_mean(gains + a * n, x, n)) / (sigma * sigma);
+    for (std::size_t j = 0; j < n; ++j) out[a * n + j] += c * x[j];
+  }
 }
 
-// d/dsigma log N(u; theta^T x, sigma^2) = ((u - theta^T x)^2 - sigma^2) / sigma^3
-inline double grad_log_sigma(const Vec4& gains, double sigma, const State& x, double u) {
-  const double e = u - policy_mean(gains, x);
-  return (e * e - sigma * sigma) / (sigma * sigma * sigma);
+// d/dsigma log N(u; K x, sigma^2 I) = sum_a ((u_a - K_a x)^2 - sigma^2) / sigma^3
+inline double grad_log_sigma(const ParamLayout& l, const double* gains, double sigma, const double* x,
+                             const double* u) {
+  const std::size_t n = l.state_dim;
+  double g = 0.0;
+  for (std::size_t a = 0; a < l.action_dim; ++a) {
+    const double e = u[a] - policy_mean(gains + a * n, x, n);
+    const double ga = (e * e - sigma * sigma) / (sigma * sigma * sigma);
+    g = a == 0 ? ga : g + ga;
+  }
+  return g;
 }
 
-// log N(u; theta^T x, sigma^2)
-double log_likelihood(const Vec4& gains, double sigma, const State& x, double u);
+// log N(u; K x, sigma^2 I)
+double log_likelihood(const ParamLayout& l, const double* gains, double sigma, const double* x, const double* u);
 
 }  // namespace pgbench

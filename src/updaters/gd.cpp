@@ -16,7 +16,7 @@ class GdUpdater final : public Updater {
 
 }  // namespace
 
-std::unique_ptr<Updater> make_gd_updater(const Config& cfg) {
+std::unique_ptr<Updater> make_gd_updater(const Config& cfg, const ParamLayout&) {
   return std::make_unique<GdUpdater>(cfg.updater.lr.value_or(0.0));
 }
 

@@ -21,9 +21,10 @@ inline double sign(double x) { return x > 0.0 ? 1.0 : x < 0.0 ? -1.0 : 0.0; }
 class RpropUpdater final : public Updater {
  public:
   enum class Kind { kRprop, kIRpropMinus, kIRpropPlus };
-  // sigma_min bounds a learned sigma (parameter 4); the step recorded for backtracking is the
-  // one actually taken after that bound
-  RpropUpdater(const RpropConfig& c, Kind kind, double sigma_min) : c_(c), kind_(kind), sigma_min_(sigma_min) {}
+  // sigma_min bounds a learned sigma (the layout's sigma entry); the step recorded for
+  // backtracking is the one actually taken after that bound
+  RpropUpdater(const RpropConfig& c, Kind kind, double sigma_min, const ParamLayout& layout)
+      : c_(c), kind_(kind), sigma_min_(sigma_min), sigma_index_(layout.learn_sigma ? layout.sigma_index_i() : -1) {}
 
   void reset(const Vec& params) override {
     delta_ = Vec::Constant(params.size(), c_.delta0);
@@ -52,7 +53,7 @@ class RpropUpdater final : public Updater {
       const double step = sign(g) * delta_(i);
       const double before = params(i);
       params(i) += step;
-      if (i == 4) params(i) = std::max(params(i), sigma_min_);
+      if (i == sigma_index_) params(i) = std::max(params(i), sigma_min_);
       prev_step_(i) = params(i) - before;
       prev_grad_(i) = g;
     }
@@ -63,17 +64,18 @@ class RpropUpdater final : public Updater {
   RpropConfig c_;
   Kind kind_;
   double sigma_min_;
+  Eigen::Index sigma_index_;
   Vec delta_, prev_grad_, prev_step_;
   double prev_value_ = 0.0;
 };
 
 }  // namespace
 
-std::unique_ptr<Updater> make_rprop_updater(const Config& cfg, const std::string& variant) {
+std::unique_ptr<Updater> make_rprop_updater(const Config& cfg, const ParamLayout& layout, const std::string& variant) {
   const auto kind = variant == "irprop-"   ? RpropUpdater::Kind::kIRpropMinus
                     : variant == "irprop+" ? RpropUpdater::Kind::kIRpropPlus
                                            : RpropUpdater::Kind::kRprop;
-  return std::make_unique<RpropUpdater>(cfg.updater.rprop, kind, cfg.policy.sigma_min);
+  return std::make_unique<RpropUpdater>(cfg.updater.rprop, kind, cfg.policy.sigma_min, layout);
 }
 
 }  // namespace pgbench

@@ -2,6 +2,7 @@
 // The update-rule interface: parameters are changed in place from a gradient estimate (ascent:
 // the gradient points to a higher expected return).
 #include <memory>
+#include <string>
 
 #include "config/config.hpp"
 #include "policy/linear_policy.hpp"
@@ -17,8 +18,8 @@ class Updater {
   virtual void update(Vec& params, const Vec& gradient, double value) = 0;
 };
 
-std::unique_ptr<Updater> make_gd_updater(const Config& cfg);
+std::unique_ptr<Updater> make_gd_updater(const Config& cfg, const ParamLayout& layout);
 // variant: "rprop" (Section II-D), "irprop-" or "irprop+" (Igel & Huesken 2000)
-std::unique_ptr<Updater> make_rprop_updater(const Config& cfg, const std::string& variant);
+std::unique_ptr<Updater> make_rprop_updater(const Config& cfg, const ParamLayout& layout, const std::string& variant);
 
 }  // namespace pgbench

@@ -3,6 +3,7 @@
 // row beside the paper's (numbers from one data file with its source); learning-curve figures
 // (mean and 95% band over repeats) and Figure 2 through gnuplot to SVG, with their data and
 // script files beside them; and the paper's findings checked against our numbers.
+#include <functional>
 #include <string>
 
 namespace pgbench {
@@ -14,7 +15,10 @@ struct ReportOptions {
   std::string figures_dir;  // where SVG, .dat and .gp files go
   std::string command;      // the command that regenerates the report, quoted in it
   std::string notes_file;   // optional hand-written discussion, appended verbatim
-  bool use_gnuplot = true;
+  // Renders one gnuplot script (the path of a .gp file) to its SVG; true on success. The
+  // library never runs a program itself: the command line passes one that runs gnuplot. Unset:
+  // data and scripts are written, no figure is rendered.
+  std::function<bool(const std::string& script)> render;
 };
 
 // Writes the report; returns the number of figures rendered. Throws ConfigError / OutputError.

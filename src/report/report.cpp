@@ -1,4 +1,4 @@
-#include "io/report.hpp"
+#include "report/report.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -11,10 +11,10 @@
 
 #include "config/load.hpp"
 #include "core/error.hpp"
-#include "experiment/rollout.hpp"
-#include "io/input.hpp"
+#include "core/input.hpp"
 #include "io/output.hpp"
-#include "plant/cart_pole.hpp"
+#include "registry/registry.hpp"
+#include "rollout/rollout.hpp"
 
 namespace pgbench {
 namespace fs = std::filesystem;
@@ -167,11 +167,7 @@ class Report {
     md << "\n";
   }
 
-  bool gnuplot(const std::string& script_file) const {
-    if (!o_.use_gnuplot) return false;
-    const std::string cmd = "gnuplot " + script_file + " 2>/dev/null";
-    return std::system(cmd.c_str()) == 0;
-  }
+  bool gnuplot(const std::string& script_file) const { return o_.render && o_.render(script_file); }
 
   void figure(std::ostringstream& md, const Json& f) {
     const std::string id = f.at("id").get<std::string>();
@@ -243,25 +239,31 @@ class Report {
     const Json& run = runs[pick];
     Config cfg;
     apply_json(x->result.at("config"), cfg, "figure2 config");
-    const CartPole plant(cfg.plant);
+    const auto plant = make_plant(cfg);
     auto gains = [](const Json& g) {
-      return Vec4(g[0].get<double>(), g[1].get<double>(), g[2].get<double>(), g[3].get<double>());
+      const auto v = g.get<std::vector<double>>();
+      return Vec(Eigen::Map<const Vec>(v.data(), static_cast<Eigen::Index>(v.size())));
     };
+    // the paper's Figure 2 starts the cart-pole at rest, 0.5 m from the centre
+    const std::size_t position = plant->spec().state_index("position");
     std::vector<EpisodeSpec> specs(2);
     specs[0].gains = gains(run.at("initial").at("gains"));
     specs[1].gains = gains(run.at("final").at("gains"));
-    specs[0].start = specs[1].start = State{0.0, 0.0, 0.5, 0.0};
+    specs[0].start = specs[1].start = State(plant->spec().state_dim(), 0.0);
+    if (position < plant->spec().state_dim()) specs[0].start[position] = specs[1].start[position] = 0.5;
     const int steps = 1000;
     std::vector<Trajectory> tr;
-    rollout(plant, specs, steps, true, tr);
+    rollout(*plant, specs, steps, true, tr);
     const double c0 = run.at("curve").at("cost").front().get<double>(),
                  c1 = run.at("curve").at("cost").back().get<double>();
     const fs::path dir(o_.figures_dir);
     std::string dat = "# step position_initial position_learned\n";
     for (int t = 0; t <= steps; ++t) {
       const auto ti = static_cast<std::size_t>(t);
-      dat += std::to_string(t) + " " + (ti < tr[0].states.size() ? format_double(tr[0].states[ti][2]) : "NaN") + " " +
-             (ti < tr[1].states.size() ? format_double(tr[1].states[ti][2]) : "NaN") + "\n";
+      const auto at = [&](const Trajectory& e) {
+        return ti <= static_cast<std::size_t>(e.length) ? format_double(e.state(ti)[position]) : std::string("NaN");
+      };
+      dat += std::to_string(t) + " " + at(tr[0]) + " " + at(tr[1]) + "\n";
     }
     const std::string gp =
         "set terminal svg size 900,420 dynamic font 'sans,12'\nset output '" + (dir / "figure2.svg").string() +

@@ -1,10 +1,13 @@
 #pragma once
-// Sweeps: many experiments as one job list. A sweep file names a base preset, a list of named
+// Sweeps: many experiments as one job list. Implemented in one file per concern: the sweep file
+// (definition.cpp), the job list and manifest (jobs.cpp), running (run.cpp), merging (merge.cpp)
+// and the summary tables (tables.cpp). A sweep file names a base preset, a list of named
 // experiments and/or axes whose cartesian product is taken; command-line `--set k=v1,v2` adds
 // axes too. Experiment order, names and seeds follow from the definition alone.
 #include <atomic>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +15,8 @@
 #include "config/load.hpp"
 #include "experiment/train.hpp"
 #include "io/context.hpp"
+#include "io/jobfile.hpp"
+#include "runner/observer.hpp"
 
 namespace pgbench {
 
@@ -66,22 +71,22 @@ struct SweepManifest {
 };
 // Writes DIR/jobs/sweep.json unless it already holds the same text; warns when it replaces
 // another sweep's manifest.
-void write_sweep_manifest(const std::filesystem::path& dir, const SweepManifest& m);
+void write_sweep_manifest(const std::filesystem::path& dir, const SweepManifest& m, Observer* observer = nullptr);
 // Reads DIR/jobs/sweep.json: InputError when it is missing, ConfigError when it is corrupt.
 SweepManifest read_sweep_manifest(const std::filesystem::path& dir);
 
 // The jobs of `selected` that have no valid job file in `dir` yet (logs why a file is not
 // taken: corrupt, another config hash, ...).
 std::vector<SweepJob> pending_jobs(const std::vector<SweepExperiment>& experiments,
-                                   const std::vector<SweepJob>& selected, const std::filesystem::path& dir);
+                                   const std::vector<SweepJob>& selected, const std::filesystem::path& dir,
+                                   Observer* observer = nullptr);
 
-class Progress;
 // Runs `jobs` on the pool and writes each job file atomically as soon as its job finishes.
 // When `*stop` becomes true, running jobs end at their next evaluation point and are dropped;
 // finished ones are kept. Returns how many jobs finished.
 std::size_t run_sweep_jobs(const std::vector<SweepExperiment>& experiments, const std::vector<SweepJob>& jobs,
                            const std::filesystem::path& dir, const std::string& sweep_hash, const RunContext& ctx,
-                           int threads, Progress* progress, const std::atomic<bool>* stop);
+                           int threads, Observer* observer, const std::atomic<bool>* stop);
 
 // Runs every job in memory, without job files, and aggregates: the numbers a sweep writes
 // (used by pgbench_bench to time a reference sweep).
@@ -93,12 +98,16 @@ std::vector<TrainOutput> run_sweep_in_memory(const std::vector<SweepExperiment>&
 std::vector<std::vector<std::size_t>> group_jobs(const std::vector<SweepJob>& jobs, int threads,
                                                  std::size_t group_size = kRepeatsPerGroup);
 
+// A job file that is a finished run of `job` (format, config hash and id match), or nullopt
+// with the reason in `why`.
+std::optional<JobRecord> valid_job(const std::filesystem::path& path, const SweepJob& job, std::string& why);
+
 // Gathers every job of `m` from the folders' job files. Throws ConfigError listing the
 // missing and duplicate jobs (found valid in more than one folder) when there are any.
 // `job_seconds` (if given) receives the sum of the jobs' wall times. The experiments' statistics
 // (bootstrap intervals) are computed on `threads` threads; they do not depend on it.
 std::vector<TrainOutput> gather_sweep(const SweepManifest& m, const std::vector<std::filesystem::path>& dirs,
-                                      double* job_seconds = nullptr, int threads = 1);
+                                      double* job_seconds = nullptr, int threads = 1, Observer* observer = nullptr);
 
 // Writes the per-experiment result files, index.json, summary.csv and summary.md into `dir`.
 void write_sweep_outputs(const std::filesystem::path& dir, const SweepManifest& m, const std::vector<TrainOutput>& out,

@@ -1,4 +1,4 @@
-#include "io/input.hpp"
+#include "core/input.hpp"
 
 #include <cerrno>
 #include <cstring>

@@ -1,0 +1,48 @@
+#pragma once
+// The method interface: a stateful learner in ask/tell form. Each repeat starts with reset();
+// then, update after update, ask() designs the episodes to run and tell() hands back their
+// outcomes, which moves the method's state and its current parameters. current() is the
+// controller the protocol evaluates. Methods never throw and never print; a method whose state
+// became non-finite reports it from tell() and is stopped (the repeat is `diverged`).
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "policy/linear_policy.hpp"
+#include "rollout/episode_source.hpp"
+#include "rollout/rollout.hpp"
+
+namespace pgbench {
+
+class Method {
+ public:
+  virtual ~Method() = default;
+  // Starts a repeat from the parameters theta0 (the policy's ParamLayout); `seed` roots the
+  // method's own random streams for this repeat.
+  virtual void reset(const Vec& theta0, std::uint64_t seed) = 0;
+  // Training episodes of one update (what ask() returns).
+  virtual int episodes() const = 0;
+  // Whether tell() reads the trajectories (states, actions, rewards) or only each episode's
+  // length and return; without, the batch is rolled out without recording it.
+  virtual bool needs_trajectories() const = 0;
+  // The episodes of the next update; `source` gives their start states and streams.
+  virtual std::vector<EpisodeSpec> ask(const EpisodeSource& source) = 0;
+  // The outcomes of ask()'s episodes, in order (recorded when needs_trajectories()). Returns
+  // false when the method's state or parameters became non-finite.
+  virtual bool tell(std::span<const EpisodeSpec> specs, std::span<const Trajectory> batch) = 0;
+  // The current parameters: gains, and sigma when the policy learns it.
+  virtual const Vec& current() const = 0;
+};
+
+class Estimator;
+class Updater;
+
+// The paper's methods: a gradient estimator and an update rule. ask() is the estimator's
+// design at the current parameters, tell() its estimate followed by the update (skipped for a
+// non-finite gradient, which also ends the repeat), then a learned sigma is kept at or above
+// sigma_min.
+std::unique_ptr<Method> make_gradient_method(std::unique_ptr<Estimator> estimator, std::unique_ptr<Updater> updater,
+                                             const ParamLayout& layout, double sigma_min);
+
+}  // namespace pgbench

@@ -1,0 +1,87 @@
+#pragma once
+// The one table of components: plants, gradient estimators and update rules. Each row carries
+// everything specific to its component: its name, a one-line description, its factory, its
+// defaults that depend on it (gd's learning rate for an estimator), the training episodes of
+// one update, and its own validation. Nothing registers itself; resolve(), validate(), the help
+// texts, `pgbench list`, docs/presets.md and the tests read these tables, so adding a component
+// is a file, a row here, a test and a preset (docs/extending.md).
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "config/config.hpp"
+#include "config/load.hpp"
+#include "estimators/estimator.hpp"
+#include "methods/method.hpp"
+#include "plant/plant.hpp"
+#include "policy/linear_policy.hpp"
+#include "updaters/updater.hpp"
+
+namespace pgbench {
+
+struct PlantEntry {
+  const char* name;
+  const char* description;
+  std::unique_ptr<Plant> (*make)(const Config&);
+  // The plant's cross-field checks (ConfigError naming the field); nullptr: none.
+  void (*validate)(const Config&);
+};
+struct EstimatorEntry {
+  const char* name;
+  const char* description;
+  double default_lr;  // gd's learning rate when updater.lr is null (the paper's rate)
+  bool stochastic;    // uses the Gaussian policy (and can learn sigma)
+  std::unique_ptr<Estimator> (*make)(const Config&, const ParamLayout&);
+  // Training episodes of one estimate.
+  int (*episodes)(const Config&, const ParamLayout&);
+  // What sets that number, for messages, e.g. "/protocol/episodes_per_update (10)".
+  std::string (*episodes_key)(const Config&, const ParamLayout&);
+  // The estimator's own checks; nullptr: none.
+  void (*validate)(const Config&, const ParamLayout&);
+};
+struct UpdaterEntry {
+  const char* name;
+  const char* description;
+  bool uses_lr;  // whether updater.lr applies
+  std::unique_ptr<Updater> (*make)(const Config&, const ParamLayout&);
+  void (*validate)(const Config&);  // nullptr: none
+};
+
+std::span<const PlantEntry> plant_table();
+std::span<const EstimatorEntry> estimator_table();
+std::span<const UpdaterEntry> updater_table();
+
+// Look-ups by name; an unknown name throws ConfigError naming the field, with "did you mean".
+const PlantEntry& find_plant(const std::string& name);
+const EstimatorEntry& find_estimator(const std::string& name);
+const UpdaterEntry& find_updater(const std::string& name);
+
+// The names of a table, and "a, b or c" for help texts.
+std::vector<std::string> plant_names();
+std::vector<std::string> estimator_names();
+std::vector<std::string> updater_names();
+ComponentNames component_names();
+std::string names_or(const std::vector<std::string>& names);
+
+std::unique_ptr<Plant> make_plant(const Config& cfg);
+// The policy's parameter layout on this plant: its dimensions, and sigma when it is learned
+// (policy.learn_sigma with a stochastic estimator).
+ParamLayout param_layout(const Config& cfg, const Plant& plant);
+// The configured method: for an estimator name, the estimator and the updater as one
+// GradientMethod.
+std::unique_ptr<Method> make_method(const Config& cfg, const ParamLayout& layout);
+std::unique_ptr<Estimator> make_estimator(const Config& cfg, const ParamLayout& layout);
+// Training episodes of one update of the configured method.
+int episodes_per_update(const Config& cfg, const ParamLayout& layout);
+
+// Fills fields whose default depends on the components (updater.lr from the estimator's row).
+void resolve(Config& cfg);
+// Every check: the fields (validate_fields), the component names, each component's own rules,
+// the initial controllers' sizes against the plant, and the protocol. Throws ConfigError.
+void validate(Config& cfg, Use use = Use::kLearning);
+
+// docs/presets.md: every key, with the registered names.
+std::string config_reference_markdown();
+
+}  // namespace pgbench

@@ -1,0 +1,48 @@
+#pragma once
+// Runs a batch of episodes of the linear policy on a plant, in lockstep; the plant judges each
+// step's reward and end. Each episode has its own gains, exploration sigma, start state and two
+// random streams (exploration, plant noise), so a batch's result depends only on its specs,
+// never on the order or thread it runs on.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "plant/plant.hpp"
+#include "policy/linear_policy.hpp"
+
+namespace pgbench {
+
+struct EpisodeSpec {
+  Vec gains;                      // K, row-major (ParamLayout), action_dim x state_dim entries
+  double sigma = 0.0;             // action units; 0: deterministic policy
+  State start;                    // x_0, state_dim entries
+  std::uint64_t policy_seed = 0;  // exploration stream
+  std::uint64_t plant_seed = 0;   // plant-noise stream
+};
+
+struct Trajectory {
+  int length = 0;  // steps taken: N, or t + 1 when the plant ended the episode at step t
+  bool failed = false;
+  double ret = 0.0;  // sum of rewards (the paper's cumulated cost, <= 0)
+  // recorded only when requested, flat: state t at states[t * state_dim], action t at
+  // actions[t * action_dim]
+  std::size_t state_dim = 0, action_dim = 0;
+  std::vector<double> states;   // length + 1 states; state 0 is the start
+  std::vector<double> actions;  // sampled, unapplied u_t
+  std::vector<double> forces;   // the applied action of step t (the cart-pole's force)
+  std::vector<double> rewards;  // r_t, the plant's reward of step t
+  const double* state(std::size_t t) const { return states.data() + t * state_dim; }
+  const double* action(std::size_t t) const { return actions.data() + t * action_dim; }
+  const double* applied(std::size_t t) const { return forces.data() + t * action_dim; }
+};
+
+// Runs every spec for up to `steps` steps. `out` is resized to specs.size(). With record=false
+// only length, failed and ret are filled (the fast path for evaluations).
+void rollout(const Plant& plant, std::span<const EpisodeSpec> specs, int steps, bool record,
+             std::vector<Trajectory>& out);
+
+// Episode-steps taken by every rollout of this process so far, on all threads (one atomic add
+// per rollout): the unit of the figures in docs/performance.md. Never reset.
+std::uint64_t plant_steps_taken();
+
+}  // namespace pgbench

@@ -1,0 +1,179 @@
+// Sweep files: a base preset, named experiments and axes, expanded into the experiment list.
+#include <algorithm>
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "core/input.hpp"
+#include "io/jobfile.hpp"
+#include "registry/registry.hpp"
+#include "sweep/sweep.hpp"
+
+namespace pgbench {
+namespace fs = std::filesystem;
+
+namespace {
+
+// JSON value -> the text that would follow `--set key=`
+std::string value_text(const Json& v) { return v.is_string() ? v.get<std::string>() : compact_json(v); }
+
+// "updater.lr" (or "/updater/lr") and "0.01" -> "updater.lr=0.01"
+std::string axis_label(const std::string& key, const std::string& value) {
+  std::string k = key[0] == '/' ? key.substr(1) : key;
+  std::replace(k.begin(), k.end(), '/', '.');
+  return k + "=" + value;
+}
+
+struct Definition {
+  std::string name;
+  std::vector<Json> presets;      // applied in order (objects)
+  std::vector<std::string> sets;  // key=value
+};
+
+}  // namespace
+
+void split_sets(const std::vector<std::string>& sets, std::vector<std::string>& plain, std::vector<SweepAxis>& axes) {
+  for (const auto& s : sets) {
+    const auto eq = s.find('=');
+    const std::string value = eq == std::string::npos ? "" : s.substr(eq + 1);
+    if (eq == std::string::npos || value.find(',') == std::string::npos || value[0] == '[' || value[0] == '{') {
+      plain.push_back(s);
+      continue;
+    }
+    SweepAxis a{s.substr(0, eq), {}};
+    std::size_t start = 0;
+    while (true) {
+      const auto comma = value.find(',', start);
+      a.values.push_back(value.substr(start, comma - start));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    axes.push_back(a);
+  }
+}
+
+std::vector<SweepExperiment> expand_sweep(const std::string& sweep_path, const std::string& base_preset,
+                                          const std::vector<std::string>& sets, const std::vector<SweepAxis>& cli_axes,
+                                          const std::function<void(Config&)>& apply_flags) {
+  std::vector<Definition> defs;
+  std::vector<SweepAxis> axes;
+  std::vector<Json> base;
+  std::vector<std::string> common_sets;
+  if (!base_preset.empty()) base.push_back(read_json_file(base_preset));
+
+  if (!sweep_path.empty()) {
+    const Json j = read_json_file(sweep_path);
+    const std::filesystem::path dir = std::filesystem::path(sweep_path).parent_path();
+    auto fail = [&](const std::string& ptr, const std::string& msg) {
+      throw ConfigError(sweep_path + ": " + ptr + ": " + msg);
+    };
+    auto load_preset = [&](const Json& v, const std::string& ptr) -> Json {
+      if (v.is_object()) return v;
+      if (!v.is_string()) fail(ptr, "expected a preset file name or an inline preset object");
+      return read_json_file((dir / v.get<std::string>()).string());
+    };
+    auto read_sets = [&](const Json& v, const std::string& ptr, std::vector<std::string>& out) {
+      if (!v.is_object()) fail(ptr, "expected an object of key: value overrides");
+      for (auto it = v.begin(); it != v.end(); ++it) out.push_back(it.key() + "=" + value_text(it.value()));
+    };
+    if (!j.is_object()) fail("", "the top level must be a JSON object");
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      const std::string& k = it.key();
+      if (k == "description") continue;
+      if (k == "base") {
+        base.push_back(load_preset(it.value(), "/base"));
+      } else if (k == "set") {
+        read_sets(it.value(), "/set", common_sets);
+      } else if (k == "experiments") {
+        if (!it.value().is_array()) fail("/experiments", "expected an array");
+        for (std::size_t i = 0; i < it.value().size(); ++i) {
+          const Json& e = it.value()[i];
+          const std::string ptr = "/experiments/" + std::to_string(i);
+          if (!e.is_object()) fail(ptr, "expected an object with name, preset and/or set");
+          Definition d;
+          for (auto f = e.begin(); f != e.end(); ++f) {
+            if (f.key() == "name") {
+              if (!f.value().is_string() || f.value().get<std::string>().empty())
+                fail(ptr + "/name", "expected a non-empty string");
+              d.name = f.value().get<std::string>();
+            } else if (f.key() == "preset") {
+              d.presets.push_back(load_preset(f.value(), ptr + "/preset"));
+            } else if (f.key() == "set") {
+              read_sets(f.value(), ptr + "/set", d.sets);
+            } else if (f.key() != "description") {
+              const std::string hint = did_you_mean(f.key(), {"name", "preset", "set", "description"});
+              fail(ptr + "/" + f.key(), "unknown key" + (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
+            }
+          }
+          if (d.name.empty()) fail(ptr + "/name", "every experiment needs a name");
+          defs.push_back(d);
+        }
+      } else if (k == "axes") {
+        if (!it.value().is_object()) fail("/axes", "expected an object of key: [values]");
+        for (auto a = it.value().begin(); a != it.value().end(); ++a) {
+          if (!a.value().is_array() || a.value().empty())
+            fail("/axes/" + a.key(), "expected a non-empty array of values");
+          SweepAxis ax{a.key(), {}};
+          for (const auto& v : a.value()) ax.values.push_back(value_text(v));
+          axes.push_back(ax);
+        }
+      } else {
+        const std::string hint = did_you_mean(k, {"base", "set", "experiments", "axes", "description"});
+        fail("/" + k, "unknown key" + (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
+      }
+    }
+  }
+  if (defs.empty()) defs.push_back(Definition{"run", {}, {}});
+  axes.insert(axes.end(), cli_axes.begin(), cli_axes.end());
+
+  std::vector<SweepExperiment> out;
+  for (const auto& d : defs) {
+    // cartesian product of the axes, the first axis varying slowest
+    std::vector<std::size_t> idx(axes.size(), 0);
+    while (true) {
+      std::string name = d.name;
+      Config cfg;
+      for (const auto& b : base) apply_json(b, cfg, sweep_path.empty() ? base_preset : sweep_path + " (base)");
+      for (const auto& p : d.presets) apply_json(p, cfg, sweep_path + " (" + d.name + ")");
+      for (const auto& s : common_sets) apply_set(s, cfg);
+      for (const auto& s : d.sets) apply_set(s, cfg);
+      for (std::size_t a = 0; a < axes.size(); ++a) {
+        apply_set(axes[a].key + "=" + axes[a].values[idx[a]], cfg);
+        name += "_" + axis_label(axes[a].key, axes[a].values[idx[a]]);
+      }
+      for (const auto& s : sets) apply_set(s, cfg);
+      if (apply_flags) apply_flags(cfg);
+      resolve(cfg);
+      try {
+        validate(cfg);
+      } catch (const ConfigError& e) {
+        throw ConfigError("experiment " + name + ": " + e.what());
+      }
+      for (const auto& prev : out)
+        if (prev.name == name) throw ConfigError("experiment name " + name + " is used twice");
+      out.push_back({name, cfg});
+      // next combination
+      std::size_t a = axes.size();
+      while (a > 0) {
+        --a;
+        if (++idx[a] < axes[a].values.size()) break;
+        idx[a] = 0;
+        if (a == 0) {
+          a = axes.size() + 1;
+          break;
+        }
+      }
+      if (axes.empty() || a == axes.size() + 1) break;
+    }
+  }
+  return out;
+}
+
+void check_experiment_names(const std::vector<SweepExperiment>& experiments) {
+  for (const auto& e : experiments)
+    if (e.name.find('/') != std::string::npos || e.name.size() > 200 || e.name == "." || e.name == ".." ||
+        e.name == "jobs" || is_temporary_name(e.name))
+      throw ConfigError("experiment name \"" + e.name +
+                        "\" cannot be a file name (no '/', not \".\", \"..\" or \"jobs\", at most 200 bytes)");
+}
+
+}  // namespace pgbench

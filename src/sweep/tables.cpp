@@ -1,0 +1,91 @@
+// A sweep's outputs: per-experiment result files, index.json and the summary tables.
+#include <cstdio>
+#include <filesystem>
+
+#include "io/output.hpp"
+#include "io/results.hpp"
+#include "sweep/sweep.hpp"
+
+namespace pgbench {
+namespace fs = std::filesystem;
+
+void write_sweep_outputs(const fs::path& dir, const SweepManifest& m, const std::vector<TrainOutput>& out,
+                         const RunContext& ctx) {
+  check_writable((dir / "index.json").string());
+  for (const auto& e : m.experiments) check_writable((dir / (e.name + ".json")).string());
+  Json index;
+  index["context"] = context_json(ctx);
+  index["sweep"] = m.sweep;
+  Json list = Json::array();
+  for (std::size_t i = 0; i < m.experiments.size(); ++i) {
+    const std::string file = m.experiments[i].name + ".json";
+    write_output((dir / file).string(), dump_json(train_result_json(m.experiments[i].config, out[i], ctx)));
+    Json e;
+    e["name"] = m.experiments[i].name;
+    e["file"] = file;
+    e["method"] = m.experiments[i].config.estimator.method;
+    e["updater"] = m.experiments[i].config.updater.name;
+    e["summary"] = summary_json(out[i].summary);
+    list.push_back(e);
+  }
+  index["experiments"] = list;
+  write_output((dir / "summary.csv").string(), sweep_summary_csv(m.experiments, out));
+  write_output((dir / "summary.md").string(), sweep_summary_markdown(m.experiments, out));
+  write_output((dir / "index.json").string(), dump_json(index));
+}
+
+namespace {
+std::string opt(const std::optional<int>& v) { return v ? std::to_string(*v) : ""; }
+std::string fixed1(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", x);
+  return buf;
+}
+int diverged_count(const TrainOutput& o) {
+  int n = 0;
+  for (const auto& r : o.runs) n += r.diverged ? 1 : 0;
+  return n;
+}
+// a CSV field, quoted when it holds a comma or a quote (names from array-valued axes)
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return q + "\"";
+}
+std::string lr_text(const Config& c) { return c.updater.name == "gd" ? format_double(c.updater.lr.value_or(0.0)) : ""; }
+}  // namespace
+
+std::string sweep_summary_csv(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out) {
+  std::string s =
+      "name,method,updater,lr,repeats,episodes,initial,episodes_to_120,episodes_to_80,best,best_episode,final,"
+      "diverged\n";
+  for (std::size_t i = 0; i < ex.size(); ++i) {
+    const Config& c = ex[i].config;
+    const CurveSummary& m = out[i].summary;
+    s += csv_field(ex[i].name) + "," + c.estimator.method + "," + c.updater.name + "," + lr_text(c) + "," +
+         std::to_string(c.protocol.repeats) + "," + std::to_string(c.protocol.episodes) + "," +
+         format_double(m.initial) + "," + opt(m.to_120) + "," + opt(m.to_80) + "," + format_double(m.best) + "," +
+         std::to_string(m.best_episode) + "," + format_double(out[i].curve.back().mean) + "," +
+         std::to_string(diverged_count(out[i])) + "\n";
+  }
+  return s;
+}
+
+std::string sweep_summary_markdown(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out) {
+  std::string s =
+      "| experiment | method | updater | lr | initial | > -120 | > -80 | best | final | diverged |\n"
+      "|---|---|---|---|---:|---:|---:|---:|---:|---:|\n";
+  for (std::size_t i = 0; i < ex.size(); ++i) {
+    const Config& c = ex[i].config;
+    const CurveSummary& m = out[i].summary;
+    s += "| " + ex[i].name + " | " + c.estimator.method + " | " + c.updater.name + " | " + lr_text(c) + " | " +
+         fixed1(m.initial) + " | " + (m.to_120 ? std::to_string(*m.to_120) : "-") + " | " +
+         (m.to_80 ? std::to_string(*m.to_80) : "-") + " | " + fixed1(m.best) + " | " +
+         fixed1(out[i].curve.back().mean) + " | " + std::to_string(diverged_count(out[i])) + "/" +
+         std::to_string(c.protocol.repeats) + " |\n";
+  }
+  return s;
+}
+
+}  // namespace pgbench
