@@ -93,12 +93,13 @@ PGBENCH_SIMD_CLONES void policy_lanes(std::size_t n, std::size_t cap, std::size_
     for (std::size_t i = 0; i < n; ++i) u[i] = u[i] + g[j * cap + i] * x[j * cap + i];
 }
 
-}  // namespace
-
-void rollout(const Plant& plant, std::span<const EpisodeSpec> specs, int steps, bool record,
-             std::vector<Trajectory>& out) {
+// The rollout for a plant of D states and M actions, known at compile time for the common
+// shapes (every inner loop then unrolls), or at run time when D = M = 0.
+template <std::size_t D, std::size_t M>
+void rollout_impl(const Plant& plant, std::span<const EpisodeSpec> specs, int steps, bool record,
+                  std::vector<Trajectory>& out) {
   const std::size_t n = specs.size();
-  const std::size_t dim = plant.spec().state_dim(), m = plant.spec().action_dim();
+  const std::size_t dim = D > 0 ? D : plant.spec().state_dim(), m = M > 0 ? M : plant.spec().action_dim();
   out.assign(n, Trajectory{});
   Lanes l(n, dim, m);
   bool stochastic = false;
@@ -197,6 +198,15 @@ void rollout(const Plant& plant, std::span<const EpisodeSpec> specs, int steps, 
     tr.rewards.resize(len);
   }
   g_plant_steps.fetch_add(taken, std::memory_order_relaxed);
+}
+
+}  // namespace
+
+void rollout(const Plant& plant, std::span<const EpisodeSpec> specs, int steps, bool record,
+             std::vector<Trajectory>& out) {
+  const std::size_t dim = plant.spec().state_dim(), m = plant.spec().action_dim();
+  if (dim == 4 && m == 1) return rollout_impl<4, 1>(plant, specs, steps, record, out);
+  rollout_impl<0, 0>(plant, specs, steps, record, out);
 }
 
 std::uint64_t plant_steps_taken() { return g_plant_steps.load(std::memory_order_relaxed); }
