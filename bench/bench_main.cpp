@@ -75,10 +75,11 @@ int main(int argc, char** argv) {
   if (sets.empty()) sets = {"protocol.repeats=4", "protocol.episodes=2000"};
   spdlog::set_level(spdlog::level::warn);  // no per-experiment log lines from the sweeps
   const double min_s = quick ? 0.05 : 0.2;
-  Config cfg;
-  PlantConfig scalar_cfg = cfg.plant;
+  const CartPoleConfig plant_cfg;
+  CartPoleConfig scalar_cfg = plant_cfg;
   scalar_cfg.kernel = "scalar";
-  const CartPole batched(cfg.plant, cfg.protocol.start), scalar(scalar_cfg, cfg.protocol.start);
+  const CartPole batched(plant_cfg), scalar(scalar_cfg);
+  const Config cfg;
   const Vec gains = (Vec(4) << 30.61, 7.77, 0.45, 1.72).finished();
   const TestSet test = make_test_set(cfg.protocol, batched, 0);
   std::printf("episode-steps per second, per core (one thread); best of 5 alternating rounds\n");
@@ -112,7 +113,7 @@ int main(int argc, char** argv) {
             if (t % kc.restart_every == 0) s = s0;
             for (std::size_t i = 0; i < lanes; ++i) {
               const CartPoleState y = cart_pole_interval(
-                  cfg.plant, CartPoleState{s.comp(0)[i], s.comp(1)[i], s.comp(2)[i], s.comp(3)[i]}, force[i]);
+                  plant_cfg, CartPoleState{s.comp(0)[i], s.comp(1)[i], s.comp(2)[i], s.comp(3)[i]}, force[i]);
               for (std::size_t k = 0; k < 4; ++k) s.comp(k)[i] = y[k];
             }
             sink += s.comp(0)[0];
@@ -122,7 +123,7 @@ int main(int argc, char** argv) {
           BatchState s = s0;
           for (int t = 0; t < steps; ++t) {
             if (t % kc.restart_every == 0) s = s0;
-            cart_pole_step_lanes(cfg.plant, lanes, s.comp(0), s.comp(1), s.comp(2), s.comp(3), force.data());
+            cart_pole_step_lanes(plant_cfg, lanes, s.comp(0), s.comp(1), s.comp(2), s.comp(3), force.data());
             sink += s.comp(0)[0];
           }
         },

@@ -10,21 +10,21 @@
 #include <utility>
 #include <vector>
 
-#include "config/config.hpp"
 #include "core/rng.hpp"
 #include "experiment/evaluate.hpp"
 #include "experiment/learn.hpp"
 #include "experiment/setup.hpp"
 #include "plant/cart_pole.hpp"
 #include "plant/sincos.hpp"
+#include "registry/config.hpp"
 #include "registry/registry.hpp"
 #include "rollout/rollout.hpp"
 
 using pgbench::BatchState;
 using pgbench::CartPole;
+using pgbench::CartPoleConfig;
 using pgbench::Config;
 using pgbench::EpisodeSpec;
-using pgbench::PlantConfig;
 using pgbench::StartConfig;
 using pgbench::Trajectory;
 // the cart-pole's own fixed-size state, as its scalar functions take it
@@ -40,7 +40,7 @@ double ulps(double a, double b) {
   return std::abs(a - b) / ulp;
 }
 
-PlantConfig scalar_config(PlantConfig p = {}) {
+CartPoleConfig scalar_config(CartPoleConfig p = {}) {
   p.kernel = "scalar";
   return p;
 }
@@ -49,7 +49,7 @@ PlantConfig scalar_config(PlantConfig p = {}) {
 State at(const double* x) { return {x[0], x[1], x[2], x[3]}; }
 
 // One interval of the batched kernel for lanes [0, xs.size()).
-std::vector<State> kernel_step(const PlantConfig& p, const std::vector<State>& xs, const std::vector<double>& f) {
+std::vector<State> kernel_step(const CartPoleConfig& p, const std::vector<State>& xs, const std::vector<double>& f) {
   BatchState s(4, xs.size());
   for (std::size_t i = 0; i < xs.size(); ++i) s.set(i, xs[i].data());
   pgbench::cart_pole_step_lanes(p, xs.size(), s.comp(0), s.comp(1), s.comp(2), s.comp(3), f.data());
@@ -119,7 +119,7 @@ TEST_CASE("batch: sincos_small is bit for bit sincos_poly on |x| <= kSinCosSmall
 }
 
 TEST_CASE("batch: one kernel interval agrees with cart_pole_interval to a few ulp", "[batch]") {
-  PlantConfig p;
+  CartPoleConfig p;
   p.rk4_substeps = GENERATE(1, 3);
   pgbench::Rng rng(11);
   const std::size_t n = 203;  // several chunks and a ragged end
@@ -137,7 +137,7 @@ TEST_CASE("batch: one kernel interval agrees with cart_pole_interval to a few ul
 }
 
 TEST_CASE("batch: a lane's result depends on nothing but its own inputs", "[batch]") {
-  const PlantConfig p;
+  const CartPoleConfig p;
   pgbench::Rng rng(3);
   std::vector<State> xs(37);
   std::vector<double> f(37);
@@ -171,9 +171,10 @@ TEST_CASE("batch: batched and scalar rollouts agree on trajectories and exactly 
   const bool uniform = GENERATE(false, true);
   if (uniform) {
     cfg.init.kind = "uniform";
-    cfg.plant.clip_force = false;
+    cfg.plant_params<pgbench::CartPoleConfig>().clip_force = false;
   }
-  const CartPole batched(cfg.plant, cfg.protocol.start), scalar(scalar_config(cfg.plant), cfg.protocol.start);
+  const CartPole batched(cfg.plant_params<pgbench::CartPoleConfig>()),
+      scalar(scalar_config(cfg.plant_params<pgbench::CartPoleConfig>()));
   const pgbench::ParamLayout layout = pgbench::param_layout(cfg, batched);
   double worst = 0.0;
   int episodes = 0;
@@ -211,8 +212,9 @@ TEST_CASE("batch: batched and scalar rollouts agree on trajectories and exactly 
 
 TEST_CASE("batch: the noisy plant draws the same noise on either kernel", "[batch]") {
   Config cfg;
-  cfg.plant.noise_level = 0.05;
-  const CartPole batched(cfg.plant, cfg.protocol.start), scalar(scalar_config(cfg.plant), cfg.protocol.start);
+  cfg.plant_params<pgbench::CartPoleConfig>().noise_level = 0.05;
+  const CartPole batched(cfg.plant_params<pgbench::CartPoleConfig>()),
+      scalar(scalar_config(cfg.plant_params<pgbench::CartPoleConfig>()));
   const pgbench::TestSet test = pgbench::make_test_set(cfg.protocol, batched, 0);
   std::vector<EpisodeSpec> specs(test.starts.size());
   for (std::size_t i = 0; i < specs.size(); ++i) {

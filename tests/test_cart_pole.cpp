@@ -8,14 +8,14 @@
 #include <limits>
 #include <vector>
 
-#include "config/config.hpp"
 #include "core/rng.hpp"
 #include "plant/cart_pole.hpp"
 #include "plant/plant.hpp"
+#include "registry/config.hpp"
 
 using pgbench::BatchState;
 using pgbench::CartPole;
-using pgbench::PlantConfig;
+using pgbench::CartPoleConfig;
 using pgbench::Region;
 using pgbench::StartConfig;
 // the cart-pole's own fixed-size state, as its scalar functions take it
@@ -24,8 +24,8 @@ using State = pgbench::CartPoleState;
 namespace {
 
 // A plant with none of the paper's values, so that swapped parameters show up.
-PlantConfig odd_plant() {
-  PlantConfig p;
+CartPoleConfig odd_plant() {
+  CartPoleConfig p;
   p.mass_cart = 2.0;
   p.mass_pole = 0.5;
   p.half_length = 0.8;
@@ -55,7 +55,7 @@ double max_abs_diff(const State& a, const State& b) {
 }
 
 // Integrates with `steps` RK4 steps of length T / steps under a constant force.
-State integrate(const PlantConfig& p, State x, double f, double T, int steps) {
+State integrate(const CartPoleConfig& p, State x, double f, double T, int steps) {
   const double h = T / steps;
   for (int k = 0; k < steps; ++k) x = pgbench::cart_pole_rk4(p, x, f, h);
   return x;
@@ -68,7 +68,7 @@ State integrate(const PlantConfig& p, State x, double f, double T, int steps) {
 struct Linear {
   std::array<std::array<double, 4>, 4> A{};
   std::array<double, 4> B{};
-  explicit Linear(const PlantConfig& p) {
+  explicit Linear(const CartPoleConfig& p) {
     const double m = p.mass_cart + p.mass_pole;
     const double D = p.half_length * (4.0 / 3.0 * m - p.mass_pole);
     A[0][1] = 1.0;
@@ -92,7 +92,7 @@ struct Linear {
 // mass at (x + l sin th, l cos th), inertia about it mp l^2 / 3), solved as a 2x2 system:
 //   (mc + mp) ddx + mp l cos(th) ddth = F + mp l sin(th) omega^2
 //   cos(th) ddx + 4/3 l ddth          = g sin(th)
-State lagrange_derivative(const PlantConfig& p, const State& x, double f) {
+State lagrange_derivative(const CartPoleConfig& p, const State& x, double f) {
   const double s = std::sin(x[0]), c = std::cos(x[0]);
   const double m = p.mass_cart + p.mass_pole, l = p.half_length;
   const double a11 = m, a12 = p.mass_pole * l * c, a21 = c, a22 = 4.0 / 3.0 * l;
@@ -103,14 +103,14 @@ State lagrange_derivative(const PlantConfig& p, const State& x, double f) {
   return {x[1], ddth, x[3], ddx};
 }
 
-double momentum(const PlantConfig& p, const State& x) {
+double momentum(const CartPoleConfig& p, const State& x) {
   return (p.mass_cart + p.mass_pole) * x[3] + p.mass_pole * p.half_length * std::cos(x[0]) * x[1];
 }
 
 }  // namespace
 
 TEST_CASE("cart_pole: derivative matches the analytic linearisation at upright", "[cart_pole]") {
-  for (const PlantConfig& p : {PlantConfig{}, odd_plant()}) {
+  for (const CartPoleConfig& p : {CartPoleConfig{}, odd_plant()}) {
     const Linear lin(p);
     // each column of A and B on its own
     const double eps = 1e-6;
@@ -147,7 +147,7 @@ TEST_CASE("cart_pole: derivative matches the analytic linearisation at upright",
     }
   }
   // the paper's plant, numerically: ddth = 15.79 th - 1.463 F, ddx = 0.9756 F - 0.7179 th
-  const Linear lin(PlantConfig{});
+  const Linear lin(CartPoleConfig{});
   CHECK(lin.A[1][0] == Approx(9.81 * 1.1 / (0.5 * (4.0 / 3.0 * 1.1 - 0.1))));
   CHECK(lin.A[1][0] == Approx(15.7903).epsilon(1e-4));
   CHECK(lin.B[1] == Approx(-1.46341).epsilon(1e-4));
@@ -155,7 +155,7 @@ TEST_CASE("cart_pole: derivative matches the analytic linearisation at upright",
 
 TEST_CASE("cart_pole: derivative equals the Euler-Lagrange equations at large states", "[cart_pole]") {
   pgbench::Rng r(12);
-  for (const PlantConfig& p : {PlantConfig{}, odd_plant()}) {
+  for (const CartPoleConfig& p : {CartPoleConfig{}, odd_plant()}) {
     for (int trial = 0; trial < 200; ++trial) {
       const State x{r.uniform(-3.0, 3.0), r.uniform(-8.0, 8.0), r.uniform(-2.0, 2.0), r.uniform(-5.0, 5.0)};
       const double f = r.uniform(-20.0, 20.0);
@@ -170,7 +170,7 @@ TEST_CASE("cart_pole: derivative equals the Euler-Lagrange equations at large st
 }
 
 TEST_CASE("cart_pole: positive force gives negative angular and positive cart acceleration", "[cart_pole]") {
-  const PlantConfig p;
+  const CartPoleConfig p;
   const State d = pgbench::cart_pole_derivative(p, State{}, 1.0);
   CHECK(d[1] < 0.0);
   CHECK(d[3] > 0.0);
@@ -196,7 +196,7 @@ TEST_CASE("cart_pole: positive force gives negative angular and positive cart ac
 }
 
 TEST_CASE("cart_pole: unforced motion conserves energy and horizontal momentum", "[cart_pole]") {
-  PlantConfig p;
+  CartPoleConfig p;
   p.rk4_substeps = 10;
   State x{0.3, 0.0, 0.0, 0.0};
   const double e0 = pgbench::cart_pole_energy(p, x);
@@ -215,7 +215,7 @@ TEST_CASE("cart_pole: unforced motion conserves energy and horizontal momentum",
 }
 
 TEST_CASE("cart_pole: under a constant force the energy grows by the work F dx", "[cart_pole]") {
-  PlantConfig p;
+  CartPoleConfig p;
   p.rk4_substeps = 10;
   const double f = 4.0;
   State x{0.2, -0.5, 0.1, 0.3};
@@ -228,7 +228,7 @@ TEST_CASE("cart_pole: under a constant force the energy grows by the work F dx",
 }
 
 TEST_CASE("cart_pole: RK4 converges with fourth order", "[cart_pole]") {
-  const PlantConfig p = odd_plant();
+  const CartPoleConfig p = odd_plant();
   const State x0{0.3, 0.5, 0.1, -0.2};
   const double f = 3.0, T = 1.0;
   const State ref = integrate(p, x0, f, T, 5120);
@@ -245,7 +245,7 @@ TEST_CASE("cart_pole: RK4 converges with fourth order", "[cart_pole]") {
 }
 
 TEST_CASE("cart_pole: one interval is rk4_substeps RK4 steps of dt / rk4_substeps", "[cart_pole]") {
-  PlantConfig p;
+  CartPoleConfig p;
   const State x{0.1, -0.2, 0.3, 0.4};
   CHECK(pgbench::cart_pole_interval(p, x, 2.0) == pgbench::cart_pole_rk4(p, x, 2.0, 0.02));
   p.rk4_substeps = 4;
@@ -262,7 +262,7 @@ TEST_CASE("cart_pole: one interval is rk4_substeps RK4 steps of dt / rk4_substep
 }
 
 TEST_CASE("cart_pole: judge_lanes (vectorised) judges every lane as judge does", "[cart_pole]") {
-  const CartPole plant{PlantConfig{}, StartConfig{}};
+  const CartPole plant{CartPoleConfig{}};
   const double up = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
   const std::vector<double> values = {0.0,
                                       -0.0,
@@ -295,7 +295,7 @@ TEST_CASE("cart_pole: judge_lanes (vectorised) judges every lane as judge does",
 }
 
 TEST_CASE("cart_pole: judge boundaries of failure and target", "[cart_pole]") {
-  const CartPole plant{PlantConfig{}, StartConfig{}};
+  const CartPole plant{CartPoleConfig{}};
   const double up = std::numeric_limits<double>::infinity();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const auto judge = [&](double a, double q) { return plant.judge(State{a, 0.0, q, 0.0}); };
@@ -331,12 +331,12 @@ TEST_CASE("cart_pole: judge boundaries of failure and target", "[cart_pole]") {
   CHECK(judge(0.0, -up) == Region::kFailed);
 
   // the thresholds come from the config
-  PlantConfig q;
+  CartPoleConfig q;
   q.fail_angle = 0.3;
   q.fail_position = 1.0;
   q.target_angle = 0.1;
   q.target_position = 0.2;
-  const CartPole other{q, StartConfig{}};
+  const CartPole other{q};
   CHECK(other.judge(State{0.31, 0.0, 0.0, 0.0}) == Region::kFailed);
   CHECK(other.judge(State{0.0, 0.0, 1.01, 0.0}) == Region::kFailed);
   CHECK(other.judge(State{0.1, 0.0, 0.2, 0.0}) == Region::kTarget);
@@ -344,8 +344,8 @@ TEST_CASE("cart_pole: judge boundaries of failure and target", "[cart_pole]") {
 }
 
 TEST_CASE("cart_pole: applied_force clips to the force limit unless disabled", "[cart_pole]") {
-  PlantConfig p;
-  const CartPole clipped{p, StartConfig{}};
+  CartPoleConfig p;
+  const CartPole clipped{p};
   CHECK(clipped.applied_force(3.3) == 3.3);
   CHECK(clipped.applied_force(-9.99) == -9.99);
   CHECK(clipped.applied_force(10.0) == 10.0);
@@ -354,11 +354,11 @@ TEST_CASE("cart_pole: applied_force clips to the force limit unless disabled", "
   CHECK(clipped.applied_force(0.0) == 0.0);
 
   p.force_limit = 2.5;
-  CHECK(CartPole{p, StartConfig{}}.applied_force(3.0) == 2.5);
-  CHECK(CartPole{p, StartConfig{}}.applied_force(-3.0) == -2.5);
+  CHECK(CartPole{p}.applied_force(3.0) == 2.5);
+  CHECK(CartPole{p}.applied_force(-3.0) == -2.5);
 
   p.clip_force = false;
-  const CartPole unbounded{p, StartConfig{}};
+  const CartPole unbounded{p};
   CHECK(unbounded.applied_force(15.0) == 15.0);
   CHECK(unbounded.applied_force(-1e6) == -1e6);
   CHECK(unbounded.applied_force(0.25) == 0.25);
@@ -380,9 +380,9 @@ TEST_CASE("cart_pole: step_reward values", "[cart_pole]") {
 }
 
 TEST_CASE("cart_pole: deterministic step equals cart_pole_interval", "[cart_pole]") {
-  PlantConfig p;
+  CartPoleConfig p;
   p.rk4_substeps = 3;
-  const CartPole plant{p, StartConfig{}};
+  const CartPole plant{p};
   CHECK_FALSE(plant.noisy());
   const std::size_t n = 5;
   // step_lanes steps the dense prefix [0, running) of the batch; the lanes behind it are not
@@ -413,7 +413,7 @@ TEST_CASE("cart_pole: deterministic step equals cart_pole_interval", "[cart_pole
   for (std::size_t i = 0; i < n; ++i) CHECK(noise[i].next_u64() == pgbench::Rng(i + 1).next_u64());
   // the scalar reference kernel is cart_pole_interval exactly
   p.kernel = "scalar";
-  const CartPole reference{p, StartConfig{}};
+  const CartPole reference{p};
   for (std::size_t i = 0; i < n; ++i) s.set(i, x0[i].data());
   reference.step_lanes(s, running, force.data(), noise.data(), 0, 200, buf.out());
   for (std::size_t i = 0; i < n; ++i)
@@ -421,9 +421,9 @@ TEST_CASE("cart_pole: deterministic step equals cart_pole_interval", "[cart_pole
 }
 
 TEST_CASE("cart_pole: plant noise has std noise_level * s_i per component", "[cart_pole]") {
-  PlantConfig p;
+  CartPoleConfig p;
   p.noise_level = 0.1;
-  const CartPole plant{p, StartConfig{}};
+  const CartPole plant{p};
   CHECK(plant.noisy());
   const std::size_t n = 20000;
   const State x0{0.05, -0.3, 0.4, 0.1};

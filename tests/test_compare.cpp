@@ -9,10 +9,10 @@
 #include <fstream>
 
 #include "compare/compare.hpp"
-#include "config/config.hpp"
 #include "config/load.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "registry/config.hpp"
 #include "registry/registry.hpp"
 #include "test_support.hpp"
 

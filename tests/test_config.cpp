@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "config/config.hpp"
 #include "config/load.hpp"
 #include "core/error.hpp"
+#include "registry/config.hpp"
 #include "registry/registry.hpp"
 
 using pgbench::Config;
@@ -80,35 +80,35 @@ void leaves(const Json& j, const std::string& path, std::vector<std::string>& ou
 // A config in which every field differs from its default.
 Config changed_config() {
   Config c;
-  c.plant.mass_cart = 1.5;
-  c.plant.mass_pole = 0.2;
-  c.plant.half_length = 0.6;
-  c.plant.gravity = 9.0;
-  c.plant.dt = 0.01;
-  c.plant.rk4_substeps = 4;
-  c.plant.kernel = "scalar";
-  c.plant.clip_force = false;
-  c.plant.force_limit = 12.0;
-  c.plant.fail_angle = 0.8;
-  c.plant.fail_position = 2.0;
-  c.plant.target_angle = 0.04;
-  c.plant.target_position = 0.06;
-  c.plant.noise_level = 0.1;
-  c.plant.noise_std_factors = {1.0, 1.5, 2.5, 3.0};
+  c.plant_params<pgbench::CartPoleConfig>().mass_cart = 1.5;
+  c.plant_params<pgbench::CartPoleConfig>().mass_pole = 0.2;
+  c.plant_params<pgbench::CartPoleConfig>().half_length = 0.6;
+  c.plant_params<pgbench::CartPoleConfig>().gravity = 9.0;
+  c.plant_params<pgbench::CartPoleConfig>().dt = 0.01;
+  c.plant_params<pgbench::CartPoleConfig>().rk4_substeps = 4;
+  c.plant_params<pgbench::CartPoleConfig>().kernel = "scalar";
+  c.plant_params<pgbench::CartPoleConfig>().clip_force = false;
+  c.plant_params<pgbench::CartPoleConfig>().force_limit = 12.0;
+  c.plant_params<pgbench::CartPoleConfig>().fail_angle = 0.8;
+  c.plant_params<pgbench::CartPoleConfig>().fail_position = 2.0;
+  c.plant_params<pgbench::CartPoleConfig>().target_angle = 0.04;
+  c.plant_params<pgbench::CartPoleConfig>().target_position = 0.06;
+  c.plant_params<pgbench::CartPoleConfig>().noise_level = 0.1;
+  c.plant_params<pgbench::CartPoleConfig>().noise_std_factors = {1.0, 1.5, 2.5, 3.0};
   c.policy.sigma = 0.5;
   c.policy.learn_sigma = true;
   c.policy.sigma_min = 0.1;
   c.estimator.method = "enac";
   c.estimator.scale = "sum";
-  c.estimator.fd.variant = "sequential";
-  c.estimator.fd.delta_max = 1.0;
-  c.estimator.fd.perturbations_per_parameter = 3;
-  c.estimator.fd.common_random_numbers = false;
-  c.estimator.vpg.baseline = "none";
-  c.estimator.enac.ridge = 1e-6;
+  c.section<pgbench::FdConfig>("fd").variant = "sequential";
+  c.section<pgbench::FdConfig>("fd").delta_max = 1.0;
+  c.section<pgbench::FdConfig>("fd").perturbations_per_parameter = 3;
+  c.section<pgbench::FdConfig>("fd").common_random_numbers = false;
+  c.section<pgbench::VpgConfig>("vpg").baseline = "none";
+  c.section<pgbench::EnacConfig>("enac").ridge = 1e-6;
   c.updater.name = "irprop+";
   c.updater.lr = 0.05;
-  c.updater.rprop = {0.4, 1.3, 0.2, 0.001, 4.0};
+  c.section<pgbench::RpropConfig>("rprop") = {0.4, 1.3, 0.2, 0.001, 4.0};
   c.init.kind = "uniform";
   c.init.low = {-1.0, -2.0, -3.0, -4.0};
   c.init.high = {1.0, 2.0, 3.0, 4.0};
@@ -123,8 +123,8 @@ Config changed_config() {
   c.protocol.test_steps = 250;
   c.protocol.repeats = 3;
   c.protocol.seed = 18446744073709551557ULL;  // above INT64_MAX
-  c.protocol.start.angle = 0.1;
-  c.protocol.start.position = 0.25;
+  c.plant_params<pgbench::CartPoleConfig>().start.angle = 0.1;
+  c.plant_params<pgbench::CartPoleConfig>().start.position = 0.25;
   return c;
 }
 
@@ -180,14 +180,14 @@ TEST_CASE("config: to_json and apply_json round-trip", "[config]") {
   {
     const Config c = from_json_text(R"({"plant": {"noise_level": 0.25}, "protocol": {"start": {"angle": 0.3}}})");
     Config expected;
-    expected.plant.noise_level = 0.25;
-    expected.protocol.start.angle = 0.3;
+    expected.plant_params<pgbench::CartPoleConfig>().noise_level = 0.25;
+    expected.plant_params<pgbench::CartPoleConfig>().start.angle = 0.3;
     CHECK(pgbench::to_json(c) == pgbench::to_json(expected));
   }
   // an integer-valued number is accepted for an int field; null clears an optional
   {
     const Config c = from_json_text(R"({"plant": {"rk4_substeps": 3.0}, "updater": {"lr": null}})");
-    CHECK(c.plant.rk4_substeps == 3);
+    CHECK(c.plant_params<pgbench::CartPoleConfig>().rk4_substeps == 3);
     CHECK_FALSE(c.updater.lr.has_value());
   }
   // the top level may carry "$schema" and "description"
@@ -199,8 +199,11 @@ TEST_CASE("config: apply_json rejects unknown keys with a suggestion", "[config]
   CHECK_THAT(e, Catch::Contains("/plant/mas_cart") && Catch::Contains("mass_cart") && Catch::Contains("unknown key"));
   CHECK_THAT(e, Catch::StartsWith("test: "));
   CHECK_THAT(apply_json_error(R"({"plnt": {}})"), Catch::Contains("/plnt") && Catch::Contains("\"plant\""));
+  CHECK_THAT(apply_json_error(R"({"plant": {"start": {"angel": 0.1}}})"),
+             Catch::Contains("/plant/start/angel") && Catch::Contains("angle"));
+  // at the deprecated place (/protocol/start), the key is named at its new one
   CHECK_THAT(apply_json_error(R"({"protocol": {"start": {"angel": 0.1}}})"),
-             Catch::Contains("/protocol/start/angel") && Catch::Contains("angle"));
+             Catch::Contains("/plant/start/angel") && Catch::Contains("angle"));
   // no suggestion for a key unlike every candidate
   const std::string far = apply_json_error(R"({"plant": {"completely_different_thing": 1}})");
   CHECK_THAT(far, Catch::Contains("/plant/completely_different_thing"));
@@ -237,7 +240,9 @@ TEST_CASE("config: a bad choice or component name is rejected with a suggestion"
   CHECK_THAT(e, Catch::Contains("/estimator/method") && Catch::Contains("\"enak\"") &&
                     Catch::Contains("did you mean \"enac\"") && Catch::Contains("fd, vpg, enac"));
   CHECK_THAT(json_then_validate_error(R"({"updater": {"name": "rprp"}})"), Catch::Contains("did you mean \"rprop\""));
-  CHECK_THAT(json_then_validate_error(R"({"plant": {"name": "acrobot"}})"), Catch::Contains("cartpole"));
+  // the plant's name is checked on loading: it says which keys /plant has
+  CHECK_THAT(apply_json_error(R"({"plant": {"name": "acrobot"}})"),
+             Catch::Contains("/plant/name") && Catch::Contains("\"acrobot\"") && Catch::Contains("cartpole"));
   // a fixed choice is rejected by apply_json itself
   CHECK_THAT(apply_json_error(R"({"estimator": {"fd": {"variant": "regresion"}}})"),
              Catch::Contains("/estimator/fd/variant") && Catch::Contains("did you mean \"regression\""));
@@ -260,18 +265,18 @@ TEST_CASE("config: parse_json_text reports line and column of a syntax error", "
 TEST_CASE("config: apply_set with dotted and pointer paths", "[config]") {
   Config c;
   pgbench::apply_set("plant.noise_level=0.1", c);
-  CHECK(c.plant.noise_level == 0.1);
+  CHECK(c.plant_params<pgbench::CartPoleConfig>().noise_level == 0.1);
   pgbench::apply_set("/plant/dt=0.01", c);
-  CHECK(c.plant.dt == 0.01);
+  CHECK(c.plant_params<pgbench::CartPoleConfig>().dt == 0.01);
   pgbench::apply_set("protocol.start.angle=0.15", c);
-  CHECK(c.protocol.start.angle == 0.15);
+  CHECK(c.plant_params<pgbench::CartPoleConfig>().start.angle == 0.15);
   pgbench::apply_set("plant.rk4_substeps=5", c);
-  CHECK(c.plant.rk4_substeps == 5);
+  CHECK(c.plant_params<pgbench::CartPoleConfig>().rk4_substeps == 5);
   pgbench::apply_set("protocol.seed=12345678901234567890", c);
   CHECK(c.protocol.seed == 12345678901234567890ULL);
   // booleans
   pgbench::apply_set("plant.clip_force=false", c);
-  CHECK_FALSE(c.plant.clip_force);
+  CHECK_FALSE(c.plant_params<pgbench::CartPoleConfig>().clip_force);
   // a bare word is a string; a quoted JSON string too
   pgbench::apply_set("estimator.method=enac", c);
   CHECK(c.estimator.method == "enac");
@@ -289,12 +294,12 @@ TEST_CASE("config: apply_set with dotted and pointer paths", "[config]") {
   CHECK_FALSE(c.updater.lr.has_value());
   // nothing else changed
   Config expected;
-  expected.plant.noise_level = 0.1;
-  expected.plant.dt = 0.01;
-  expected.protocol.start.angle = 0.15;
-  expected.plant.rk4_substeps = 5;
+  expected.plant_params<pgbench::CartPoleConfig>().noise_level = 0.1;
+  expected.plant_params<pgbench::CartPoleConfig>().dt = 0.01;
+  expected.plant_params<pgbench::CartPoleConfig>().start.angle = 0.15;
+  expected.plant_params<pgbench::CartPoleConfig>().rk4_substeps = 5;
   expected.protocol.seed = 12345678901234567890ULL;
-  expected.plant.clip_force = false;
+  expected.plant_params<pgbench::CartPoleConfig>().clip_force = false;
   expected.estimator.method = "enac";
   expected.updater.name = "irprop+";
   expected.init.gains = {1.0, 2.5, 3.0, 4.0};
@@ -324,34 +329,42 @@ TEST_CASE("config: validate accepts the defaults and rejects out-of-range values
     Config changed = changed_config();
     CHECK_NOTHROW(pgbench::validate(changed));
   }
-  CHECK_THAT(validate_error([](Config& c) { c.plant.dt = 0.0; }),
+  CHECK_THAT(validate_error([](Config& c) { c.plant_params<pgbench::CartPoleConfig>().dt = 0.0; }),
              Catch::Contains("/plant/dt") && Catch::Contains("out of range"));
-  CHECK_THAT(validate_error([](Config& c) { c.plant.dt = -0.02; }), Catch::Contains("/plant/dt"));
-  CHECK_THAT(validate_error([](Config& c) { c.plant.dt = std::numeric_limits<double>::quiet_NaN(); }),
+  CHECK_THAT(validate_error([](Config& c) { c.plant_params<pgbench::CartPoleConfig>().dt = -0.02; }),
              Catch::Contains("/plant/dt"));
-  CHECK_THAT(validate_error([](Config& c) { c.plant.mass_cart = 0.0; }), Catch::Contains("/plant/mass_cart"));
-  CHECK_THAT(validate_error([](Config& c) { c.plant.mass_pole = -0.1; }), Catch::Contains("/plant/mass_pole"));
-  CHECK_THAT(validate_error([](Config& c) { c.plant.noise_level = -0.01; }), Catch::Contains("/plant/noise_level"));
-  CHECK_THAT(validate_error([](Config& c) { c.plant.noise_std_factors[2] = -1.0; }),
+  CHECK_THAT(validate_error([](Config& c) {
+               c.plant_params<pgbench::CartPoleConfig>().dt = std::numeric_limits<double>::quiet_NaN();
+             }),
+             Catch::Contains("/plant/dt"));
+  CHECK_THAT(validate_error([](Config& c) { c.plant_params<pgbench::CartPoleConfig>().mass_cart = 0.0; }),
+             Catch::Contains("/plant/mass_cart"));
+  CHECK_THAT(validate_error([](Config& c) { c.plant_params<pgbench::CartPoleConfig>().mass_pole = -0.1; }),
+             Catch::Contains("/plant/mass_pole"));
+  CHECK_THAT(validate_error([](Config& c) { c.plant_params<pgbench::CartPoleConfig>().noise_level = -0.01; }),
+             Catch::Contains("/plant/noise_level"));
+  CHECK_THAT(validate_error([](Config& c) { c.plant_params<pgbench::CartPoleConfig>().noise_std_factors[2] = -1.0; }),
              Catch::Contains("/plant/noise_std_factors/2"));
   CHECK_THAT(validate_error([](Config& c) { c.protocol.train_steps = 0; }), Catch::Contains("/protocol/train_steps"));
-  CHECK_THAT(validate_error([](Config& c) { c.plant.rk4_substeps = 0; }), Catch::Contains("/plant/rk4_substeps"));
+  CHECK_THAT(validate_error([](Config& c) { c.plant_params<pgbench::CartPoleConfig>().rk4_substeps = 0; }),
+             Catch::Contains("/plant/rk4_substeps"));
   CHECK_THAT(validate_error([](Config& c) { c.updater.lr = 0.0; }), Catch::Contains("/updater/lr"));
-  CHECK_THAT(validate_error([](Config& c) { c.updater.rprop.eta_minus = 1.5; }),
+  CHECK_THAT(validate_error([](Config& c) { c.section<pgbench::RpropConfig>("rprop").eta_minus = 1.5; }),
              Catch::Contains("/updater/rprop/eta_minus"));
   CHECK_THAT(validate_error([](Config& c) { c.estimator.method = "bogus"; }), Catch::Contains("/estimator/method"));
   // cross-field checks
-  CHECK_THAT(validate_error([](Config& c) { c.plant.target_angle = 0.7; }), Catch::Contains("/plant/target_angle"));
+  CHECK_THAT(validate_error([](Config& c) { c.plant_params<pgbench::CartPoleConfig>().target_angle = 0.7; }),
+             Catch::Contains("/plant/target_angle"));
   CHECK_THAT(validate_error([](Config& c) { c.init.low[1] = 100.0; }), Catch::Contains("/init/low/1"));
-  CHECK_THAT(validate_error([](Config& c) { c.updater.rprop.delta0 = 10.0; }),
+  CHECK_THAT(validate_error([](Config& c) { c.section<pgbench::RpropConfig>("rprop").delta0 = 10.0; }),
              Catch::Contains("/updater/rprop/delta0"));
   // the bounds of closed ranges are allowed
   {
     Config c;
-    c.plant.rk4_substeps = 1;
+    c.plant_params<pgbench::CartPoleConfig>().rk4_substeps = 1;
     c.protocol.train_steps = 1;
-    c.plant.noise_level = 0.0;
-    c.updater.rprop.eta_minus = 1.0;
+    c.plant_params<pgbench::CartPoleConfig>().noise_level = 0.0;
+    c.section<pgbench::RpropConfig>("rprop").eta_minus = 1.0;
     CHECK_NOTHROW(pgbench::validate(c));
   }
 }
@@ -382,8 +395,8 @@ TEST_CASE("config: load_config applies preset then overrides, read_json_file err
     out << R"({"plant": {"noise_level": 0.2, "dt": 0.01}, "estimator": {"method": "fd"}})";
   }
   const Config c = pgbench::load_config(path.string(), {"plant.noise_level=0.3", "updater.name=gd"});
-  CHECK(c.plant.noise_level == 0.3);  // --set beats the preset
-  CHECK(c.plant.dt == 0.01);
+  CHECK(c.plant_params<pgbench::CartPoleConfig>().noise_level == 0.3);  // --set beats the preset
+  CHECK(c.plant_params<pgbench::CartPoleConfig>().dt == 0.01);
   CHECK(c.estimator.method == "fd");
   CHECK(c.updater.name == "gd");
   const Config d = pgbench::load_config("", {});
@@ -459,4 +472,51 @@ TEST_CASE("config: the learning schedule is checked for learning runs only", "[c
   cfg.protocol.episodes_per_update = 1000000;
   cfg.protocol.train_steps = 10000000;
   CHECK_THROWS_AS(pgbench::validate(cfg, pgbench::Use::kFixedController), pgbench::ConfigError);
+}
+
+TEST_CASE("config: a moved key is read at its old place with a deprecation warning", "[config]") {
+  // /protocol/start is now /plant/start (the start distribution belongs to the plant)
+  Config c;
+  std::vector<std::string> warnings;
+  pgbench::apply_json(pgbench::parse_json_text(R"({"protocol": {"start": {"angle": 0.1}, "episodes": 100}})", "old"), c,
+                      "old.json", &warnings);
+  CHECK(c.plant_params<pgbench::CartPoleConfig>().start.angle == 0.1);
+  CHECK(c.protocol.episodes == 100);
+  REQUIRE(warnings.size() == 1);
+  CHECK_THAT(warnings[0], Catch::Contains("old.json") && Catch::Contains("/protocol/start") &&
+                              Catch::Contains("deprecated") && Catch::Contains("/plant/start"));
+  // the echo has it at the new place only
+  const Json j = pgbench::to_json(c);
+  CHECK(j.at("plant").at("start").at("angle") == 0.1);
+  CHECK_FALSE(j.at("protocol").contains("start"));
+  // --set with the old path
+  warnings.clear();
+  pgbench::apply_set("protocol.start.position=0.3", c, &warnings);
+  CHECK(c.plant_params<pgbench::CartPoleConfig>().start.position == 0.3);
+  CHECK(warnings.size() == 1);
+  // both places at once is ambiguous
+  CHECK_THAT(apply_json_error(R"({"protocol": {"start": {"angle": 0.1}}, "plant": {"start": {"angle": 0.2}}})"),
+             Catch::Contains("/protocol/start") && Catch::Contains("/plant/start"));
+}
+
+TEST_CASE("config: a config copies its components' sections by value", "[config]") {
+  Config a;
+  a.section<pgbench::FdConfig>("fd").delta_max = 0.5;
+  a.plant_params<pgbench::CartPoleConfig>().mass_cart = 2.0;
+  Config b = a;
+  b.section<pgbench::FdConfig>("fd").delta_max = 0.25;
+  b.plant_params<pgbench::CartPoleConfig>().mass_cart = 3.0;
+  CHECK(a.section<pgbench::FdConfig>("fd").delta_max == 0.5);
+  CHECK(a.plant_params<pgbench::CartPoleConfig>().mass_cart == 2.0);
+  CHECK(b.section<pgbench::FdConfig>("fd").delta_max == 0.25);
+  a = b;
+  CHECK(a.plant_params<pgbench::CartPoleConfig>().mass_cart == 3.0);
+  // every registered component's section is in the echo, in table order
+  const Json j = pgbench::to_json(Config{});
+  for (const auto& e : pgbench::estimator_table())
+    if (e.section) CHECK(j.at("estimator").contains(e.section));
+  for (const auto& e : pgbench::updater_table())
+    if (e.section) CHECK(j.at("updater").contains(e.section));
+  // asking for a section under another type is a bug, not a config error
+  CHECK_THROWS_AS(a.section<pgbench::VpgConfig>("fd"), std::logic_error);
 }

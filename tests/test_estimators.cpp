@@ -8,10 +8,10 @@
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
 
-#include "config/config.hpp"
 #include "core/rng.hpp"
 #include "estimators/estimator.hpp"
 #include "plant/cart_pole.hpp"
+#include "registry/config.hpp"
 #include "registry/registry.hpp"
 #include "rollout/rollout.hpp"
 
@@ -124,7 +124,7 @@ TEST_CASE("estimators: VPG without baseline is unbiased on the bandit", "[estima
   const Bandit b;
   const Vec4 truth = b.true_gradient();
   Config cfg = bandit_config("vpg", 50, b.steps());
-  cfg.estimator.vpg.baseline = "none";
+  cfg.section<pgbench::VpgConfig>("vpg").baseline = "none";
   const auto m = moments(repeated_estimates(cfg, b, 2000, 7));
   INFO("mean " << m.mean.transpose() << " truth " << truth.transpose());
   for (Eigen::Index i = 0; i < 4; ++i) CHECK(std::abs(m.mean(i) - truth(i)) < 4.0 * std::sqrt(m.cov(i, i) / 2000.0));
@@ -154,9 +154,9 @@ TEST_CASE("estimators: VPG's optimal baseline, fitted on the same batch, has a b
 TEST_CASE("estimators: the optimal baseline lowers VPG's variance", "[estimators]") {
   const Bandit b;
   Config none = bandit_config("vpg", 10, b.steps());
-  none.estimator.vpg.baseline = "none";
+  none.section<pgbench::VpgConfig>("vpg").baseline = "none";
   Config opt = none;
-  opt.estimator.vpg.baseline = "optimal";
+  opt.section<pgbench::VpgConfig>("vpg").baseline = "optimal";
   const auto mn = moments(repeated_estimates(none, b, 1000, 11));
   const auto mo = moments(repeated_estimates(opt, b, 1000, 11));
   INFO("trace none " << mn.cov.trace() << " optimal " << mo.cov.trace());
@@ -218,10 +218,10 @@ TEST_CASE("estimators: FD regression recovers a linear return exactly", "[estima
   for (const std::string variant : {"regression", "sequential"}) {
     Config cfg;
     cfg.estimator.method = "fd";
-    cfg.estimator.fd.variant = variant;
+    cfg.section<pgbench::FdConfig>("fd").variant = variant;
     const auto est = estimator_of(cfg);
     const Vec4 theta(30.0, 7.0, 0.5, 1.7);
-    const CartPole plant(cfg.plant, cfg.protocol.start);
+    const CartPole plant(cfg.plant_params<pgbench::CartPoleConfig>());
     const EpisodeSource source(plant, 1, 0, 0);
     const auto specs = est->design(theta, source);
     REQUIRE(static_cast<int>(specs.size()) == est->episodes());
@@ -244,12 +244,12 @@ TEST_CASE("estimators: FD regression recovers a linear return exactly", "[estima
 TEST_CASE("estimators: FD perturbations follow the configured law", "[estimators]") {
   Config cfg;
   cfg.estimator.method = "fd";
-  cfg.estimator.fd.delta_max = 0.5;
-  cfg.estimator.fd.variant = "sequential";
-  cfg.estimator.fd.perturbations_per_parameter = 3;
+  cfg.section<pgbench::FdConfig>("fd").delta_max = 0.5;
+  cfg.section<pgbench::FdConfig>("fd").variant = "sequential";
+  cfg.section<pgbench::FdConfig>("fd").perturbations_per_parameter = 3;
   const auto est = estimator_of(cfg);
   const Vec4 theta = Vec4::Zero();
-  const CartPole plant(cfg.plant, cfg.protocol.start);
+  const CartPole plant(cfg.plant_params<pgbench::CartPoleConfig>());
   const auto specs = est->design(theta, EpisodeSource(plant, 1, 0, 0));
   REQUIRE(specs.size() == 13u);
   for (std::size_t j = 1; j < specs.size(); ++j) {
@@ -264,7 +264,7 @@ TEST_CASE("estimators: FD perturbations follow the configured law", "[estimators
     }
   }
   // without common random numbers every rollout has its own start
-  cfg.estimator.fd.common_random_numbers = false;
+  cfg.section<pgbench::FdConfig>("fd").common_random_numbers = false;
   const auto own = estimator_of(cfg)->design(theta, EpisodeSource(plant, 1, 0, 0));
   CHECK(own[1].start != own[0].start);
 }
@@ -272,8 +272,8 @@ TEST_CASE("estimators: FD perturbations follow the configured law", "[estimators
 TEST_CASE("estimators: FD needs only returns, so learning may skip recording its batches", "[estimators]") {
   Config cfg;
   cfg.estimator.method = "fd";
-  cfg.plant.noise_level = 0.05;
-  const CartPole plant(cfg.plant, cfg.protocol.start);
+  cfg.plant_params<pgbench::CartPoleConfig>().noise_level = 0.05;
+  const CartPole plant(cfg.plant_params<pgbench::CartPoleConfig>());
   const Vec4 theta(25.0, 6.0, 1.0, 3.0);
   const auto est = estimator_of(cfg);
   CHECK_FALSE(est->needs_trajectories());
@@ -298,9 +298,9 @@ TEST_CASE("estimators: FD on the cart-pole agrees with brute-force central diffe
   // central differences of the very same rollout map J(theta) (one start, 200 steps)
   Config cfg;
   cfg.estimator.method = "fd";
-  cfg.estimator.fd.delta_max = 2.0;
+  cfg.section<pgbench::FdConfig>("fd").delta_max = 2.0;
   cfg.protocol.episodes_per_update = 41;
-  const CartPole plant(cfg.plant, cfg.protocol.start);
+  const CartPole plant(cfg.plant_params<pgbench::CartPoleConfig>());
   const Vec4 theta(25.0, 6.0, 1.0, 3.0);
   const auto est = estimator_of(cfg);
   const EpisodeSource source(plant, 3, 0, 0);
@@ -355,12 +355,12 @@ TEST_CASE("estimators: VPG's leave-one-out optimal baseline is unbiased at the p
   const Bandit b;
   const Vec4 truth = b.true_gradient();
   Config cfg = bandit_config("vpg", 10, b.steps());
-  cfg.estimator.vpg.baseline = "optimal_loo";
+  cfg.section<pgbench::VpgConfig>("vpg").baseline = "optimal_loo";
   const auto m = moments(repeated_estimates(cfg, b, 4000, 7));
   INFO("mean " << m.mean.transpose() << " truth " << truth.transpose());
   for (Eigen::Index i = 0; i < 4; ++i) CHECK(std::abs(m.mean(i) - truth(i)) < 4.0 * std::sqrt(m.cov(i, i) / 4000.0));
   // and it still reduces the variance against no baseline
   Config none = cfg;
-  none.estimator.vpg.baseline = "none";
+  none.section<pgbench::VpgConfig>("vpg").baseline = "none";
   CHECK(m.cov.trace() < 0.5 * moments(repeated_estimates(none, b, 1000, 7)).cov.trace());
 }

@@ -50,8 +50,8 @@ TEST_CASE("learn: evaluation points and episode bookkeeping", "[learn]") {
 
 TEST_CASE("learn: FD's sequential variant spends 1 + 4K episodes per update", "[learn]") {
   Config cfg = short_config("fd", "rprop", 100);
-  cfg.estimator.fd.variant = "sequential";
-  cfg.estimator.fd.perturbations_per_parameter = 2;
+  cfg.section<pgbench::FdConfig>("fd").variant = "sequential";
+  cfg.section<pgbench::FdConfig>("fd").perturbations_per_parameter = 2;
   const RunResult r = run_learning(cfg, 0);
   // evaluation at 50 sees the 5 updates that end by episode 45; at 100 the 11 ending by 99
   CHECK(r.updates == 11);
@@ -61,7 +61,7 @@ TEST_CASE("learn: FD's sequential variant spends 1 + 4K episodes per update", "[
 TEST_CASE("learn: the first evaluation is the initial controller on the repeat's fixed test set", "[learn]") {
   Config cfg = short_config("enac", "gd", 100);
   const RunResult r = run_learning(cfg, 1);
-  const CartPole plant(cfg.plant, cfg.protocol.start);
+  const CartPole plant(cfg.plant_params<pgbench::CartPoleConfig>());
   const TestSet test = make_test_set(cfg.protocol, plant, 1);
   const EvalResult ev = evaluate_controller(plant, r.initial_params.head<4>(), test.starts, test.noise_seeds, 500);
   CHECK(r.eval_costs.front() == ev.mean_cost);
@@ -82,7 +82,7 @@ TEST_CASE("learn: the first evaluation is the initial controller on the repeat's
 
 TEST_CASE("learn: initial controllers", "[learn]") {
   Config cfg;
-  const CartPole plant(cfg.plant, cfg.protocol.start);
+  const CartPole plant(cfg.plant_params<pgbench::CartPoleConfig>());
   const ParamLayout layout = param_layout(cfg, plant);
   Rng rng(5);
   for (int i = 0; i < 50; ++i) {

@@ -5,12 +5,13 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "config/config.hpp"
 #include "estimators/estimator.hpp"
-#include "estimators/factories.hpp"
+#include "estimators/fd.hpp"
 #include "experiment/setup.hpp"
 #include "plant/plant.hpp"
 #include "policy/linear_policy.hpp"
+#include "registry/config.hpp"
+#include "registry/registry.hpp"
 #include "rollout/episode_source.hpp"
 #include "rollout/rollout.hpp"
 
@@ -197,11 +198,11 @@ TEST_CASE("plant_interface: FD recovers the gradient of a linear return over 6 g
   // of 1e-4 make the fit's error of second order negligible
   const LinearPlant plant;
   Config cfg;
-  cfg.estimator.fd.delta_max = 1e-4;
-  cfg.estimator.fd.common_random_numbers = true;
+  cfg.section<pgbench::FdConfig>("fd").delta_max = 1e-4;
+  cfg.section<pgbench::FdConfig>("fd").common_random_numbers = true;
   cfg.protocol.episodes_per_update = 40;
   const ParamLayout layout{3, 2, false};
-  const auto est = make_fd_estimator(cfg, layout);
+  const auto est = make_fd_estimator(cfg, cfg.section<FdConfig>("fd"), layout);
   const Vec theta = (Vec(6) << -0.3, 0.1, 0.0, 0.05, -0.4, 0.2).finished();
   const EpisodeSource source(plant, 7, 0, 0);
   const auto specs = est->design(theta, source);

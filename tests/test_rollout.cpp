@@ -6,15 +6,15 @@
 #include <span>
 #include <vector>
 
-#include "config/config.hpp"
 #include "core/rng.hpp"
 #include "plant/cart_pole.hpp"
+#include "registry/config.hpp"
 #include "rollout/rollout.hpp"
 
 using pgbench::CartPole;
+using pgbench::CartPoleConfig;
 using pgbench::CartPoleState;
 using pgbench::EpisodeSpec;
-using pgbench::PlantConfig;
 using pgbench::Region;
 using pgbench::StartConfig;
 using pgbench::State;
@@ -81,8 +81,8 @@ void check_consistent(const CartPole& plant, const EpisodeSpec& e, const Traject
 }  // namespace
 
 TEST_CASE("rollout: a stabilising controller runs the full episode into the target", "[rollout]") {
-  const PlantConfig p;
-  const CartPole plant{p, StartConfig{}};
+  const CartPoleConfig p;
+  const CartPole plant{p};
   const EpisodeSpec e = spec(kStabilising, State{0.1, 0.0, 0.3, 0.0});
   const int steps = 500;
   const Trajectory tr = run_one(plant, e, steps);
@@ -106,7 +106,7 @@ TEST_CASE("rollout: a stabilising controller runs the full episode into the targ
 }
 
 TEST_CASE("rollout: a failing episode stops with the failure penalty", "[rollout]") {
-  const CartPole plant{PlantConfig{}, StartConfig{}};
+  const CartPole plant{CartPoleConfig{}};
   const EpisodeSpec e = spec(Vec4::Zero(), State{0.6, 0.0, 0.0, 0.0});
   const int steps = 200;
   const Trajectory tr = run_one(plant, e, steps);
@@ -128,7 +128,7 @@ TEST_CASE("rollout: a failing episode stops with the failure penalty", "[rollout
 }
 
 TEST_CASE("rollout: a failure on the first step costs -2N", "[rollout]") {
-  const CartPole plant{PlantConfig{}, StartConfig{}};
+  const CartPole plant{CartPoleConfig{}};
   // fast enough to leave [-0.7, 0.7] within one 0.02 s interval
   const EpisodeSpec e = spec(Vec4::Zero(), State{0.69, 5.0, 0.0, 0.0});
   const int steps = 300;
@@ -140,7 +140,7 @@ TEST_CASE("rollout: a failure on the first step costs -2N", "[rollout]") {
 }
 
 TEST_CASE("rollout: rewards are judged on the state after each step, not the start", "[rollout]") {
-  const CartPole plant{PlantConfig{}, StartConfig{}};
+  const CartPole plant{CartPoleConfig{}};
   const int steps = 3;
   // start inside the target, moving out of it within one interval
   {
@@ -170,9 +170,9 @@ TEST_CASE("rollout: rewards are judged on the state after each step, not the sta
 }
 
 TEST_CASE("rollout: record=false gives the same results as record=true", "[rollout]") {
-  PlantConfig p;
+  CartPoleConfig p;
   p.noise_level = 0.05;
-  const CartPole plant{p, StartConfig{}};
+  const CartPole plant{p};
   std::vector<EpisodeSpec> specs{
       spec(kStabilising, State{0.1, 0.0, 0.3, 0.0}, 1.0, 3, 4),
       spec(Vec4::Zero(), State{0.5, 0.0, 0.0, 0.0}, 1.0, 5, 6),
@@ -198,7 +198,7 @@ TEST_CASE("rollout: record=false gives the same results as record=true", "[rollo
 }
 
 TEST_CASE("rollout: recorded arrays end at the episode's length, and every step is counted", "[rollout]") {
-  const CartPole plant{PlantConfig{}, StartConfig{}};
+  const CartPole plant{CartPoleConfig{}};
   std::vector<EpisodeSpec> specs{
       spec(kStabilising, State{0.1, 0.0, 0.3, 0.0}, 1.0, 3, 4),
       spec(Vec4::Zero(), State{0.5, 0.0, 0.0, 0.0}, 1.0, 5, 6),  // fails early
@@ -230,9 +230,9 @@ TEST_CASE("rollout: recorded arrays end at the episode's length, and every step 
 }
 
 TEST_CASE("rollout: episodes of a batch are independent of each other", "[rollout]") {
-  PlantConfig p;
+  CartPoleConfig p;
   p.noise_level = 0.01;
-  const CartPole plant{p, StartConfig{}};
+  const CartPole plant{p};
   const int steps = 300;
   std::vector<EpisodeSpec> specs;
   pgbench::Rng r(2007);
@@ -286,7 +286,7 @@ TEST_CASE("rollout: episodes of a batch are independent of each other", "[rollou
 }
 
 TEST_CASE("rollout: sampled actions explore around the mean and forces are clipped", "[rollout]") {
-  const CartPole plant{PlantConfig{}, StartConfig{}};
+  const CartPole plant{CartPoleConfig{}};
   const double sigma = 20.0;
   const EpisodeSpec e = spec(kStabilising, State{0.0, 0.0, 0.0, 0.0}, sigma, 4242, 0);
   const int steps = 40;
@@ -323,7 +323,7 @@ TEST_CASE("rollout: sampled actions explore around the mean and forces are clipp
 }
 
 TEST_CASE("rollout: zero steps and an empty batch", "[rollout]") {
-  const CartPole plant{PlantConfig{}, StartConfig{}};
+  const CartPole plant{CartPoleConfig{}};
   std::vector<Trajectory> out(3);
   rollout(plant, std::span<const EpisodeSpec>(), 100, true, out);
   CHECK(out.empty());

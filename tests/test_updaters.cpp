@@ -6,7 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "config/config.hpp"
+#include "registry/config.hpp"
+#include "registry/registry.hpp"
+#include "updaters/gd.hpp"
+#include "updaters/rprop.hpp"
 #include "updaters/updater.hpp"
 
 using pgbench::Config;
@@ -27,11 +30,11 @@ Vec one(double g) { return vec({g}); }
 // delta0 = 0.5, eta+ = 2, eta- = 0.5, delta_max = 3, delta_min = 0.2.
 Config rprop_config() {
   Config cfg;
-  cfg.updater.rprop.delta0 = 0.5;
-  cfg.updater.rprop.eta_plus = 2.0;
-  cfg.updater.rprop.eta_minus = 0.5;
-  cfg.updater.rprop.delta_max = 3.0;
-  cfg.updater.rprop.delta_min = 0.2;
+  cfg.section<pgbench::RpropConfig>("rprop").delta0 = 0.5;
+  cfg.section<pgbench::RpropConfig>("rprop").eta_plus = 2.0;
+  cfg.section<pgbench::RpropConfig>("rprop").eta_minus = 0.5;
+  cfg.section<pgbench::RpropConfig>("rprop").delta_max = 3.0;
+  cfg.section<pgbench::RpropConfig>("rprop").delta_min = 0.2;
   return cfg;
 }
 
@@ -39,7 +42,7 @@ Config rprop_config() {
 pgbench::ParamLayout gains_only(const Vec& params) { return {static_cast<std::size_t>(params.size()), 1, false}; }
 
 std::unique_ptr<Updater> rprop(const std::string& variant, const Vec& params, const Config& cfg = rprop_config()) {
-  auto u = pgbench::make_rprop_updater(cfg, gains_only(params), variant);
+  auto u = pgbench::make_rprop_updater(cfg, cfg.section<pgbench::RpropConfig>("rprop"), gains_only(params), variant);
   u->reset(params);
   return u;
 }

@@ -1,5 +1,8 @@
 #include "cli/common.hpp"
 
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -41,11 +44,22 @@ void add_config_options(CLI::App& app, ConfigOptions& o) {
 }
 
 Config build_config(const ConfigOptions& o, const std::function<void(Config&)>& apply_flags, Use use) {
-  Config cfg = load_config(o.preset, o.sets);
+  std::vector<std::string> warnings;
+  Config cfg = load_config(o.preset, o.sets, &warnings);
+  for (const auto& w : warnings) spdlog::warn("{}", w);
   if (apply_flags) apply_flags(cfg);
   resolve(cfg);
   validate(cfg, use);
   return cfg;
+}
+
+void set_key(Config& cfg, const std::string& pointer, const Json& value, const std::string& flag) {
+  const auto keys = config_keys(cfg);
+  if (std::find(keys.begin(), keys.end(), pointer) == keys.end())
+    throw ConfigError(flag + ": plant " + cfg.plant.name + " has no " + pointer);
+  Json patch = Json::object();
+  patch[Json::json_pointer(pointer)] = value;
+  apply_json(patch, cfg, flag);
 }
 
 std::vector<double> parse_numbers(const std::string& text, const std::string& flag, std::size_t count,

@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "config/config.hpp"
 #include "config/load.hpp"
 #include "io/context.hpp"
 #include "plant/plant.hpp"
 #include "policy/linear_policy.hpp"
+#include "registry/config.hpp"
 #include "registry/registry.hpp"
 
 namespace pgbench::cli {
@@ -24,6 +24,10 @@ void add_config_options(CLI::App& app, ConfigOptions& o);
 
 // defaults < preset < --set < dedicated flags (`apply_flags`), then resolve and validate.
 Config build_config(const ConfigOptions& o, const std::function<void(Config&)>& apply_flags, Use use = Use::kLearning);
+
+// A dedicated flag that sets a key of the config, e.g. --noise for /plant/noise_level: a plant
+// without that key is a ConfigError naming the flag.
+void set_key(Config& cfg, const std::string& pointer, const Json& value, const std::string& flag);
 
 // "a,b,c" -> `count` finite numbers; ConfigError naming the flag and the expected count otherwise
 // (`what` says what they are, e.g. "the gains of plant cartpole").

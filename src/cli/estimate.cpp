@@ -50,7 +50,7 @@ void run_estimate(const EstimateOptions& o, const CLI::App& sub) {
         if (sub.count("--method")) c.estimator.method = o.method;
         if (sub.count("--episodes-per-estimate")) c.protocol.episodes_per_update = o.episodes;
         if (sub.count("--seed")) c.protocol.seed = o.seed;
-        if (sub.count("--noise")) c.plant.noise_level = o.noise;
+        if (sub.count("--noise")) set_key(c, "/plant/noise_level", o.noise, "--noise");
       },
       Use::kFixedController);
   const auto plant = make_plant(cfg);

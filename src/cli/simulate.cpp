@@ -28,9 +28,9 @@ void run_simulate(const SimulateOptions& o, const CLI::App& sub) {
       o.config,
       [&](Config& c) {
         if (sub.count("--steps")) c.protocol.test_steps = o.steps;
-        if (sub.count("--noise")) c.plant.noise_level = o.noise;
+        if (sub.count("--noise")) set_key(c, "/plant/noise_level", o.noise, "--noise");
         if (sub.count("--seed")) c.protocol.seed = o.seed;
-        if (o.no_clip) c.plant.clip_force = false;
+        if (o.no_clip) set_key(c, "/plant/clip_force", false, "--no-clip");
       },
       Use::kFixedController);
   const auto plant = make_plant(cfg);

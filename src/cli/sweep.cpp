@@ -100,11 +100,19 @@ void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
   split_sets(o.sets, plain, axes);
   SweepManifest m;
   m.sweep = o.sweep_file;
-  m.experiments = expand_sweep(o.sweep_file, o.preset, plain, axes, [&](Config& c) {
-    if (sub.count("--seeds")) c.protocol.repeats = o.seeds;
-    if (sub.count("--episodes")) c.protocol.episodes = o.episodes;
-    if (sub.count("--seed")) c.protocol.seed = o.seed;
-  });
+  std::vector<std::string> warnings;
+  m.experiments = expand_sweep(
+      o.sweep_file, o.preset, plain, axes,
+      [&](Config& c) {
+        if (sub.count("--seeds")) c.protocol.repeats = o.seeds;
+        if (sub.count("--episodes")) c.protocol.episodes = o.episodes;
+        if (sub.count("--seed")) c.protocol.seed = o.seed;
+      },
+      &warnings);
+  // each experiment reads the same files: say each deprecation once
+  std::sort(warnings.begin(), warnings.end());
+  warnings.erase(std::unique(warnings.begin(), warnings.end()), warnings.end());
+  for (const auto& w : warnings) spdlog::warn("{}", w);
   check_experiment_names(m.experiments);
   m.hash = sweep_definition_hash(m.experiments);
   const auto all = sweep_jobs(m.experiments);

@@ -37,8 +37,8 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
     if (sub.count("--episodes")) c.protocol.episodes = o.episodes;
     if (sub.count("--seed")) c.protocol.seed = o.seed;
     if (sub.count("--lr")) c.updater.lr = o.lr;
-    if (sub.count("--noise")) c.plant.noise_level = o.noise;
-    if (o.no_clip) c.plant.clip_force = false;
+    if (sub.count("--noise")) set_key(c, "/plant/noise_level", o.noise, "--noise");
+    if (o.no_clip) set_key(c, "/plant/clip_force", false, "--no-clip");
   });
   check_writable(o.output);
   if (!o.csv.empty()) check_writable(o.csv);

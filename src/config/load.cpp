@@ -4,6 +4,8 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <optional>
+#include <span>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -35,58 +37,45 @@ bool in_range(double x, const Range& r) {
 std::string join(const std::vector<std::string>& v) { return join_names(v); }
 
 // --- to JSON -------------------------------------------------------------------------------
-struct ToJson {
-  Json* out;
-  template <class T>
-  void field(const char* k, T& x, const char*, const char*, const Range&) {
-    (*out)[k] = x;
-  }
-  void field(const char* k, std::optional<double>& x, const char*, const char*, const Range&) {
+class ToJson final : public ConfigVisitor {
+ public:
+  explicit ToJson(Json* root) : stack_{root} {}
+  void field(const char* k, double& x, const char*, const char*, const Range&) override { top()[k] = x; }
+  void field(const char* k, int& x, const char*, const char*, const Range&) override { top()[k] = x; }
+  void field(const char* k, std::uint64_t& x, const char*, const char*, const Range&) override { top()[k] = x; }
+  void field(const char* k, std::optional<double>& x, const char*, const char*, const Range&) override {
     if (x)
-      (*out)[k] = *x;
+      top()[k] = *x;
     else
-      (*out)[k] = nullptr;
+      top()[k] = nullptr;
   }
-  void flag(const char* k, bool& x, const char*) { (*out)[k] = x; }
-  void choice(const char* k, std::string& x, const std::vector<std::string>&, const char*) { (*out)[k] = x; }
-  void component(const char* k, std::string& x, const char*, const char*) { (*out)[k] = x; }
-  void vec(const char* k, std::vector<double>& x, const char*, const char*, const Range&, std::size_t) {
-    (*out)[k] = x;
+  void flag(const char* k, bool& x, const char*) override { top()[k] = x; }
+  void choice(const char* k, std::string& x, const std::vector<std::string>&, const char*) override { top()[k] = x; }
+  void component(const char* k, std::string& x, const char*, const char*) override { top()[k] = x; }
+  void vec(const char* k, std::vector<double>& x, const char*, const char*, const Range&, std::size_t) override {
+    top()[k] = x;
   }
-  template <class S>
-  void section(const char* k, S& s, const char*) {
-    Json sub = Json::object();
-    ToJson inner{&sub};
-    describe(s, inner);
-    (*out)[k] = std::move(sub);
+  bool enter(const char* k, const char*) override {
+    top()[k] = Json::object();
+    stack_.push_back(&top()[k]);
+    return true;
   }
+  void leave() override { stack_.pop_back(); }
+
+ private:
+  Json& top() { return *stack_.back(); }
+  std::vector<Json*> stack_;
 };
 
 // --- from JSON (strict) --------------------------------------------------------------------
-struct FromJson {
-  const Json* in;
-  std::string path;    // JSON pointer of `in`
-  std::string source;  // for messages
-  std::vector<std::string> keys{};
+class FromJson final : public ConfigVisitor {
+ public:
+  FromJson(const Json* root, std::string source) : source_(std::move(source)) { frames_.push_back({root, "", {}}); }
 
-  [[noreturn]] void fail(const std::string& key, const std::string& msg) const {
-    throw ConfigError(source + ": " + path + "/" + key + ": " + msg);
-  }
-  const Json* find(const char* k) {
-    keys.emplace_back(k);
-    auto it = in->find(k);
-    return it == in->end() ? nullptr : &*it;
-  }
-  double number(const char* k, const Json& j) const {
-    if (!j.is_number()) fail(k, std::string("expected a number, got ") + j.type_name());
-    const double x = j.get<double>();
-    if (!std::isfinite(x)) fail(k, "expected a finite number");
-    return x;
-  }
-  void field(const char* k, double& x, const char*, const char*, const Range&) {
+  void field(const char* k, double& x, const char*, const char*, const Range&) override {
     if (const Json* j = find(k)) x = number(k, *j);
   }
-  void field(const char* k, std::optional<double>& x, const char*, const char*, const Range&) {
+  void field(const char* k, std::optional<double>& x, const char*, const char*, const Range&) override {
     if (const Json* j = find(k)) {
       if (j->is_null())
         x.reset();
@@ -94,14 +83,14 @@ struct FromJson {
         x = number(k, *j);
     }
   }
-  void field(const char* k, int& x, const char*, const char*, const Range&) {
+  void field(const char* k, int& x, const char*, const char*, const Range&) override {
     if (const Json* j = find(k)) {
       const double d = number(k, *j);
       if (d != std::floor(d) || std::abs(d) > 2147483647.0) fail(k, "expected an integer, got " + compact_json(*j));
       x = static_cast<int>(d);
     }
   }
-  void field(const char* k, std::uint64_t& x, const char*, const char*, const Range&) {
+  void field(const char* k, std::uint64_t& x, const char*, const char*, const Range&) override {
     if (const Json* j = find(k)) {
       if (j->is_number_unsigned())
         x = j->get<std::uint64_t>();
@@ -111,180 +100,264 @@ struct FromJson {
         fail(k, "expected a non-negative integer, got " + compact_json(*j));
     }
   }
-  void flag(const char* k, bool& x, const char*) {
+  void flag(const char* k, bool& x, const char*) override {
     if (const Json* j = find(k)) {
       if (!j->is_boolean()) fail(k, std::string("expected true or false, got ") + compact_json(*j));
       x = j->get<bool>();
     }
   }
-  void choice(const char* k, std::string& x, const std::vector<std::string>& choices, const char*) {
+  void choice(const char* k, std::string& x, const std::vector<std::string>& choices, const char*) override {
     if (const Json* j = find(k)) {
       if (!j->is_string()) fail(k, std::string("expected a string, got ") + j->type_name());
       const auto s = j->get<std::string>();
-      if (std::find(choices.begin(), choices.end(), s) == choices.end()) {
+      if (std::find(choices.begin(), choices.end(), s) == choices.end())
         fail(k, "unknown value \"" + s + "\"" + did_you_mean_suffix(s, choices) + "; choose one of: " + join(choices));
-      }
       x = s;
     }
   }
   // a component's name: the registry checks it (registry/registry.hpp validate)
-  void component(const char* k, std::string& x, const char*, const char*) {
+  void component(const char* k, std::string& x, const char*, const char*) override {
     if (const Json* j = find(k)) {
       if (!j->is_string()) fail(k, std::string("expected a string, got ") + j->type_name());
       x = j->get<std::string>();
     }
   }
-  void vec(const char* k, std::vector<double>& x, const char*, const char*, const Range&, std::size_t size) {
+  void vec(const char* k, std::vector<double>& x, const char*, const char*, const Range&, std::size_t size) override {
     if (const Json* j = find(k)) {
       if (size > 0 && (!j->is_array() || j->size() != size))
         fail(k, "expected an array of " + std::to_string(size) + " numbers, got " + compact_json(*j));
       if (!j->is_array() || j->empty()) fail(k, "expected a non-empty array of numbers, got " + compact_json(*j));
-      x.resize(j->size());
-      for (std::size_t i = 0; i < x.size(); ++i) {
+      std::vector<double> v(j->size());
+      for (std::size_t i = 0; i < v.size(); ++i) {
         const Json& e = (*j)[i];
         if (!e.is_number() || !std::isfinite(e.get<double>()))
-          throw ConfigError(source + ": " + path + "/" + k + "/" + std::to_string(i) +
+          throw ConfigError(source_ + ": " + path() + "/" + k + "/" + std::to_string(i) +
                             ": expected a finite number, got " + compact_json(e));
-        x[i] = e.get<double>();
+        v[i] = e.get<double>();
       }
+      x = std::move(v);
     }
   }
-  template <class S>
-  void section(const char* k, S& s, const char*) {
-    if (const Json* j = find(k)) {
-      if (!j->is_object()) fail(k, std::string("expected an object, got ") + j->type_name());
-      FromJson inner{j, path + "/" + k, source};
-      describe(s, inner);
-      inner.reject_unknown();
-    }
+  bool enter(const char* k, const char*) override {
+    const Json* j = find(k);
+    if (!j) return false;
+    if (!j->is_object()) fail(k, std::string("expected an object, got ") + j->type_name());
+    frames_.push_back({j, path() + "/" + k, {}});
+    return true;
   }
+  void leave() override {
+    reject_unknown();
+    frames_.pop_back();
+  }
+  // every key of the current object must have been visited
   void reject_unknown() const {
-    for (auto it = in->begin(); it != in->end(); ++it) {
-      if (std::find(keys.begin(), keys.end(), it.key()) != keys.end()) continue;
-      if (path.empty() && (it.key() == "$schema" || it.key() == "description")) continue;
-      throw ConfigError(source + ": " + path + "/" + it.key() + ": unknown key" + did_you_mean_suffix(it.key(), keys));
+    const Frame& f = frames_.back();
+    for (auto it = f.in->begin(); it != f.in->end(); ++it) {
+      if (std::find(f.keys.begin(), f.keys.end(), it.key()) != f.keys.end()) continue;
+      if (f.path.empty() && (it.key() == "$schema" || it.key() == "description")) continue;
+      throw ConfigError(source_ + ": " + f.path + "/" + it.key() + ": unknown key" +
+                        did_you_mean_suffix(it.key(), f.keys));
     }
   }
+
+ private:
+  struct Frame {
+    const Json* in;
+    std::string path;               // JSON pointer of `in`
+    std::vector<std::string> keys;  // the keys visited so far
+  };
+  const std::string& path() const { return frames_.back().path; }
+  [[noreturn]] void fail(const std::string& key, const std::string& msg) const {
+    throw ConfigError(source_ + ": " + path() + "/" + key + ": " + msg);
+  }
+  const Json* find(const char* k) {
+    Frame& f = frames_.back();
+    f.keys.emplace_back(k);
+    auto it = f.in->find(k);
+    return it == f.in->end() ? nullptr : &*it;
+  }
+  double number(const char* k, const Json& j) const {
+    if (!j.is_number()) fail(k, std::string("expected a number, got ") + j.type_name());
+    const double x = j.get<double>();
+    if (!std::isfinite(x)) fail(k, "expected a finite number");
+    return x;
+  }
+  std::string source_;
+  std::vector<Frame> frames_;
+};
+
+// The JSON pointer of the current section, for the visitors that only read.
+class PathVisitor : public ConfigVisitor {
+ public:
+  bool enter(const char* k, const char* doc) override {
+    paths_.push_back(path() + "/" + k);
+    entered(doc);
+    return true;
+  }
+  void leave() override { paths_.pop_back(); }
+
+ protected:
+  std::string path() const { return paths_.empty() ? std::string() : paths_.back(); }
+  std::string pointer(const char* k) const { return path() + "/" + k; }
+  virtual void entered(const char*) {}
+
+ private:
+  std::vector<std::string> paths_;
 };
 
 // --- validation ----------------------------------------------------------------------------
-struct Validate {
-  std::string path;
-  template <class T>
-  void field(const char* k, T& x, const char*, const char*, const Range& r) {
+class Validate final : public PathVisitor {
+ public:
+  void field(const char* k, double& x, const char*, const char*, const Range& r) override { check(k, x, r); }
+  void field(const char* k, int& x, const char*, const char*, const Range& r) override {
     check(k, static_cast<double>(x), r);
   }
-  void field(const char* k, std::optional<double>& x, const char*, const char*, const Range& r) {
+  void field(const char* k, std::uint64_t& x, const char*, const char*, const Range& r) override {
+    check(k, static_cast<double>(x), r);
+  }
+  void field(const char* k, std::optional<double>& x, const char*, const char*, const Range& r) override {
     if (x) check(k, *x, r);
   }
-  void check(const char* k, double x, const Range& r) const {
-    if (!std::isfinite(x)) throw ConfigError(path + "/" + k + ": expected a finite number");
-    if (!in_range(x, r))
-      throw ConfigError(path + "/" + k + ": " + format_number(x) + " is out of range (must be " + range_text(r) + ")");
-  }
-  void flag(const char*, bool&, const char*) {}
-  void choice(const char* k, std::string& x, const std::vector<std::string>& choices, const char*) {
-    if (std::find(choices.begin(), choices.end(), x) == choices.end()) {
-      throw ConfigError(path + "/" + k + ": unknown value \"" + x + "\"" + did_you_mean_suffix(x, choices) +
+  void flag(const char*, bool&, const char*) override {}
+  void choice(const char* k, std::string& x, const std::vector<std::string>& choices, const char*) override {
+    if (std::find(choices.begin(), choices.end(), x) == choices.end())
+      throw ConfigError(pointer(k) + ": unknown value \"" + x + "\"" + did_you_mean_suffix(x, choices) +
                         "; choose one of: " + join(choices));
-    }
   }
-  void component(const char*, std::string&, const char*, const char*) {}
-  void vec(const char* k, std::vector<double>& x, const char*, const char*, const Range& r, std::size_t size) {
+  void component(const char*, std::string&, const char*, const char*) override {}
+  void vec(const char* k, std::vector<double>& x, const char*, const char*, const Range& r, std::size_t size) override {
     if (size > 0 && x.size() != size)
-      throw ConfigError(path + "/" + k + ": expected " + std::to_string(size) + " numbers, got " +
+      throw ConfigError(pointer(k) + ": expected " + std::to_string(size) + " numbers, got " +
                         std::to_string(x.size()));
-    if (x.empty()) throw ConfigError(path + "/" + k + ": expected at least one number");
+    if (x.empty()) throw ConfigError(pointer(k) + ": expected at least one number");
     for (std::size_t i = 0; i < x.size(); ++i) check((std::string(k) + "/" + std::to_string(i)).c_str(), x[i], r);
   }
-  template <class S>
-  void section(const char* k, S& s, const char*) {
-    Validate inner{path + "/" + k};
-    describe(s, inner);
+
+ private:
+  void check(const char* k, double x, const Range& r) const {
+    if (!std::isfinite(x)) throw ConfigError(pointer(k) + ": expected a finite number");
+    if (!in_range(x, r))
+      throw ConfigError(pointer(k) + ": " + format_number(x) + " is out of range (must be " + range_text(r) + ")");
   }
 };
 
 // --- reference documentation ---------------------------------------------------------------
-struct DocWriter {
-  std::string path;
-  std::ostringstream* os;
-  const Json* defaults;
-  const ComponentNames* names;
-  template <class T>
-  void field(const char* k, T&, const char* unit, const char* doc, const Range& r) {
+class DocWriter final : public PathVisitor {
+ public:
+  DocWriter(std::ostringstream* os, const Json* defaults, const ComponentNames* names, std::string only)
+      : os_(os), defaults_(defaults), names_(names), only_(std::move(only)) {}
+  void field(const char* k, double&, const char* unit, const char* doc, const Range& r) override {
     row(k, "number", unit, doc, range_text(r));
   }
-  void field(const char* k, int&, const char* unit, const char* doc, const Range& r) {
+  void field(const char* k, int&, const char* unit, const char* doc, const Range& r) override {
     row(k, "integer", unit, doc, range_text(r));
   }
-  void field(const char* k, std::uint64_t&, const char* unit, const char* doc, const Range&) {
+  void field(const char* k, std::uint64_t&, const char* unit, const char* doc, const Range&) override {
     row(k, "integer", unit, doc, ">= 0");
   }
-  void field(const char* k, std::optional<double>&, const char* unit, const char* doc, const Range& r) {
+  void field(const char* k, std::optional<double>&, const char* unit, const char* doc, const Range& r) override {
     row(k, "number or null", unit, doc, range_text(r));
   }
-  void flag(const char* k, bool&, const char* doc) { row(k, "boolean", "", doc, ""); }
-  void choice(const char* k, std::string&, const std::vector<std::string>& choices, const char* doc) {
+  void flag(const char* k, bool&, const char* doc) override { row(k, "boolean", "", doc, ""); }
+  void choice(const char* k, std::string&, const std::vector<std::string>& choices, const char* doc) override {
     row(k, "string", "", doc, "one of " + join(choices));
   }
-  void component(const char* k, std::string&, const char* kind, const char* doc) {
-    const auto it = names->find(kind);
-    row(k, "string", "", doc, it == names->end() ? std::string("a registered ") + kind : "one of " + join(it->second));
+  void component(const char* k, std::string&, const char* kind, const char* doc) override {
+    const auto it = names_->find(kind);
+    row(k, "string", "", doc, it == names_->end() ? std::string("a registered ") + kind : "one of " + join(it->second));
   }
-  void vec(const char* k, std::vector<double>&, const char* unit, const char* doc, const Range& r, std::size_t size) {
+  void vec(const char* k, std::vector<double>&, const char* unit, const char* doc, const Range& r,
+           std::size_t size) override {
     row(k, size > 0 ? std::to_string(size) + " numbers" : "array of numbers, one per gain", unit, doc, range_text(r));
+  }
+
+ private:
+  bool shown() const { return only_.empty() || path().rfind(only_, 0) == 0; }
+  void entered(const char* doc) override {
+    if (!shown()) return;
+    *os_ << "\n### `" << path() << "`: " << doc << "\n\n"
+         << "| key | type | unit | default | allowed | meaning |\n|---|---|---|---|---|---|\n";
   }
   void row(const char* k, const std::string& type, const std::string& unit, const std::string& doc,
            const std::string& range) {
-    const std::string ptr = path + "/" + k;
-    const Json& d = defaults->at(Json::json_pointer(ptr));
+    if (!shown()) return;
+    const std::string ptr = pointer(k);
+    const Json& d = defaults_->at(Json::json_pointer(ptr));
     std::string cell;  // '|' would end a Markdown table cell
     for (char ch : doc) cell += ch == '|' ? std::string("\\|") : std::string(1, ch);
-    *os << "| `" << ptr << "` | " << type << " | " << unit << " | `" << compact_json(d) << "` | " << range << " | "
-        << cell << " |\n";
+    *os_ << "| `" << ptr << "` | " << type << " | " << unit << " | `" << compact_json(d) << "` | " << range << " | "
+         << cell << " |\n";
   }
-  template <class S>
-  void section(const char* k, S& s, const char* doc) {
-    *os << "\n### `" << path << "/" << k << "`: " << doc << "\n\n"
-        << "| key | type | unit | default | allowed | meaning |\n|---|---|---|---|---|---|\n";
-    DocWriter inner{path + "/" + k, os, defaults, names};
-    describe(s, inner);
-  }
+  std::ostringstream* os_;
+  const Json* defaults_;
+  const ComponentNames* names_;
+  std::string only_;
 };
 
 // Collects the JSON pointers of all leaves, for "did you mean" on --set paths.
-struct Leaves {
-  std::string path;
-  std::vector<std::string>* out;
-  template <class T>
-  void field(const char* k, T&, const char*, const char*, const Range&) {
+class Leaves final : public PathVisitor {
+ public:
+  explicit Leaves(std::vector<std::string>* out) : out_(out) {}
+  void field(const char* k, double&, const char*, const char*, const Range&) override { add(k); }
+  void field(const char* k, int&, const char*, const char*, const Range&) override { add(k); }
+  void field(const char* k, std::uint64_t&, const char*, const char*, const Range&) override { add(k); }
+  void field(const char* k, std::optional<double>&, const char*, const char*, const Range&) override { add(k); }
+  void flag(const char* k, bool&, const char*) override { add(k); }
+  void choice(const char* k, std::string&, const std::vector<std::string>&, const char*) override { add(k); }
+  void component(const char* k, std::string&, const char*, const char*) override { add(k); }
+  void vec(const char* k, std::vector<double>&, const char*, const char*, const Range&, std::size_t) override {
     add(k);
   }
-  void flag(const char* k, bool&, const char*) { add(k); }
-  void choice(const char* k, std::string&, const std::vector<std::string>&, const char*) { add(k); }
-  void component(const char* k, std::string&, const char*, const char*) { add(k); }
-  void vec(const char* k, std::vector<double>&, const char*, const char*, const Range&, std::size_t) { add(k); }
-  void add(const char* k) { out->push_back(path + "/" + k); }
-  template <class S>
-  void section(const char* k, S& s, const char*) {
-    Leaves inner{path + "/" + k, out};
-    describe(s, inner);
-  }
+
+ private:
+  void add(const char* k) { out_->push_back(pointer(k)); }
+  std::vector<std::string>* out_;
 };
+
+// A deprecated pointer: the new one for `ptr` when it lies under an alias's old pointer.
+std::optional<std::string> renamed(const std::string& ptr, std::span<const KeyAlias> aliases, const KeyAlias** which) {
+  for (const auto& a : aliases) {
+    const std::string old = a.old_pointer;
+    if (ptr == old || ptr.rfind(old + "/", 0) == 0) {
+      *which = &a;
+      return std::string(a.new_pointer) + ptr.substr(old.size());
+    }
+  }
+  return std::nullopt;
+}
+
+// Moves the values at deprecated pointers of `j` to their new places, with a warning each.
+Json migrate(const Json& j, const ConfigBase& cfg, const std::string& source, std::vector<std::string>* warnings) {
+  Json out = j;
+  for (const auto& a : cfg.aliases()) {
+    const Json::json_pointer old(a.old_pointer), now(a.new_pointer);
+    if (!out.contains(old)) continue;
+    if (out.contains(now))
+      throw ConfigError(source + ": " + a.old_pointer + ": given together with its new place " + a.new_pointer +
+                        "; keep only " + a.new_pointer);
+    out[now] = out.at(old);
+    out.at(old.parent_pointer()).erase(old.back());
+    if (warnings)
+      warnings->push_back(source + ": " + a.old_pointer + " is deprecated; it is now " + a.new_pointer + " (" + a.why +
+                          ")");
+  }
+  return out;
+}
 
 }  // namespace
 
-Json to_json(const Config& cfg) {
+Json to_json(const ConfigBase& cfg) {
   Json j = Json::object();
   ToJson v{&j};
-  describe(const_cast<Config&>(cfg), v);  // describe() only reads through ToJson
+  const_cast<ConfigBase&>(cfg).describe(v);  // describe() only reads through ToJson
   return j;
 }
 
-void apply_json(const Json& j, Config& cfg, const std::string& source) {
+void apply_json(const Json& j, ConfigBase& cfg, const std::string& source, std::vector<std::string>* warnings) {
   if (!j.is_object()) throw ConfigError(source + ": the top level must be a JSON object");
-  FromJson v{&j, "", source};
-  describe(cfg, v);
+  const Json m = migrate(j, cfg, source, warnings);
+  FromJson v{&m, source};
+  cfg.describe(v);
   v.reject_unknown();
 }
 
@@ -349,7 +422,7 @@ Json parse_json_text(const std::string& text, const std::string& source) {
 
 Json read_json_file(const std::string& path) { return parse_json_text(read_input_file(path), path); }
 
-void apply_set(const std::string& assignment, Config& cfg) {
+void apply_set(const std::string& assignment, ConfigBase& cfg, std::vector<std::string>* warnings) {
   const auto eq = assignment.find('=');
   const std::string source = "--set " + assignment;
   if (eq == std::string::npos || eq == 0) throw ConfigError(source + ": expected key=value");
@@ -357,13 +430,19 @@ void apply_set(const std::string& assignment, Config& cfg) {
   const std::string value = assignment.substr(eq + 1);
   std::string ptr = key[0] == '/' ? key : "/" + key;
   if (key[0] != '/') std::replace(ptr.begin(), ptr.end(), '.', '/');
+  const KeyAlias* alias = nullptr;
+  if (const auto now = renamed(ptr, cfg.aliases(), &alias)) {
+    if (warnings)
+      warnings->push_back(source + ": " + alias->old_pointer + " is deprecated; it is now " + alias->new_pointer +
+                          " (" + alias->why + ")");
+    ptr = *now;
+  }
 
   std::vector<std::string> leaves;
-  Leaves collect{"", &leaves};
-  describe(cfg, collect);
-  if (std::find(leaves.begin(), leaves.end(), ptr) == leaves.end()) {
+  Leaves collect{&leaves};
+  cfg.describe(collect);
+  if (std::find(leaves.begin(), leaves.end(), ptr) == leaves.end())
     throw ConfigError(source + ": " + ptr + ": unknown key" + did_you_mean_suffix(ptr, leaves));
-  }
   Json v;
   try {
     v = Json::parse(value);
@@ -374,12 +453,19 @@ void apply_set(const std::string& assignment, Config& cfg) {
   }
   Json patch = Json::object();
   patch[Json::json_pointer(ptr)] = v;
-  apply_json(patch, cfg, source);
+  apply_json(patch, cfg, source, warnings);
 }
 
-void validate_fields(Config& cfg) {
-  Validate v{""};
-  describe(cfg, v);
+std::vector<std::string> config_keys(ConfigBase& cfg) {
+  std::vector<std::string> leaves;
+  Leaves collect{&leaves};
+  cfg.describe(collect);
+  return leaves;
+}
+
+void validate_fields(ConfigBase& cfg) {
+  Validate v;
+  cfg.describe(v);
   if (cfg.init.low.size() != cfg.init.high.size())
     throw ConfigError("/init/high: expected as many numbers as /init/low (" + std::to_string(cfg.init.low.size()) +
                       "), got " + std::to_string(cfg.init.high.size()));
@@ -397,8 +483,8 @@ void validate_fields(Config& cfg) {
     throw ConfigError("/policy/sigma: must not be below /policy/sigma_min when learn_sigma is true");
 }
 
-void validate_protocol(const Config& cfg, int per_update, const std::string& per_key, double recorded_doubles_per_step,
-                       Use use) {
+void validate_protocol(const ConfigBase& cfg, int per_update, const std::string& per_key,
+                       double recorded_doubles_per_step, Use use) {
   const auto& pr = cfg.protocol;
   const double bytes = static_cast<double>(per_update) * (pr.train_steps + 1.0) * recorded_doubles_per_step *
                        static_cast<double>(sizeof(double));
@@ -426,19 +512,11 @@ void validate_protocol(const Config& cfg, int per_update, const std::string& per
                       format_number(kMaxCurveValues) + "); raise /protocol/eval_every or lower /protocol/repeats");
 }
 
-Config load_config(const std::string& preset_path, const std::vector<std::string>& sets) {
-  Config cfg;
-  if (!preset_path.empty()) apply_json(read_json_file(preset_path), cfg, preset_path);
-  for (const auto& s : sets) apply_set(s, cfg);
-  return cfg;
-}
-
-std::string config_reference_markdown(const ComponentNames& names) {
-  Config cfg;
+std::string config_reference_markdown(ConfigBase& cfg, const ComponentNames& names, const std::string& only) {
   const Json defaults = to_json(cfg);
   std::ostringstream os;
-  DocWriter w{"", &os, &defaults, &names};
-  describe(cfg, w);
+  DocWriter w{&os, &defaults, &names, only};
+  cfg.describe(w);
   return os.str();
 }
 

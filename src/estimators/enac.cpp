@@ -3,21 +3,21 @@
 // the last entry the estimated expected return J. The normal equations get a small relative
 // ridge (enac.ridge times the mean diagonal of X^T X) and are solved by a rank-revealing
 // complete orthogonal decomposition, so a rank-deficient batch gives the minimum-norm answer.
-#include <Eigen/QR>
+#include "estimators/enac.hpp"
 
-#include "estimators/factories.hpp"
+#include <Eigen/QR>
 
 namespace pgbench {
 namespace {
 
 class EnacEstimator final : public Estimator {
  public:
-  EnacEstimator(const Config& cfg, const ParamLayout& layout)
-      : ridge_(cfg.estimator.enac.ridge),
+  EnacEstimator(const CoreConfig& core, const EnacConfig& c, const ParamLayout& layout)
+      : ridge_(c.ridge),
         layout_(layout),
-        sigma_(cfg.policy.sigma),
-        n_episodes_(cfg.protocol.episodes_per_update),
-        scale_(gradient_scale(cfg.estimator.scale, n_episodes_, cfg.protocol.train_steps, false)) {}
+        sigma_(core.policy.sigma),
+        n_episodes_(core.protocol.episodes_per_update),
+        scale_(gradient_scale(core.estimator.scale, n_episodes_, core.protocol.train_steps, false)) {}
 
   int episodes() const override { return n_episodes_; }
   bool stochastic() const override { return true; }
@@ -57,8 +57,8 @@ class EnacEstimator final : public Estimator {
 
 }  // namespace
 
-std::unique_ptr<Estimator> make_enac_estimator(const Config& cfg, const ParamLayout& layout) {
-  return std::make_unique<EnacEstimator>(cfg, layout);
+std::unique_ptr<Estimator> make_enac_estimator(const CoreConfig& core, const EnacConfig& c, const ParamLayout& layout) {
+  return std::make_unique<EnacEstimator>(core, c, layout);
 }
 
 }  // namespace pgbench

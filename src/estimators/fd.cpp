@@ -8,20 +8,22 @@
 //               rollouts per estimate for n gains (1 + 4K on the cart-pole).
 // With common random numbers, every rollout of an estimate starts from the same state and sees
 // the same plant noise (the paper's "set seed of random generator to fixed value").
+#include "estimators/fd.hpp"
+
 #include <Eigen/QR>
 
-#include "estimators/factories.hpp"
+#include "core/error.hpp"
 
 namespace pgbench {
 namespace {
 
 class FdEstimator final : public Estimator {
  public:
-  FdEstimator(const Config& cfg, const ParamLayout& layout)
-      : c_(cfg.estimator.fd),
+  FdEstimator(const CoreConfig& core, const FdConfig& c, const ParamLayout& layout)
+      : c_(c),
         layout_(layout),
-        n_episodes_(fd_episodes_per_estimate(cfg.estimator.fd, cfg.protocol.episodes_per_update, layout.gains())),
-        scale_(gradient_scale(cfg.estimator.scale, n_episodes_, cfg.protocol.train_steps, false)) {}
+        n_episodes_(fd_episodes_per_estimate(core, c, layout)),
+        scale_(gradient_scale(core.estimator.scale, n_episodes_, core.protocol.train_steps, false)) {}
 
   int episodes() const override { return n_episodes_; }
   bool stochastic() const override { return false; }
@@ -89,13 +91,25 @@ class FdEstimator final : public Estimator {
 
 }  // namespace
 
-int fd_episodes_per_estimate(const FdConfig& c, int episodes_per_update, std::size_t gains) {
-  if (c.variant == "sequential") return 1 + static_cast<int>(gains) * c.perturbations_per_parameter;
-  return episodes_per_update;
+int fd_episodes_per_estimate(const CoreConfig& core, const FdConfig& c, const ParamLayout& layout) {
+  if (c.variant == "sequential") return 1 + static_cast<int>(layout.gains()) * c.perturbations_per_parameter;
+  return core.protocol.episodes_per_update;
 }
 
-std::unique_ptr<Estimator> make_fd_estimator(const Config& cfg, const ParamLayout& layout) {
-  return std::make_unique<FdEstimator>(cfg, layout);
+std::string fd_episodes_key(const CoreConfig& core, const FdConfig& c, const ParamLayout& layout) {
+  if (c.variant != "sequential")
+    return "/protocol/episodes_per_update (" + std::to_string(core.protocol.episodes_per_update) + ")";
+  return "/estimator/fd/perturbations_per_parameter (1 + " + std::to_string(layout.gains()) +
+         "K = " + std::to_string(fd_episodes_per_estimate(core, c, layout)) + " episodes per update)";
+}
+
+void validate_fd(const CoreConfig& core, const FdConfig& c) {
+  if (c.variant == "regression" && core.protocol.episodes_per_update < 2)
+    throw ConfigError("/protocol/episodes_per_update: FD's regression needs at least 2 rollouts per estimate");
+}
+
+std::unique_ptr<Estimator> make_fd_estimator(const CoreConfig& core, const FdConfig& c, const ParamLayout& layout) {
+  return std::make_unique<FdEstimator>(core, c, layout);
 }
 
 }  // namespace pgbench

@@ -9,25 +9,25 @@
 // out): the paper's in-batch baseline correlates with the episode it is subtracted from, which
 // shrinks the estimate by O(1/s) (about 25% at s = 10 on the test bandit); leave-one-out is
 // unbiased.
+#include "estimators/vpg.hpp"
+
 #include <algorithm>
 #include <cstddef>
 #include <vector>
-
-#include "estimators/factories.hpp"
 
 namespace pgbench {
 namespace {
 
 class VpgEstimator final : public Estimator {
  public:
-  VpgEstimator(const Config& cfg, const ParamLayout& layout)
-      : optimal_baseline_(cfg.estimator.vpg.baseline != "none"),
-        leave_one_out_(cfg.estimator.vpg.baseline == "optimal_loo"),
+  VpgEstimator(const CoreConfig& core, const VpgConfig& c, const ParamLayout& layout)
+      : optimal_baseline_(c.baseline != "none"),
+        leave_one_out_(c.baseline == "optimal_loo"),
         layout_(layout),
-        sigma_(cfg.policy.sigma),
-        n_episodes_(cfg.protocol.episodes_per_update),
-        steps_(cfg.protocol.train_steps),
-        scale_(gradient_scale(cfg.estimator.scale, n_episodes_, steps_, true)) {}
+        sigma_(core.policy.sigma),
+        n_episodes_(core.protocol.episodes_per_update),
+        steps_(core.protocol.train_steps),
+        scale_(gradient_scale(core.estimator.scale, n_episodes_, steps_, true)) {}
 
   int episodes() const override { return n_episodes_; }
   bool stochastic() const override { return true; }
@@ -121,8 +121,8 @@ class VpgEstimator final : public Estimator {
 
 }  // namespace
 
-std::unique_ptr<Estimator> make_vpg_estimator(const Config& cfg, const ParamLayout& layout) {
-  return std::make_unique<VpgEstimator>(cfg, layout);
+std::unique_ptr<Estimator> make_vpg_estimator(const CoreConfig& core, const VpgConfig& c, const ParamLayout& layout) {
+  return std::make_unique<VpgEstimator>(core, c, layout);
 }
 
 }  // namespace pgbench

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "config/config.hpp"
 #include "plant/plant.hpp"
 #include "policy/linear_policy.hpp"
+#include "registry/config.hpp"
 
 namespace pgbench {
 

@@ -2,10 +2,10 @@
 // Initial controllers and the stability test used to draw them, for any plant.
 #include <vector>
 
-#include "config/config.hpp"
 #include "core/rng.hpp"
 #include "plant/plant.hpp"
 #include "policy/linear_policy.hpp"
+#include "registry/config.hpp"
 
 namespace pgbench {
 

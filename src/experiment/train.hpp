@@ -3,8 +3,8 @@
 // repeat order, and the statistics over repeats are computed from them.
 #include <vector>
 
-#include "config/config.hpp"
 #include "experiment/learn.hpp"
+#include "registry/config.hpp"
 #include "runner/observer.hpp"
 #include "stats/stats.hpp"
 

@@ -12,10 +12,10 @@
 #include <string>
 #include <string_view>
 
-#include "config/config.hpp"
 #include "experiment/learn.hpp"
 #include "io/context.hpp"
 #include "io/output.hpp"
+#include "registry/config.hpp"
 
 namespace pgbench {
 

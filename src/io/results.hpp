@@ -2,10 +2,10 @@
 // The schema of result files (docs/results.md): train results as JSON and as long-format CSV.
 #include <string>
 
-#include "config/config.hpp"
 #include "experiment/train.hpp"
 #include "io/context.hpp"
 #include "io/output.hpp"
+#include "registry/config.hpp"
 
 namespace pgbench {
 

@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.hpp"
 #include "core/simd.hpp"
 
 namespace pgbench {
 
-CartPoleState cart_pole_derivative(const PlantConfig& p, const CartPoleState& x, double f) {
+CartPoleState cart_pole_derivative(const CartPoleConfig& p, const CartPoleState& x, double f) {
   const double th = x[0], dth = x[1], dx = x[3];
   const double s = std::sin(th), c = std::cos(th);
   const double m = p.mass_cart + p.mass_pole, ml = p.mass_pole * p.half_length;
@@ -24,7 +25,7 @@ inline CartPoleState axpy(const CartPoleState& x, double h, const CartPoleState&
 }
 }  // namespace
 
-CartPoleState cart_pole_rk4(const PlantConfig& p, const CartPoleState& x, double f, double h) {
+CartPoleState cart_pole_rk4(const CartPoleConfig& p, const CartPoleState& x, double f, double h) {
   const CartPoleState k1 = cart_pole_derivative(p, x, f);
   const CartPoleState k2 = cart_pole_derivative(p, axpy(x, 0.5 * h, k1), f);
   const CartPoleState k3 = cart_pole_derivative(p, axpy(x, 0.5 * h, k2), f);
@@ -34,14 +35,14 @@ CartPoleState cart_pole_rk4(const PlantConfig& p, const CartPoleState& x, double
   return y;
 }
 
-CartPoleState cart_pole_interval(const PlantConfig& p, const CartPoleState& x, double f) {
+CartPoleState cart_pole_interval(const CartPoleConfig& p, const CartPoleState& x, double f) {
   const double h = p.dt / p.rk4_substeps;
   CartPoleState y = x;
   for (int k = 0; k < p.rk4_substeps; ++k) y = cart_pole_rk4(p, y, f, h);
   return y;
 }
 
-double cart_pole_energy(const PlantConfig& p, const CartPoleState& x) {
+double cart_pole_energy(const CartPoleConfig& p, const CartPoleState& x) {
   const double th = x[0], dth = x[1], dx = x[3];
   const double l = p.half_length;
   // pole centre of mass at (x + l sin th, l cos th); pole inertia about its centre m l^2 / 3
@@ -51,15 +52,20 @@ double cart_pole_energy(const PlantConfig& p, const CartPoleState& x) {
   return kinetic + p.mass_pole * p.gravity * l * std::cos(th);
 }
 
-CartPole::CartPole(const PlantConfig& p, const StartConfig& start)
+void validate_cart_pole(const CartPoleConfig& p) {
+  if (p.target_angle >= p.fail_angle) throw ConfigError("/plant/target_angle: must be below /plant/fail_angle");
+  if (p.target_position >= p.fail_position)
+    throw ConfigError("/plant/target_position: must be below /plant/fail_position");
+}
+
+CartPole::CartPole(const CartPoleConfig& p)
     : p_(p),
-      start_(start),
       spec_{{"angle", "angular_velocity", "position", "velocity"}, {"rad", "rad/s", "m", "m/s"}, {"force"}, {"N"}},
       scalar_(p.kernel == "scalar") {}
 
 void CartPole::draw_start(Rng& rng, double* x) const {
-  const double angle = rng.uniform(-start_.angle, start_.angle);
-  const double position = rng.uniform(-start_.position, start_.position);
+  const double angle = rng.uniform(-p_.start.angle, p_.start.angle);
+  const double position = rng.uniform(-p_.start.position, p_.start.position);
   x[0] = angle;
   x[1] = 0.0;
   x[2] = position;

@@ -4,7 +4,7 @@
 // velocity [rad/s], cart position [m], cart velocity [m/s]); one action, the force [N].
 #include <array>
 
-#include "config/config.hpp"
+#include "plant/cart_pole_config.hpp"
 #include "plant/plant.hpp"
 #include "plant/pole_reward.hpp"
 
@@ -14,25 +14,25 @@ namespace pgbench {
 using CartPoleState = std::array<double, 4>;
 
 // Time derivative of the state under force f [N].
-CartPoleState cart_pole_derivative(const PlantConfig& p, const CartPoleState& x, double f);
+CartPoleState cart_pole_derivative(const CartPoleConfig& p, const CartPoleState& x, double f);
 // One RK4 step of length h [s] under force f.
-CartPoleState cart_pole_rk4(const PlantConfig& p, const CartPoleState& x, double f, double h);
+CartPoleState cart_pole_rk4(const CartPoleConfig& p, const CartPoleState& x, double f, double h);
 // One control interval: p.rk4_substeps RK4 steps of length p.dt / p.rk4_substeps, no noise.
-CartPoleState cart_pole_interval(const PlantConfig& p, const CartPoleState& x, double f);
+CartPoleState cart_pole_interval(const CartPoleConfig& p, const CartPoleState& x, double f);
 // The batched kernel (cart_pole_batch.cpp): one control interval, no noise, for lanes [0, n)
 // of the arrays, in place, under force[i]. It integrates the equations of cart_pole_interval,
 // rearranged into fused multiply-adds, with sincos_poly (plant/sincos.hpp) for std::sin/cos,
 // vectorised; trajectories agree with cart_pole_interval to the tolerance in docs/performance.md.
-void cart_pole_step_lanes(const PlantConfig& p, std::size_t n, double* angle, double* omega, double* pos, double* vel,
-                          const double* force);
+void cart_pole_step_lanes(const CartPoleConfig& p, std::size_t n, double* angle, double* omega, double* pos,
+                          double* vel, const double* force);
 // Total mechanical energy [J] (kinetic + potential of the pole's centre of mass, pivot height 0).
-double cart_pole_energy(const PlantConfig& p, const CartPoleState& x);
+double cart_pole_energy(const CartPoleConfig& p, const CartPoleState& x);
 
 class CartPole final : public Plant {
  public:
-  // plant.kernel selects the batched kernel (the default) or the scalar reference
-  // cart_pole_interval in step_lanes; start states follow `start`.
-  CartPole(const PlantConfig& p, const StartConfig& start);
+  // p.kernel selects the batched kernel (the default) or the scalar reference
+  // cart_pole_interval in step_lanes; start states follow p.start.
+  explicit CartPole(const CartPoleConfig& p);
   const PlantSpec& spec() const override { return spec_; }
   bool noisy() const override { return p_.noise_level > 0.0; }
   // angle ~ U[-angle, angle], then position ~ U[-position, position]; velocities 0
@@ -47,11 +47,10 @@ class CartPole final : public Plant {
   double applied_force(double u) const;
   Region judge(const CartPoleState& x) const;
   void judge_lanes(const BatchState& s, std::size_t n, Region* out) const;
-  const PlantConfig& config() const { return p_; }
+  const CartPoleConfig& config() const { return p_; }
 
  private:
-  PlantConfig p_;
-  StartConfig start_;
+  CartPoleConfig p_;
   PlantSpec spec_;
   bool scalar_;
 };

@@ -170,8 +170,8 @@ PGBENCH_SIMD_CLONES __attribute__((optimize("no-tree-loop-distribute-patterns"))
 
 }  // namespace
 
-void cart_pole_step_lanes(const PlantConfig& p, std::size_t n, double* angle, double* omega, double* pos, double* vel,
-                          const double* force) {
+void cart_pole_step_lanes(const CartPoleConfig& p, std::size_t n, double* angle, double* omega, double* pos,
+                          double* vel, const double* force) {
   Consts k{};
   const double m = p.mass_cart + p.mass_pole;
   k.gm = p.gravity * m;

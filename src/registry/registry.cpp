@@ -4,75 +4,78 @@
 
 #include "core/error.hpp"
 #include "core/text.hpp"
-#include "estimators/factories.hpp"
+#include "estimators/enac.hpp"
+#include "estimators/fd.hpp"
+#include "estimators/vpg.hpp"
 #include "plant/cart_pole.hpp"
+#include "updaters/gd.hpp"
+#include "updaters/rprop.hpp"
 
 namespace pgbench {
 namespace {
 
-// --- component-specific pieces that have no file of their own ----------------------------------
-std::unique_ptr<Plant> make_cart_pole(const Config& c) { return std::make_unique<CartPole>(c.plant, c.protocol.start); }
-void validate_cart_pole(const Config& c) {
-  const auto& p = c.plant;
-  if (p.target_angle >= p.fail_angle) throw ConfigError("/plant/target_angle: must be below /plant/fail_angle");
-  if (p.target_position >= p.fail_position)
-    throw ConfigError("/plant/target_position: must be below /plant/fail_position");
-}
+// --- the registry: one row per component ---------------------------------------------------
+// A row's functions unpack the component's own section from the Config and call the factory
+// and checks of the component's file.
+constexpr std::array kPlants{
+    PlantEntry{"cartpole", "cart-pole of Appendix VI, RK4; noisy when plant.noise_level > 0",
+               [] { return Section::of<CartPoleConfig>(); },
+               [](const Config& c) -> std::unique_ptr<Plant> {
+                 return std::make_unique<CartPole>(c.plant_params<CartPoleConfig>());
+               },
+               [](const Config& c) { validate_cart_pole(c.plant_params<CartPoleConfig>()); }},
+};
 
 // the likelihood-ratio estimators take protocol.episodes_per_update episodes
 int per_update_episodes(const Config& c, const ParamLayout&) { return c.protocol.episodes_per_update; }
 std::string per_update_key(const Config& c, const ParamLayout&) {
   return "/protocol/episodes_per_update (" + std::to_string(c.protocol.episodes_per_update) + ")";
 }
-int fd_episodes(const Config& c, const ParamLayout& l) {
-  return fd_episodes_per_estimate(c.estimator.fd, c.protocol.episodes_per_update, l.gains());
-}
-std::string fd_episodes_key(const Config& c, const ParamLayout& l) {
-  if (c.estimator.fd.variant != "sequential") return per_update_key(c, l);
-  return "/estimator/fd/perturbations_per_parameter (1 + " + std::to_string(l.gains()) +
-         "K = " + std::to_string(fd_episodes(c, l)) + " episodes per update)";
-}
-void validate_fd(const Config& c, const ParamLayout&) {
-  if (c.estimator.fd.variant == "regression" && c.protocol.episodes_per_update < 2)
-    throw ConfigError("/protocol/episodes_per_update: FD's regression needs at least 2 rollouts per estimate");
-}
 
-std::unique_ptr<Updater> make_rprop(const Config& c, const ParamLayout& l) { return make_rprop_updater(c, l, "rprop"); }
-std::unique_ptr<Updater> make_irprop_minus(const Config& c, const ParamLayout& l) {
-  return make_rprop_updater(c, l, "irprop-");
-}
-std::unique_ptr<Updater> make_irprop_plus(const Config& c, const ParamLayout& l) {
-  return make_rprop_updater(c, l, "irprop+");
-}
-void validate_rprop(const Config& c) {
-  const auto& r = c.updater.rprop;
-  if (r.delta_min > r.delta_max)
-    throw ConfigError("/updater/rprop/delta_min: must not exceed /updater/rprop/delta_max");
-  if (r.delta0 < r.delta_min || r.delta0 > r.delta_max)
-    throw ConfigError("/updater/rprop/delta0: must lie in [delta_min, delta_max]");
-}
-
-// --- the registry ----------------------------------------------------------------------------
-constexpr std::array kPlants{
-    PlantEntry{"cartpole", "cart-pole of Appendix VI, RK4; noisy when plant.noise_level > 0", make_cart_pole,
-               validate_cart_pole},
-};
 constexpr std::array kEstimators{
-    EstimatorEntry{"fd", "finite differences with a deterministic policy (eq. 3 or the per-parameter pseudocode)",
-                   0.001, false, make_fd_estimator, fd_episodes, fd_episodes_key, validate_fd},
-    EstimatorEntry{"vpg", "'vanilla' likelihood-ratio gradient with the optimal time-dependent baseline", 0.2, true,
-                   make_vpg_estimator, per_update_episodes, per_update_key, nullptr},
-    EstimatorEntry{"enac", "episodic natural actor-critic: returns regressed on summed scores and a constant", 0.01,
-                   true, make_enac_estimator, per_update_episodes, per_update_key, nullptr},
+    EstimatorEntry{
+        "fd", "finite differences with a deterministic policy (eq. 3 or the per-parameter pseudocode)", "fd",
+        "finite differences", [] { return Section::of<FdConfig>(); }, 0.001, false,
+        [](const Config& c, const ParamLayout& l) { return make_fd_estimator(c, c.section<FdConfig>("fd"), l); },
+        [](const Config& c, const ParamLayout& l) { return fd_episodes_per_estimate(c, c.section<FdConfig>("fd"), l); },
+        [](const Config& c, const ParamLayout& l) { return fd_episodes_key(c, c.section<FdConfig>("fd"), l); },
+        [](const Config& c, const ParamLayout&) { validate_fd(c, c.section<FdConfig>("fd")); }},
+    EstimatorEntry{
+        "vpg", "'vanilla' likelihood-ratio gradient with the optimal time-dependent baseline", "vpg",
+        "'vanilla' policy gradient", [] { return Section::of<VpgConfig>(); }, 0.2, true,
+        [](const Config& c, const ParamLayout& l) { return make_vpg_estimator(c, c.section<VpgConfig>("vpg"), l); },
+        per_update_episodes, per_update_key, nullptr},
+    EstimatorEntry{
+        "enac", "episodic natural actor-critic: returns regressed on summed scores and a constant", "enac",
+        "episodic natural actor-critic", [] { return Section::of<EnacConfig>(); }, 0.01, true,
+        [](const Config& c, const ParamLayout& l) { return make_enac_estimator(c, c.section<EnacConfig>("enac"), l); },
+        per_update_episodes, per_update_key, nullptr},
 };
+
+constexpr const char* kRpropDoc = "Rprop parameters (Section II-D), shared by its variants";
+Section rprop_defaults() { return Section::of<RpropConfig>(); }
+void validate_rprop_row(const Config& c) { validate_rprop(c.section<RpropConfig>("rprop")); }
 constexpr std::array kUpdaters{
-    UpdaterEntry{"gd", "gradient ascent with constant learning rate updater.lr", true, make_gd_updater, nullptr},
-    UpdaterEntry{"rprop", "Rprop of Section II-D (sign-based steps, no backtracking)", false, make_rprop,
-                 validate_rprop},
-    UpdaterEntry{"irprop-", "iRprop- (Igel & Huesken): no step and no adaptation after a sign change", false,
-                 make_irprop_minus, validate_rprop},
-    UpdaterEntry{"irprop+", "iRprop+ (Igel & Huesken): as iRprop-, and undo the last step if J got worse", false,
-                 make_irprop_plus, validate_rprop},
+    UpdaterEntry{"gd", "gradient ascent with constant learning rate updater.lr", nullptr, nullptr, nullptr, true,
+                 [](const Config& c, const ParamLayout& l) { return make_gd_updater(c, l); }, nullptr},
+    UpdaterEntry{"rprop", "Rprop of Section II-D (sign-based steps, no backtracking)", "rprop", kRpropDoc,
+                 rprop_defaults, false,
+                 [](const Config& c, const ParamLayout& l) {
+                   return make_rprop_updater(c, c.section<RpropConfig>("rprop"), l, "rprop");
+                 },
+                 validate_rprop_row},
+    UpdaterEntry{"irprop-", "iRprop- (Igel & Huesken): no step and no adaptation after a sign change", "rprop",
+                 kRpropDoc, rprop_defaults, false,
+                 [](const Config& c, const ParamLayout& l) {
+                   return make_rprop_updater(c, c.section<RpropConfig>("rprop"), l, "irprop-");
+                 },
+                 validate_rprop_row},
+    UpdaterEntry{"irprop+", "iRprop+ (Igel & Huesken): as iRprop-, and undo the last step if J got worse", "rprop",
+                 kRpropDoc, rprop_defaults, false,
+                 [](const Config& c, const ParamLayout& l) {
+                   return make_rprop_updater(c, c.section<RpropConfig>("rprop"), l, "irprop+");
+                 },
+                 validate_rprop_row},
 };
 // ----------------------------------------------------------------------------------------------
 
@@ -172,6 +175,15 @@ void validate(Config& cfg, Use use) {
                     use);
 }
 
-std::string config_reference_markdown() { return config_reference_markdown(component_names()); }
+std::string config_reference_markdown() {
+  // the whole tree with the first plant, then the section /plant of every other plant
+  std::string md;
+  for (const auto& p : kPlants) {
+    Config cfg;
+    cfg.select_plant(p.name);
+    md += config_reference_markdown(cfg, component_names(), &p == &kPlants.front() ? "" : "/plant");
+  }
+  return md;
+}
 
 }  // namespace pgbench

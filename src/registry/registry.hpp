@@ -12,10 +12,17 @@
 
 #include "config/config.hpp"
 #include "config/load.hpp"
+#include "config/section.hpp"
+#include "estimators/enac.hpp"
 #include "estimators/estimator.hpp"
+#include "estimators/fd.hpp"
+#include "estimators/vpg.hpp"
 #include "methods/method.hpp"
+#include "plant/cart_pole_config.hpp"
 #include "plant/plant.hpp"
 #include "policy/linear_policy.hpp"
+#include "registry/config.hpp"
+#include "updaters/rprop.hpp"
 #include "updaters/updater.hpp"
 
 namespace pgbench {
@@ -23,6 +30,7 @@ namespace pgbench {
 struct PlantEntry {
   const char* name;
   const char* description;
+  Section (*defaults)();  // its settings, the section /plant when plant.name is this name
   std::unique_ptr<Plant> (*make)(const Config&);
   // The plant's cross-field checks (ConfigError naming the field); nullptr: none.
   void (*validate)(const Config&);
@@ -30,6 +38,10 @@ struct PlantEntry {
 struct EstimatorEntry {
   const char* name;
   const char* description;
+  // its settings as the section /estimator/<section> (nullptr: none; rows may share one)
+  const char* section;
+  const char* section_doc;
+  Section (*defaults)();
   double default_lr;  // gd's learning rate when updater.lr is null (the paper's rate)
   bool stochastic;    // uses the Gaussian policy (and can learn sigma)
   std::unique_ptr<Estimator> (*make)(const Config&, const ParamLayout&);
@@ -43,6 +55,9 @@ struct EstimatorEntry {
 struct UpdaterEntry {
   const char* name;
   const char* description;
+  const char* section;  // its settings as /updater/<section> (nullptr: none; rows may share one)
+  const char* section_doc;
+  Section (*defaults)();
   bool uses_lr;  // whether updater.lr applies
   std::unique_ptr<Updater> (*make)(const Config&, const ParamLayout&);
   void (*validate)(const Config&);  // nullptr: none

@@ -53,7 +53,8 @@ void split_sets(const std::vector<std::string>& sets, std::vector<std::string>& 
 
 std::vector<SweepExperiment> expand_sweep(const std::string& sweep_path, const std::string& base_preset,
                                           const std::vector<std::string>& sets, const std::vector<SweepAxis>& cli_axes,
-                                          const std::function<void(Config&)>& apply_flags) {
+                                          const std::function<void(Config&)>& apply_flags,
+                                          std::vector<std::string>* warnings) {
   std::vector<Definition> defs;
   std::vector<SweepAxis> axes;
   std::vector<Json> base;
@@ -132,15 +133,16 @@ std::vector<SweepExperiment> expand_sweep(const std::string& sweep_path, const s
     while (true) {
       std::string name = d.name;
       Config cfg;
-      for (const auto& b : base) apply_json(b, cfg, sweep_path.empty() ? base_preset : sweep_path + " (base)");
-      for (const auto& p : d.presets) apply_json(p, cfg, sweep_path + " (" + d.name + ")");
-      for (const auto& s : common_sets) apply_set(s, cfg);
-      for (const auto& s : d.sets) apply_set(s, cfg);
+      for (const auto& b : base)
+        apply_json(b, cfg, sweep_path.empty() ? base_preset : sweep_path + " (base)", warnings);
+      for (const auto& p : d.presets) apply_json(p, cfg, sweep_path + " (" + d.name + ")", warnings);
+      for (const auto& s : common_sets) apply_set(s, cfg, warnings);
+      for (const auto& s : d.sets) apply_set(s, cfg, warnings);
       for (std::size_t a = 0; a < axes.size(); ++a) {
-        apply_set(axes[a].key + "=" + axes[a].values[idx[a]], cfg);
+        apply_set(axes[a].key + "=" + axes[a].values[idx[a]], cfg, warnings);
         name += "_" + axis_label(axes[a].key, axes[a].values[idx[a]]);
       }
-      for (const auto& s : sets) apply_set(s, cfg);
+      for (const auto& s : sets) apply_set(s, cfg, warnings);
       if (apply_flags) apply_flags(cfg);
       resolve(cfg);
       try {

@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "config/config.hpp"
 #include "config/load.hpp"
 #include "experiment/train.hpp"
 #include "io/context.hpp"
 #include "io/jobfile.hpp"
+#include "registry/config.hpp"
 #include "runner/observer.hpp"
 
 namespace pgbench {
@@ -32,10 +32,13 @@ struct SweepAxis {
 
 // Reads a sweep file (empty path: a single experiment from `base_preset`), adds `axes` and the
 // plain overrides `sets`, and returns the experiments in definition order. `apply_flags` runs
-// on every config after the file and the overrides (dedicated flags). Throws ConfigError.
+// on every config after the file and the overrides (dedicated flags). Deprecation warnings (keys
+// read at their old places) are appended to `warnings` when given, once per experiment. Throws
+// ConfigError.
 std::vector<SweepExperiment> expand_sweep(const std::string& sweep_path, const std::string& base_preset,
                                           const std::vector<std::string>& sets, const std::vector<SweepAxis>& axes,
-                                          const std::function<void(Config&)>& apply_flags);
+                                          const std::function<void(Config&)>& apply_flags,
+                                          std::vector<std::string>* warnings = nullptr);
 
 // Splits command-line `--set` values into plain overrides and axes (`k=v1,v2`; a value that
 // starts with '[' or '{' is never split).

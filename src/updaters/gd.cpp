@@ -1,5 +1,5 @@
 // Gradient ascent with a constant learning rate: theta <- theta + alpha g (eq. 2).
-#include "updaters/updater.hpp"
+#include "updaters/gd.hpp"
 
 namespace pgbench {
 namespace {
@@ -16,8 +16,8 @@ class GdUpdater final : public Updater {
 
 }  // namespace
 
-std::unique_ptr<Updater> make_gd_updater(const Config& cfg, const ParamLayout&) {
-  return std::make_unique<GdUpdater>(cfg.updater.lr.value_or(0.0));
+std::unique_ptr<Updater> make_gd_updater(const CoreConfig& core, const ParamLayout&) {
+  return std::make_unique<GdUpdater>(core.updater.lr.value_or(0.0));
 }
 
 }  // namespace pgbench

@@ -7,11 +7,13 @@
 //           no step is taken now and the step size is not adapted at the next update
 //   irprop+ (Igel & Huesken 2000): as irprop-, and on a sign change the previous step is also
 //           undone when the estimated return got worse, J(t) < J(t-1)
+#include "updaters/rprop.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "updaters/updater.hpp"
+#include "core/error.hpp"
 
 namespace pgbench {
 namespace {
@@ -71,11 +73,19 @@ class RpropUpdater final : public Updater {
 
 }  // namespace
 
-std::unique_ptr<Updater> make_rprop_updater(const Config& cfg, const ParamLayout& layout, const std::string& variant) {
+void validate_rprop(const RpropConfig& r) {
+  if (r.delta_min > r.delta_max)
+    throw ConfigError("/updater/rprop/delta_min: must not exceed /updater/rprop/delta_max");
+  if (r.delta0 < r.delta_min || r.delta0 > r.delta_max)
+    throw ConfigError("/updater/rprop/delta0: must lie in [delta_min, delta_max]");
+}
+
+std::unique_ptr<Updater> make_rprop_updater(const CoreConfig& core, const RpropConfig& c, const ParamLayout& layout,
+                                            const std::string& variant) {
   const auto kind = variant == "irprop-"   ? RpropUpdater::Kind::kIRpropMinus
                     : variant == "irprop+" ? RpropUpdater::Kind::kIRpropPlus
                                            : RpropUpdater::Kind::kRprop;
-  return std::make_unique<RpropUpdater>(cfg.updater.rprop, kind, cfg.policy.sigma_min, layout);
+  return std::make_unique<RpropUpdater>(c, kind, core.policy.sigma_min, layout);
 }
 
 }  // namespace pgbench

@@ -4,7 +4,6 @@
 #include <memory>
 #include <string>
 
-#include "config/config.hpp"
 #include "policy/linear_policy.hpp"
 
 namespace pgbench {
@@ -17,9 +16,5 @@ class Updater {
   // One update; `value` estimates J at params (used by irprop+ only).
   virtual void update(Vec& params, const Vec& gradient, double value) = 0;
 };
-
-std::unique_ptr<Updater> make_gd_updater(const Config& cfg, const ParamLayout& layout);
-// variant: "rprop" (Section II-D), "irprop-" or "irprop+" (Igel & Huesken 2000)
-std::unique_ptr<Updater> make_rprop_updater(const Config& cfg, const ParamLayout& layout, const std::string& variant);
 
 }  // namespace pgbench

@@ -1,0 +1,57 @@
+#pragma once
+// The one description of a config tree: every section has a describe(Section&, ConfigVisitor&)
+// that lists its fields with key, unit, meaning and range, and the visitors of config/load.cpp
+// (JSON in and out, validation, the reference docs, the list of keys) walk it. A component's
+// section is described in the component's own file; config/ knows none of them.
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pgbench {
+
+// A field's value range; nullopt ends are open.
+struct Range {
+  std::optional<double> lo, hi;
+  bool lo_open = false, hi_open = false;
+  static Range any() { return {}; }
+  static Range positive() { return {0.0, std::nullopt, true, false}; }
+  static Range non_negative() { return {0.0, std::nullopt, false, false}; }
+  static Range at_least(double v) { return {v, std::nullopt, false, false}; }
+  static Range closed(double a, double b) { return {a, b, false, false}; }
+  static Range open_closed(double a, double b) { return {a, b, true, false}; }
+};
+
+class ConfigVisitor {
+ public:
+  virtual ~ConfigVisitor() = default;
+  virtual void field(const char* key, double& x, const char* unit, const char* doc, const Range& r) = 0;
+  virtual void field(const char* key, int& x, const char* unit, const char* doc, const Range& r) = 0;
+  virtual void field(const char* key, std::uint64_t& x, const char* unit, const char* doc, const Range& r) = 0;
+  // null means "derived from other fields" (resolve())
+  virtual void field(const char* key, std::optional<double>& x, const char* unit, const char* doc, const Range& r) = 0;
+  virtual void flag(const char* key, bool& x, const char* doc) = 0;
+  // a string from a fixed set
+  virtual void choice(const char* key, std::string& x, const std::vector<std::string>& choices, const char* doc) = 0;
+  // the name of a registered component of `kind` ("plant", "estimator", "updater"), checked by
+  // the registry
+  virtual void component(const char* key, std::string& x, const char* kind, const char* doc) = 0;
+  // numbers; size 0: any length (checked against other fields later)
+  virtual void vec(const char* key, std::vector<double>& x, const char* unit, const char* doc, const Range& r,
+                   std::size_t size) = 0;
+  // a nested object; false: skip its fields (e.g. absent from the JSON being read)
+  virtual bool enter(const char* key, const char* doc) = 0;
+  virtual void leave() = 0;
+};
+
+// Visits `s` as the nested object `key`.
+template <class S>
+void section(ConfigVisitor& v, const char* key, S& s, const char* doc) {
+  if (v.enter(key, doc)) {
+    describe(s, v);
+    v.leave();
+  }
+}
+
+}  // namespace pgbench

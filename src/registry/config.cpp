@@ -1,0 +1,102 @@
+#include "registry/config.hpp"
+
+#include <array>
+
+#include "core/error.hpp"
+#include "core/text.hpp"
+#include "registry/registry.hpp"
+
+namespace pgbench {
+namespace {
+
+// Keys that moved, still read at their old places with a warning.
+constexpr std::array kAliases{
+    KeyAlias{"/protocol/start", "/plant/start", "the start-state distribution belongs to the plant"},
+};
+
+// one section per distinct section name of a table, in table order
+template <class Table>
+std::vector<NamedSection> sections_of(const Table& table) {
+  std::vector<NamedSection> out;
+  for (const auto& e : table) {
+    if (!e.section) continue;
+    bool seen = false;
+    for (const auto& s : out) seen = seen || s.name == e.section;
+    if (!seen) out.push_back({e.section, e.section_doc, e.defaults()});
+  }
+  return out;
+}
+
+}  // namespace
+
+Config::Config() : estimator_sections(sections_of(estimator_table())), updater_sections(sections_of(updater_table())) {
+  sync_plant();
+}
+
+std::span<const KeyAlias> Config::aliases() const { return kAliases; }
+
+Section& Config::find_section(const std::string& name) {
+  for (auto* list : {&estimator_sections, &updater_sections})
+    for (auto& s : *list)
+      if (s.name == name) return s.value;
+  throw std::logic_error("no config section \"" + name + "\"");
+}
+
+void Config::sync_plant() {
+  if (plant.params_of == plant.name && !plant.params.empty()) return;
+  const PlantEntry& row = find_plant(plant.name);  // ConfigError for an unknown name
+  plant.params = row.defaults();
+  plant.params_of = plant.name;
+}
+
+void Config::select_plant(const std::string& name) {
+  plant.name = name;
+  sync_plant();
+}
+
+void Config::describe(ConfigVisitor& v) {
+  const std::string plant_doc = "the plant: plant.name and that plant's settings (" + plant.name + ": " +
+                                (plant.params_of == plant.name ? find_plant(plant.name).description : "") + ")";
+  if (v.enter("plant", plant_doc.c_str())) {
+    v.component("name", plant.name, "plant", "plant from the registry (`pgbench list`); the other keys are its own");
+    sync_plant();
+    plant.params.describe(v);
+    v.leave();
+  }
+  pgbench::section(v, "policy", policy, "the linear policy u = K x + eps");
+  if (v.enter("estimator", "gradient estimator")) {
+    v.component("method", estimator.method, "estimator", "gradient estimator from the registry (`pgbench list`)");
+    v.choice("scale", estimator.scale, {"episode_mean", "sum", "step_mean"},
+             "scaling of VPG's gradient: mean over episodes of per-episode sums over steps (the paper's 1/s), plain "
+             "sum over episodes, or additionally divided by the episode length N");
+    for (auto& s : estimator_sections)
+      if (v.enter(s.name.c_str(), s.doc.c_str())) {
+        s.value.describe(v);
+        v.leave();
+      }
+    v.leave();
+  }
+  if (v.enter("updater", "parameter update rule")) {
+    v.component("name", updater.name, "updater", "update rule from the registry (`pgbench list`)");
+    v.field("lr", updater.lr, "gain units per gradient unit",
+            "learning rate alpha of gd; null: the estimator's rate (fd 0.001, vpg 0.2, enac 0.01)", Range::positive());
+    for (auto& s : updater_sections)
+      if (v.enter(s.name.c_str(), s.doc.c_str())) {
+        s.value.describe(v);
+        v.leave();
+      }
+    v.leave();
+  }
+  pgbench::section(v, "init", init, "initial controllers");
+  pgbench::section(v, "protocol", protocol, "experimental protocol (Section III-B)");
+}
+
+Config load_config(const std::string& preset_path, const std::vector<std::string>& sets,
+                   std::vector<std::string>* warnings) {
+  Config cfg;
+  if (!preset_path.empty()) apply_json(read_json_file(preset_path), cfg, preset_path, warnings);
+  for (const auto& s : sets) apply_set(s, cfg, warnings);
+  return cfg;
+}
+
+}  // namespace pgbench
