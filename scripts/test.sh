@@ -16,6 +16,9 @@ if command -v clang-format >/dev/null; then
     exit 1
   fi
 fi
+# the architecture: includes follow the layer order, only the CLI prints, no hard-coded state
+# dimension outside a plant's own files (docs/extending.md#layers)
+bash scripts/check-architecture.sh
 cmake --preset ci >/dev/null
 cmake --build --preset ci -j"$jobs"
 # CTest's discovery splits names at ';': every Catch2 case must reach CTest

@@ -15,6 +15,7 @@
 #include "experiment/learn.hpp"
 #include "experiment/setup.hpp"
 #include "plant/cart_pole.hpp"
+#include "plant/cart_pole_config.hpp"
 #include "plant/sincos.hpp"
 #include "registry/config.hpp"
 #include "registry/registry.hpp"

@@ -10,6 +10,7 @@
 
 #include "core/rng.hpp"
 #include "plant/cart_pole.hpp"
+#include "plant/cart_pole_config.hpp"
 #include "plant/plant.hpp"
 #include "registry/config.hpp"
 

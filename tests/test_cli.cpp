@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "registry/registry.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -660,10 +661,41 @@ TEST_CASE("cli: list prints every registered component", "[cli]") {
     ss >> first;
     names.insert(first);
   }
-  for (const char* n : {"cartpole", "fd", "vpg", "enac", "gd", "rprop", "irprop-", "irprop+"}) {
+  std::vector<std::string> registered;
+  for (const auto& e : pgbench::plant_table()) registered.emplace_back(e.name);
+  for (const auto& e : pgbench::estimator_table()) registered.emplace_back(e.name);
+  for (const auto& e : pgbench::updater_table()) registered.emplace_back(e.name);
+  CHECK(registered.size() >= 8);
+  for (const auto& n : registered) {
     INFO(n);
     CHECK(names.count(n) == 1);
   }
+  // each plant's state and action components with their units
+  CHECK(contains(r.out, "state: angle [rad] angular_velocity [rad/s] position [m] velocity [m/s]"));
+  CHECK(contains(r.out, "action: force [N]"));
+}
+
+TEST_CASE("cli: every registered component trains from the command line", "[cli]") {
+  // a smoke run of `pgbench train` for every row of every registry table: a new plant,
+  // estimator or updater gets one without anyone editing this test
+  TempDir dir;
+  const auto train = [&](const std::string& plant, const std::string& method, const std::string& update) {
+    INFO(plant << " " << method << " " << update);
+    const auto r = run_ok(dir, {"train", "--set", "plant.name=" + plant, "--method", method, "--update", update,
+                                "--episodes", "100", "--seeds", "2", "--threads", "2", "-o", "r.json"});
+    const json j = json::parse(dir.read("r.json"));
+    CHECK(j.at("config").at("plant").at("name") == plant);
+    CHECK(j.at("config").at("estimator").at("method") == method);
+    CHECK(j.at("config").at("updater").at("name") == update);
+    REQUIRE(j.at("runs").size() == 2);
+    for (const auto& run : j.at("runs")) CHECK(run.at("curve").at("cost").size() == 3);  // episodes 0, 50, 100
+  };
+  const auto& estimators = pgbench::estimator_table();
+  const auto& updaters = pgbench::updater_table();
+  // every plant with the first pair, every estimator with every updater on the first plant
+  for (const auto& p : pgbench::plant_table()) train(p.name, estimators.front().name, updaters.front().name);
+  for (const auto& e : estimators)
+    for (const auto& u : updaters) train(pgbench::plant_table().front().name, e.name, u.name);
 }
 
 // --- rejected command lines ------------------------------------------------------------------

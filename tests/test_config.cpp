@@ -11,8 +11,13 @@
 
 #include "config/load.hpp"
 #include "core/error.hpp"
+#include "estimators/enac.hpp"
+#include "estimators/fd.hpp"
+#include "estimators/vpg.hpp"
+#include "plant/cart_pole_config.hpp"
 #include "registry/config.hpp"
 #include "registry/registry.hpp"
+#include "updaters/rprop.hpp"
 
 using pgbench::Config;
 using pgbench::ConfigError;

@@ -10,7 +10,10 @@
 
 #include "core/rng.hpp"
 #include "estimators/estimator.hpp"
+#include "estimators/fd.hpp"
+#include "estimators/vpg.hpp"
 #include "plant/cart_pole.hpp"
+#include "plant/cart_pole_config.hpp"
 #include "registry/config.hpp"
 #include "registry/registry.hpp"
 #include "rollout/rollout.hpp"

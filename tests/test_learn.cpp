@@ -6,12 +6,14 @@
 #include <cstdint>
 
 #include "config/load.hpp"
+#include "estimators/fd.hpp"
 #include "experiment/evaluate.hpp"
 #include "experiment/learn.hpp"
 #include "experiment/setup.hpp"
 #include "experiment/train.hpp"
 #include "io/results.hpp"
 #include "plant/cart_pole.hpp"
+#include "plant/cart_pole_config.hpp"
 #include "registry/registry.hpp"
 #include "runner/thread_pool.hpp"
 
@@ -148,14 +150,36 @@ TEST_CASE("runner: parallel_for runs every job once, whatever the thread count",
 }
 
 TEST_CASE("determinism: train gives identical results on 1, 2 and 8 threads and on rerun", "[determinism]") {
-  for (const char* method : {"fd", "vpg", "enac"}) {
-    Config cfg = short_config(method, "rprop", 150);
+  for (const auto& e : estimator_table()) {
+    INFO(e.name);
+    Config cfg = short_config(e.name, "rprop", 150);
     cfg.protocol.repeats = 5;
     const std::string one = result_without_context(cfg, train(cfg, 1));
     CHECK(result_without_context(cfg, train(cfg, 2)) == one);
     CHECK(result_without_context(cfg, train(cfg, 8)) == one);
     CHECK(result_without_context(cfg, train(cfg, 2)) == one);
   }
+}
+
+TEST_CASE("determinism: every registered estimator and updater gives the same results on 1 and 2 threads",
+          "[determinism]") {
+  // every row of the tables, so that a new component is covered without editing this test
+  for (const auto& p : plant_table())
+    for (const auto& e : estimator_table())
+      for (const auto& u : updater_table()) {
+        INFO(p.name << " " << e.name << " " << u.name);
+        Config cfg;
+        cfg.select_plant(p.name);
+        cfg.estimator.method = e.name;
+        cfg.updater.name = u.name;
+        cfg.protocol.episodes = 100;
+        cfg.protocol.repeats = 3;
+        resolve(cfg);
+        validate(cfg);
+        const TrainOutput a = train(cfg, 1);
+        REQUIRE(a.runs.size() == 3);
+        CHECK(result_without_context(cfg, train(cfg, 2)) == result_without_context(cfg, a));
+      }
 }
 
 TEST_CASE("determinism: the root seed changes the results", "[determinism]") {

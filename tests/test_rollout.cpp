@@ -8,6 +8,7 @@
 
 #include "core/rng.hpp"
 #include "plant/cart_pole.hpp"
+#include "plant/cart_pole_config.hpp"
 #include "registry/config.hpp"
 #include "rollout/rollout.hpp"
 

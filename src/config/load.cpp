@@ -1,71 +1,18 @@
+// Strict loading: JSON text, presets and --set overrides onto a config, with moved keys read at their old places.
 #include "config/load.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <limits>
 #include <optional>
 #include <span>
-#include <sstream>
 
+#include "config/visitors.hpp"
 #include "core/error.hpp"
 #include "core/input.hpp"
 
 namespace pgbench {
 namespace {
-
-std::string format_number(double x) {
-  std::ostringstream os;
-  os.precision(15);
-  os << x;
-  return os.str();
-}
-
-std::string range_text(const Range& r) {
-  std::string s;
-  if (r.lo) s += (r.lo_open ? "> " : ">= ") + format_number(*r.lo);
-  if (r.hi) s += std::string(s.empty() ? "" : " and ") + (r.hi_open ? "< " : "<= ") + format_number(*r.hi);
-  return s;
-}
-
-bool in_range(double x, const Range& r) {
-  if (r.lo && (r.lo_open ? !(x > *r.lo) : !(x >= *r.lo))) return false;
-  if (r.hi && (r.hi_open ? !(x < *r.hi) : !(x <= *r.hi))) return false;
-  return true;
-}
-
-std::string join(const std::vector<std::string>& v) { return join_names(v); }
-
-// --- to JSON -------------------------------------------------------------------------------
-class ToJson final : public ConfigVisitor {
- public:
-  explicit ToJson(Json* root) : stack_{root} {}
-  void field(const char* k, double& x, const char*, const char*, const Range&) override { top()[k] = x; }
-  void field(const char* k, int& x, const char*, const char*, const Range&) override { top()[k] = x; }
-  void field(const char* k, std::uint64_t& x, const char*, const char*, const Range&) override { top()[k] = x; }
-  void field(const char* k, std::optional<double>& x, const char*, const char*, const Range&) override {
-    if (x)
-      top()[k] = *x;
-    else
-      top()[k] = nullptr;
-  }
-  void flag(const char* k, bool& x, const char*) override { top()[k] = x; }
-  void choice(const char* k, std::string& x, const std::vector<std::string>&, const char*) override { top()[k] = x; }
-  void component(const char* k, std::string& x, const char*, const char*) override { top()[k] = x; }
-  void vec(const char* k, std::vector<double>& x, const char*, const char*, const Range&, std::size_t) override {
-    top()[k] = x;
-  }
-  bool enter(const char* k, const char*) override {
-    top()[k] = Json::object();
-    stack_.push_back(&top()[k]);
-    return true;
-  }
-  void leave() override { stack_.pop_back(); }
-
- private:
-  Json& top() { return *stack_.back(); }
-  std::vector<Json*> stack_;
-};
+using namespace config_detail;
 
 // --- from JSON (strict) --------------------------------------------------------------------
 class FromJson final : public ConfigVisitor {
@@ -187,114 +134,7 @@ class FromJson final : public ConfigVisitor {
 };
 
 // The JSON pointer of the current section, for the visitors that only read.
-class PathVisitor : public ConfigVisitor {
- public:
-  bool enter(const char* k, const char* doc) override {
-    paths_.push_back(path() + "/" + k);
-    entered(doc);
-    return true;
-  }
-  void leave() override { paths_.pop_back(); }
 
- protected:
-  std::string path() const { return paths_.empty() ? std::string() : paths_.back(); }
-  std::string pointer(const char* k) const { return path() + "/" + k; }
-  virtual void entered(const char*) {}
-
- private:
-  std::vector<std::string> paths_;
-};
-
-// --- validation ----------------------------------------------------------------------------
-class Validate final : public PathVisitor {
- public:
-  void field(const char* k, double& x, const char*, const char*, const Range& r) override { check(k, x, r); }
-  void field(const char* k, int& x, const char*, const char*, const Range& r) override {
-    check(k, static_cast<double>(x), r);
-  }
-  void field(const char* k, std::uint64_t& x, const char*, const char*, const Range& r) override {
-    check(k, static_cast<double>(x), r);
-  }
-  void field(const char* k, std::optional<double>& x, const char*, const char*, const Range& r) override {
-    if (x) check(k, *x, r);
-  }
-  void flag(const char*, bool&, const char*) override {}
-  void choice(const char* k, std::string& x, const std::vector<std::string>& choices, const char*) override {
-    if (std::find(choices.begin(), choices.end(), x) == choices.end())
-      throw ConfigError(pointer(k) + ": unknown value \"" + x + "\"" + did_you_mean_suffix(x, choices) +
-                        "; choose one of: " + join(choices));
-  }
-  void component(const char*, std::string&, const char*, const char*) override {}
-  void vec(const char* k, std::vector<double>& x, const char*, const char*, const Range& r, std::size_t size) override {
-    if (size > 0 && x.size() != size)
-      throw ConfigError(pointer(k) + ": expected " + std::to_string(size) + " numbers, got " +
-                        std::to_string(x.size()));
-    if (x.empty()) throw ConfigError(pointer(k) + ": expected at least one number");
-    for (std::size_t i = 0; i < x.size(); ++i) check((std::string(k) + "/" + std::to_string(i)).c_str(), x[i], r);
-  }
-
- private:
-  void check(const char* k, double x, const Range& r) const {
-    if (!std::isfinite(x)) throw ConfigError(pointer(k) + ": expected a finite number");
-    if (!in_range(x, r))
-      throw ConfigError(pointer(k) + ": " + format_number(x) + " is out of range (must be " + range_text(r) + ")");
-  }
-};
-
-// --- reference documentation ---------------------------------------------------------------
-class DocWriter final : public PathVisitor {
- public:
-  DocWriter(std::ostringstream* os, const Json* defaults, const ComponentNames* names, std::string only)
-      : os_(os), defaults_(defaults), names_(names), only_(std::move(only)) {}
-  void field(const char* k, double&, const char* unit, const char* doc, const Range& r) override {
-    row(k, "number", unit, doc, range_text(r));
-  }
-  void field(const char* k, int&, const char* unit, const char* doc, const Range& r) override {
-    row(k, "integer", unit, doc, range_text(r));
-  }
-  void field(const char* k, std::uint64_t&, const char* unit, const char* doc, const Range&) override {
-    row(k, "integer", unit, doc, ">= 0");
-  }
-  void field(const char* k, std::optional<double>&, const char* unit, const char* doc, const Range& r) override {
-    row(k, "number or null", unit, doc, range_text(r));
-  }
-  void flag(const char* k, bool&, const char* doc) override { row(k, "boolean", "", doc, ""); }
-  void choice(const char* k, std::string&, const std::vector<std::string>& choices, const char* doc) override {
-    row(k, "string", "", doc, "one of " + join(choices));
-  }
-  void component(const char* k, std::string&, const char* kind, const char* doc) override {
-    const auto it = names_->find(kind);
-    row(k, "string", "", doc, it == names_->end() ? std::string("a registered ") + kind : "one of " + join(it->second));
-  }
-  void vec(const char* k, std::vector<double>&, const char* unit, const char* doc, const Range& r,
-           std::size_t size) override {
-    row(k, size > 0 ? std::to_string(size) + " numbers" : "array of numbers, one per gain", unit, doc, range_text(r));
-  }
-
- private:
-  bool shown() const { return only_.empty() || path().rfind(only_, 0) == 0; }
-  void entered(const char* doc) override {
-    if (!shown()) return;
-    *os_ << "\n### `" << path() << "`: " << doc << "\n\n"
-         << "| key | type | unit | default | allowed | meaning |\n|---|---|---|---|---|---|\n";
-  }
-  void row(const char* k, const std::string& type, const std::string& unit, const std::string& doc,
-           const std::string& range) {
-    if (!shown()) return;
-    const std::string ptr = pointer(k);
-    const Json& d = defaults_->at(Json::json_pointer(ptr));
-    std::string cell;  // '|' would end a Markdown table cell
-    for (char ch : doc) cell += ch == '|' ? std::string("\\|") : std::string(1, ch);
-    *os_ << "| `" << ptr << "` | " << type << " | " << unit << " | `" << compact_json(d) << "` | " << range << " | "
-         << cell << " |\n";
-  }
-  std::ostringstream* os_;
-  const Json* defaults_;
-  const ComponentNames* names_;
-  std::string only_;
-};
-
-// Collects the JSON pointers of all leaves, for "did you mean" on --set paths.
 class Leaves final : public PathVisitor {
  public:
   explicit Leaves(std::vector<std::string>* out) : out_(out) {}
@@ -315,6 +155,7 @@ class Leaves final : public PathVisitor {
 };
 
 // A deprecated pointer: the new one for `ptr` when it lies under an alias's old pointer.
+
 std::optional<std::string> renamed(const std::string& ptr, std::span<const KeyAlias> aliases, const KeyAlias** which) {
   for (const auto& a : aliases) {
     const std::string old = a.old_pointer;
@@ -345,13 +186,6 @@ Json migrate(const Json& j, const ConfigBase& cfg, const std::string& source, st
 }
 
 }  // namespace
-
-Json to_json(const ConfigBase& cfg) {
-  Json j = Json::object();
-  ToJson v{&j};
-  const_cast<ConfigBase&>(cfg).describe(v);  // describe() only reads through ToJson
-  return j;
-}
 
 void apply_json(const Json& j, ConfigBase& cfg, const std::string& source, std::vector<std::string>* warnings) {
   if (!j.is_object()) throw ConfigError(source + ": the top level must be a JSON object");
@@ -461,63 +295,6 @@ std::vector<std::string> config_keys(ConfigBase& cfg) {
   Leaves collect{&leaves};
   cfg.describe(collect);
   return leaves;
-}
-
-void validate_fields(ConfigBase& cfg) {
-  Validate v;
-  cfg.describe(v);
-  if (cfg.init.low.size() != cfg.init.high.size())
-    throw ConfigError("/init/high: expected as many numbers as /init/low (" + std::to_string(cfg.init.low.size()) +
-                      "), got " + std::to_string(cfg.init.high.size()));
-  if (cfg.init.stab_low.size() != cfg.init.stab_high.size())
-    throw ConfigError("/init/stab_high: expected as many numbers as /init/stab_low (" +
-                      std::to_string(cfg.init.stab_low.size()) + "), got " + std::to_string(cfg.init.stab_high.size()));
-  for (std::size_t i = 0; i < cfg.init.low.size(); ++i)
-    if (cfg.init.low[i] > cfg.init.high[i])
-      throw ConfigError("/init/low/" + std::to_string(i) + ": must not exceed /init/high/" + std::to_string(i));
-  for (std::size_t i = 0; i < cfg.init.stab_low.size(); ++i)
-    if (cfg.init.stab_low[i] > cfg.init.stab_high[i])
-      throw ConfigError("/init/stab_low/" + std::to_string(i) + ": must not exceed /init/stab_high/" +
-                        std::to_string(i));
-  if (cfg.policy.sigma < cfg.policy.sigma_min && cfg.policy.learn_sigma)
-    throw ConfigError("/policy/sigma: must not be below /policy/sigma_min when learn_sigma is true");
-}
-
-void validate_protocol(const ConfigBase& cfg, int per_update, const std::string& per_key,
-                       double recorded_doubles_per_step, Use use) {
-  const auto& pr = cfg.protocol;
-  const double bytes = static_cast<double>(per_update) * (pr.train_steps + 1.0) * recorded_doubles_per_step *
-                       static_cast<double>(sizeof(double));
-  if (bytes > kMaxRecordedBytes)
-    throw ConfigError("/protocol/episodes_per_update: too large: a recorded batch of " + format_number(per_update) +
-                      " episodes x " + format_number(pr.train_steps) + " steps needs " +
-                      format_number(bytes / (1u << 30)) + " GiB (at most " +
-                      format_number(kMaxRecordedBytes / (1u << 30)) + " GiB); lower it or /protocol/train_steps");
-  if (use == Use::kFixedController) return;
-
-  // the protocol must be able to honour its evaluation points: each one falls on an update
-  // boundary, so the curve at episode e is the controller after exactly e training episodes
-  if (pr.eval_every % per_update != 0)
-    throw ConfigError("/protocol/eval_every: " + std::to_string(pr.eval_every) + " is not a multiple of " + per_key +
-                      ", so evaluations would fall inside an update");
-  if (pr.episodes % per_update != 0)
-    throw ConfigError("/protocol/episodes: " + std::to_string(pr.episodes) + " is not a multiple of " + per_key +
-                      ", so the last update would not fit");
-  // sizes: refuse what cannot be held in memory rather than allocate blindly
-  const double points = std::floor(static_cast<double>(pr.episodes) / pr.eval_every) + 2.0;
-  const double values = points * pr.repeats;
-  if (values > kMaxCurveValues)
-    throw ConfigError("/protocol: too large: " + format_number(pr.repeats) + " repeats x " + format_number(points) +
-                      " evaluation points = " + format_number(values) + " curve values (at most " +
-                      format_number(kMaxCurveValues) + "); raise /protocol/eval_every or lower /protocol/repeats");
-}
-
-std::string config_reference_markdown(ConfigBase& cfg, const ComponentNames& names, const std::string& only) {
-  const Json defaults = to_json(cfg);
-  std::ostringstream os;
-  DocWriter w{&os, &defaults, &names, only};
-  cfg.describe(w);
-  return os.str();
 }
 
 }  // namespace pgbench

@@ -4,8 +4,13 @@ namespace pgbench {
 
 Vec episode_score(const Trajectory& tr, const ParamLayout& layout, const Vec& gains, double sigma) {
   Vec g = Vec::Zero(layout.size_i());
+  // the commonest shape (one action, four states: the cart-pole) with its loops unrolled
+  const bool one_by_four = layout.action_dim == 1 && layout.state_dim == 4;
   for (std::size_t t = 0; t < static_cast<std::size_t>(tr.length); ++t) {
-    add_grad_log_gains(layout, gains.data(), sigma, tr.state(t), tr.action(t), g.data());
+    if (one_by_four)
+      add_grad_log_gains_one_action<4>(gains.data(), sigma, tr.state(t), tr.action(t)[0], g.data());
+    else
+      add_grad_log_gains(layout, gains.data(), sigma, tr.state(t), tr.action(t), g.data());
     if (layout.learn_sigma)
       g[layout.gains_i()] += grad_log_sigma(layout, gains.data(), sigma, tr.state(t), tr.action(t));
   }

@@ -12,7 +12,9 @@
 #include "estimators/vpg.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
+#include <type_traits>
 #include <vector>
 
 namespace pgbench {
@@ -36,8 +38,19 @@ class VpgEstimator final : public Estimator {
     return design_on_policy(params, layout_, sigma_, n_episodes_, source);
   }
 
-  GradientEstimate estimate(const Vec& params, std::span<const EpisodeSpec>,
+  GradientEstimate estimate(const Vec& params, std::span<const EpisodeSpec> specs,
                             std::span<const Trajectory> batch) const override {
+    // the cart-pole's shape with its sizes known at compile time: the loops over components
+    // unroll and the per-step copy stays inline (a memmove call per step cost 8% of a run)
+    if (layout_.action_dim == 1 && layout_.state_dim == 4) return estimate_for<4>(params, specs, batch);
+    return estimate_for<0>(params, specs, batch);
+  }
+
+ private:
+  // S: the number of states of a one-action plant, or 0 for any shape (read from the layout)
+  template <std::size_t S>
+  GradientEstimate estimate_for(const Vec& params, std::span<const EpisodeSpec>,
+                                std::span<const Trajectory> batch) const {
     const Vec gains = layout_.gains_of(params);
     const double sigma = layout_.sigma_of(params, sigma_);
     const Eigen::Index d = layout_.size_i();
@@ -47,21 +60,27 @@ class VpgEstimator final : public Estimator {
     // cumulative scores G_{p,t}: gains + 1 components per step (the last, sigma's, stays 0
     // unless sigma is learned), episode p's steps from offset[p]; plain arrays rather than
     // Eigen's dynamic vectors, whose per-step overhead dominated this estimator
-    const std::size_t kD = layout_.gains() + 1, ng = layout_.gains();
+    const std::size_t kD = S > 0 ? S + 1 : layout_.gains() + 1, ng = kD - 1;
     const auto dim = static_cast<std::size_t>(d);
     std::vector<std::size_t> offset(batch.size() + 1, 0);
     for (std::size_t p = 0; p < batch.size(); ++p)
       offset[p + 1] = offset[p] + kD * static_cast<std::size_t>(batch[p].length);
     std::vector<double> cum(offset.back());
-    std::vector<double> run(kD);
+    std::conditional_t<(S > 0), std::array<double, S + 1>, std::vector<double>> run{};
+    if constexpr (S == 0) run.resize(kD);
     for (std::size_t p = 0; p < batch.size(); ++p) {
       const Trajectory& tr = batch[p];
-      run.assign(kD, 0.0);
+      std::fill(run.begin(), run.end(), 0.0);
       for (std::size_t t = 0; t < static_cast<std::size_t>(tr.length); ++t) {
-        // run += grad log pi: the same sums as run_i += c x_i of add_grad_log_gains
-        add_grad_log_gains(layout_, gains.data(), sigma, tr.state(t), tr.action(t), run.data());
+        // run += grad log pi (the same sums as add_grad_log_gains)
+        if constexpr (S > 0) {
+          add_grad_log_gains_one_action<S>(gains.data(), sigma, tr.state(t), tr.action(t)[0], run.data());
+        } else {
+          add_grad_log_gains(layout_, gains.data(), sigma, tr.state(t), tr.action(t), run.data());
+        }
         if (layout_.learn_sigma) run[ng] += grad_log_sigma(layout_, gains.data(), sigma, tr.state(t), tr.action(t));
-        std::copy(run.begin(), run.end(), cum.begin() + static_cast<std::ptrdiff_t>(offset[p] + kD * t));
+        double* dst = cum.data() + offset[p] + kD * t;
+        for (std::size_t k = 0; k < kD; ++k) dst[k] = run[k];
       }
     }
 
@@ -109,7 +128,6 @@ class VpgEstimator final : public Estimator {
     return {grad, value};
   }
 
- private:
   bool optimal_baseline_;
   bool leave_one_out_;
   ParamLayout layout_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <iterator>
 #include <memory>
 
 #include "core/rng.hpp"
@@ -124,10 +125,10 @@ std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int
         if (x.r.diverged || static_cast<std::int64_t>(x.used) + per_update > point) continue;
         const EpisodeSource source(*plant, root, static_cast<std::uint64_t>(x.r.repeat),
                                    static_cast<std::uint64_t>(x.update));
-        const auto mine = x.method->ask(source);
+        auto mine = x.method->ask(source);
         active.push_back(&x);
         first.push_back(specs.size());
-        specs.insert(specs.end(), mine.begin(), mine.end());
+        specs.insert(specs.end(), std::make_move_iterator(mine.begin()), std::make_move_iterator(mine.end()));
       }
       if (active.empty()) break;
       first.push_back(specs.size());
@@ -160,8 +161,8 @@ std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int
         } else {
           active.push_back(&x);
           first.push_back(specs.size());
-          const auto mine = test_specs(gains, x.test.starts, x.test.noise_seeds);
-          specs.insert(specs.end(), mine.begin(), mine.end());
+          auto mine = test_specs(gains, x.test.starts, x.test.noise_seeds);
+          specs.insert(specs.end(), std::make_move_iterator(mine.begin()), std::make_move_iterator(mine.end()));
           x.have_last = true;
           x.last_gains = gains;
         }

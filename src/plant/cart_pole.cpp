@@ -98,20 +98,16 @@ PGBENCH_SIMD_CLONES void judge_loop(const double* __restrict angle, const double
   }
 }
 
-// judge_loop and step_reward in one pass: r_i = step_reward(region_i, t, N) with `penalty` the
-// failure's -2 (N - t), ended_i = failed; returns the number of failed lanes
-PGBENCH_SIMD_CLONES std::size_t reward_loop(const double* __restrict angle, const double* __restrict pos, std::size_t n,
-                                            double fa, double fp, double ta, double tp, double penalty,
+// r_i = step_reward(region_i, t, N) with `penalty` the failure's -2 (N - t), ended_i = failed;
+// returns the number of failed lanes
+PGBENCH_SIMD_CLONES std::size_t reward_loop(std::size_t n, const Region* __restrict region, double penalty,
                                             double* __restrict reward, std::uint8_t* __restrict ended) {
   std::size_t failures = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double a = std::abs(angle[i]), q = std::abs(pos[i]);
-    // the flags of judge_loop (a non-finite state fails)
-    const std::uint64_t alive = static_cast<std::uint64_t>(a <= fa) & static_cast<std::uint64_t>(q <= fp);
-    const std::uint64_t target = static_cast<std::uint64_t>(a <= ta) & static_cast<std::uint64_t>(q <= tp);
-    reward[i] = alive == 0 ? penalty : (target != 0 ? 0.0 : -1.0);
-    ended[i] = static_cast<std::uint8_t>(1 - alive);
-    failures += 1 - alive;
+    const Region r = region[i];
+    reward[i] = r == Region::kFailed ? penalty : (r == Region::kTarget ? 0.0 : -1.0);
+    ended[i] = r == Region::kFailed ? 1U : 0U;
+    failures += r == Region::kFailed ? 1U : 0U;
   }
   return failures;
 }
@@ -154,9 +150,12 @@ std::size_t CartPole::step_lanes(BatchState& s, std::size_t n, const double* u, 
       for (std::size_t i = 0; i < n; ++i) v[i] += scale * d[i];
     }
   }
-  // the reward, judged on the state after the step
-  return reward_loop(angle, pos, n, p_.fail_angle, p_.fail_position, p_.target_angle, p_.target_position,
-                     step_reward(Region::kFailed, t, steps), out.reward, out.ended);
+  // the reward, judged on the state after the step (two vectorised loops: the judge's flags to
+  // regions, the regions to rewards)
+  thread_local std::vector<Region> region;
+  region.resize(n);
+  judge_loop(angle, pos, n, p_.fail_angle, p_.fail_position, p_.target_angle, p_.target_position, region.data());
+  return reward_loop(n, region.data(), step_reward(Region::kFailed, t, steps), out.reward, out.ended);
 }
 
 void CartPole::judge_lanes(const BatchState& s, std::size_t n, Region* out) const {

@@ -56,6 +56,14 @@ inline void add_grad_log_gains(const ParamLayout& l, const double* gains, double
   }
 }
 
+// The same for one action and N states known at compile time (the loops unroll): row 0 of
+// add_grad_log_gains.
+template <std::size_t N>
+inline void add_grad_log_gains_one_action(const double* gains, double sigma, const double* x, double u, double* out) {
+  const double c = (u - policy_mean(gains, x, N)) / (sigma * sigma);
+  for (std::size_t j = 0; j < N; ++j) out[j] += c * x[j];
+}
+
 // d/dsigma log N(u; K x, sigma^2 I) = sum_a ((u_a - K_a x)^2 - sigma^2) / sigma^3
 inline double grad_log_sigma(const ParamLayout& l, const double* gains, double sigma, const double* x,
                              const double* u) {

@@ -13,16 +13,11 @@
 #include "config/config.hpp"
 #include "config/load.hpp"
 #include "config/section.hpp"
-#include "estimators/enac.hpp"
 #include "estimators/estimator.hpp"
-#include "estimators/fd.hpp"
-#include "estimators/vpg.hpp"
 #include "methods/method.hpp"
-#include "plant/cart_pole_config.hpp"
 #include "plant/plant.hpp"
 #include "policy/linear_policy.hpp"
 #include "registry/config.hpp"
-#include "updaters/rprop.hpp"
 #include "updaters/updater.hpp"
 
 namespace pgbench {

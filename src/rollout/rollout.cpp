@@ -93,6 +93,11 @@ PGBENCH_SIMD_CLONES void policy_lanes(std::size_t n, std::size_t cap, std::size_
     for (std::size_t i = 0; i < n; ++i) u[i] = u[i] + g[j * cap + i] * x[j * cap + i];
 }
 
+// ret_i += r_i
+PGBENCH_SIMD_CLONES void accumulate_lanes(std::size_t n, const double* __restrict reward, double* __restrict ret) {
+  for (std::size_t i = 0; i < n; ++i) ret[i] += reward[i];
+}
+
 // The rollout for a plant of D states and M actions, known at compile time for the common
 // shapes (every inner loop then unrolls), or at run time when D = M = 0.
 template <std::size_t D, std::size_t M>
@@ -153,7 +158,7 @@ void rollout_impl(const Plant& plant, std::span<const EpisodeSpec> specs, int st
     // one control interval for the running lanes, with the plant's rewards and ends
     std::size_t ends =
         plant.step_lanes(l.s, running, l.action.data(), l.noise.empty() ? nullptr : l.noise.data(), t, steps, step_out);
-    for (std::size_t i = 0; i < running; ++i) l.ret[i] += l.reward[i];
+    accumulate_lanes(running, l.reward.data(), l.ret.data());
     if (record) {
       const auto ti = static_cast<std::size_t>(t);
       for (std::size_t i = 0; i < running; ++i) {

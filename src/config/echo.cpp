@@ -1,0 +1,50 @@
+// The config as JSON: what every result file echoes.
+#include "config/load.hpp"
+#include "config/visitors.hpp"
+#include "core/error.hpp"
+
+namespace pgbench {
+namespace {
+using namespace config_detail;
+
+// --- to JSON -------------------------------------------------------------------------------
+class ToJson final : public ConfigVisitor {
+ public:
+  explicit ToJson(Json* root) : stack_{root} {}
+  void field(const char* k, double& x, const char*, const char*, const Range&) override { top()[k] = x; }
+  void field(const char* k, int& x, const char*, const char*, const Range&) override { top()[k] = x; }
+  void field(const char* k, std::uint64_t& x, const char*, const char*, const Range&) override { top()[k] = x; }
+  void field(const char* k, std::optional<double>& x, const char*, const char*, const Range&) override {
+    if (x)
+      top()[k] = *x;
+    else
+      top()[k] = nullptr;
+  }
+  void flag(const char* k, bool& x, const char*) override { top()[k] = x; }
+  void choice(const char* k, std::string& x, const std::vector<std::string>&, const char*) override { top()[k] = x; }
+  void component(const char* k, std::string& x, const char*, const char*) override { top()[k] = x; }
+  void vec(const char* k, std::vector<double>& x, const char*, const char*, const Range&, std::size_t) override {
+    top()[k] = x;
+  }
+  bool enter(const char* k, const char*) override {
+    top()[k] = Json::object();
+    stack_.push_back(&top()[k]);
+    return true;
+  }
+  void leave() override { stack_.pop_back(); }
+
+ private:
+  Json& top() { return *stack_.back(); }
+  std::vector<Json*> stack_;
+};
+
+}  // namespace
+
+Json to_json(const ConfigBase& cfg) {
+  Json j = Json::object();
+  ToJson v{&j};
+  const_cast<ConfigBase&>(cfg).describe(v);  // describe() only reads through ToJson
+  return j;
+}
+
+}  // namespace pgbench
