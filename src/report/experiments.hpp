@@ -1,0 +1,47 @@
+#pragma once
+// A sweep's experiments as the report reads them back from its result files, and the number
+// formats of the report's tables.
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/json.hpp"
+
+namespace pgbench::report {
+
+struct Curve {
+  std::vector<double> episode, mean, lo, hi;
+};
+
+struct Experiment {
+  std::string name;
+  Json result;  // the whole result file
+  Curve curve;
+  double initial = 0.0, best = 0.0, final_cost = 0.0;
+  int best_episode = 0, diverged = 0, repeats = 0;
+  std::optional<int> reach(double level) const {
+    for (std::size_t i = 0; i < curve.mean.size(); ++i)
+      if (curve.mean[i] >= level) return static_cast<int>(curve.episode[i]);
+    return std::nullopt;
+  }
+};
+
+inline std::string f1(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f", x);
+  return b;
+}
+inline std::string episodes_text(const std::optional<int>& e) {
+  if (!e) return "-";
+  std::string s = std::to_string(*e);
+  for (int i = static_cast<int>(s.size()) - 3; i > 0; i -= 3) s.insert(static_cast<std::size_t>(i), ",");
+  return s;
+}
+inline std::string paper_episodes(const Json& v) { return v.is_null() ? "-" : episodes_text(v.get<int>()); }
+
+// The experiments of a sweep by name.
+using Experiments = std::map<std::string, Experiment>;
+
+}  // namespace pgbench::report
