@@ -60,17 +60,23 @@ add_custom_target(pgbench_git_commit
                   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/pgbench/git_commit.hpp
                   COMMENT "git commit for the build stamp" VERBATIM)
 
-file(GLOB PGBENCH_CORE_SOURCES CONFIGURE_DEPENDS
+# Two libraries along the layer order (docs/extending.md#layers): the model (core .. registry:
+# plants, methods, the config and its loader) and the application on top of it (experiment ..
+# cli). The fuzz targets need only the model, so their sanitizer build compiles half the code.
+file(GLOB PGBENCH_MODEL_SOURCES CONFIGURE_DEPENDS
      src/core/*.cpp src/runner/*.cpp src/stats/*.cpp src/config/*.cpp src/plant/*.cpp src/policy/*.cpp
-     src/rollout/*.cpp src/estimators/*.cpp src/updaters/*.cpp src/methods/*.cpp src/registry/*.cpp
+     src/rollout/*.cpp src/estimators/*.cpp src/updaters/*.cpp src/methods/*.cpp src/registry/*.cpp)
+file(GLOB PGBENCH_CORE_SOURCES CONFIGURE_DEPENDS
      src/experiment/*.cpp src/io/*.cpp src/sweep/*.cpp src/report/*.cpp src/compare/*.cpp src/cli/*.cpp)
+add_library(pgbench_model STATIC ${PGBENCH_MODEL_SOURCES})
+target_include_directories(pgbench_model PUBLIC src ${CMAKE_BINARY_DIR}/generated)
+target_compile_options(pgbench_model PRIVATE ${PGBENCH_WARNINGS})
+target_link_libraries(pgbench_model PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(pgbench_model PUBLIC PGBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_library(pgbench_core STATIC ${PGBENCH_CORE_SOURCES})
 add_dependencies(pgbench_core pgbench_git_commit)
-target_include_directories(pgbench_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(pgbench_core PRIVATE ${PGBENCH_WARNINGS})
-target_link_libraries(pgbench_core PUBLIC Eigen3::Eigen CLI11::CLI11 nlohmann_json::nlohmann_json
-                                          spdlog::spdlog Threads::Threads)
-target_compile_definitions(pgbench_core PUBLIC PGBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(pgbench_core PUBLIC pgbench_model CLI11::CLI11 spdlog::spdlog)
 
 add_executable(pgbench src/main.cpp)
 target_compile_options(pgbench PRIVATE ${PGBENCH_WARNINGS})
@@ -92,6 +98,6 @@ if(PGBENCH_FUZZ)
     add_executable(${target} fuzz/${target}.cpp)
     target_compile_options(${target} PRIVATE ${PGBENCH_WARNINGS} -fsanitize=fuzzer)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
-    target_link_libraries(${target} PRIVATE pgbench_core)
+    target_link_libraries(${target} PRIVATE pgbench_model)
   endforeach()
 endif()

@@ -6,7 +6,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 unset PGBENCH_WRAPPER  # set below for the one run under valgrind
+# each phase's wall time, printed as it ends (CI should stay near 25 minutes on 2 cores)
+phase_start=$SECONDS
+phase() { echo "test.sh: [$((SECONDS / 60))m$((SECONDS % 60))s] $1 took $((SECONDS - phase_start)) s" >&2; phase_start=$SECONDS; }
 bash scripts/install-deps.sh --test
+phase "install-deps"
 jobs=$(nproc)
 # formatting is part of the build: every C++ file must be as clang-format leaves it
 if command -v clang-format >/dev/null; then
@@ -21,6 +25,7 @@ fi
 bash scripts/check-architecture.sh
 cmake --preset ci >/dev/null
 cmake --build --preset ci -j"$jobs"
+phase "release build"
 # CTest's discovery splits names at ';': every Catch2 case must reach CTest
 cases=$({ build/ci/tests/pgbench_tests --list-test-names-only || true; } | grep -c .)  # Catch2 v2 exits with the count
 registered=$(ctest --preset ci -N | sed -n 's/^Total Tests: //p')
@@ -29,15 +34,21 @@ if [[ "$cases" != "$registered" ]]; then
   exit 1
 fi
 ctest --preset ci -j"$jobs"
+phase "release tests"
 # the CI-sized paper sweep must reproduce the committed golden results number for number
 bash scripts/regression-check.sh build/ci/pgbench
+phase "regression check"
 if [[ "${PGBENCH_FAST:-0}" != 1 ]]; then
   cmake --preset debug >/dev/null
   cmake --build --preset debug -j"$jobs"
+  phase "asan+ubsan build"
   ctest --preset debug -j"$jobs" -LE slow
+  phase "asan+ubsan tests"
   cmake --preset tsan >/dev/null
   cmake --build --preset tsan -j"$jobs"
+  phase "tsan build"
   ctest --preset tsan -j"$jobs" -R "runner|determinism"
+  phase "tsan tests"
   # Every SIMD code path gives the golden results (made by the widest clone this CPU has) bit for
   # bit (src/core/simd.hpp): the tsan build has no clones, so it runs the portable code, with
   # std::fma as glibc's fma(); under valgrind, which hides AVX-512, the AVX2+FMA clones run.
@@ -50,10 +61,13 @@ if [[ "${PGBENCH_FAST:-0}" != 1 ]]; then
     exit 1
   fi
   PGBENCH_WRAPPER="valgrind -q --tool=none" bash scripts/regression-check.sh build/ci/pgbench
+  phase "regression check, portable and AVX2 paths"
   # libFuzzer on the preset loader and the --set parser, briefly (docs/cli.md#fuzzing)
   cmake --preset fuzz >/dev/null
   cmake --build --preset fuzz -j"$jobs"
+  phase "fuzz build"
   bash scripts/fuzz.sh "${PGBENCH_FUZZ_SECONDS:-20}"
+  phase "fuzz"
 fi
 # ---- sharded sweeps end to end: GNU parallel and a one-node Slurm cluster on 127.0.0.1 ---------
 # tests/cluster/run.sh (docs/cluster.md) installs slurmctld, slurmd, slurm-client and munge if
@@ -63,3 +77,4 @@ fi
 cluster_rc=0
 bash tests/cluster/run.sh build/ci/pgbench || cluster_rc=$?
 if [[ $cluster_rc != 0 && $cluster_rc != 77 ]]; then exit "$cluster_rc"; fi
+phase "cluster end to end"

@@ -165,8 +165,14 @@ TEST_CASE("determinism: train gives identical results on 1, 2 and 8 threads and 
 TEST_CASE("determinism: every registered method, estimator and updater gives the same results on 1 and 2 threads",
           "[determinism]") {
   // every row of the tables, so that a new component is covered without editing this test
+  // A short protocol (a few updates, small tests): the thread schedule is what is under test,
+  // and this case runs under ASan and TSan for every plant x component row.
   const auto check = [](Config cfg) {
-    cfg.protocol.episodes = 100;
+    cfg.protocol.episodes = 60;
+    cfg.protocol.eval_every = 30;
+    cfg.protocol.train_steps = 100;
+    cfg.protocol.test_episodes = 8;
+    cfg.protocol.test_steps = 120;
     cfg.protocol.repeats = 3;
     resolve(cfg);
     validate(cfg);
