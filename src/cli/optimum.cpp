@@ -59,14 +59,16 @@ void run_optimum(const OptimumOptions& o, const CLI::App& sub) {
     j["exact"] = false;
     j["budget"] = {{"restarts", o.budget.restarts},
                    {"evaluations_per_restart", o.budget.evaluations},
-                   {"sigma0", o.budget.sigma0}};
+                   {"sigma0", o.budget.sigma0},
+                   {"lqr_start", o.budget.lqr_start}};
     Json per = Json::array();
     std::vector<double> costs;
     for (std::size_t r = 0; r < n; ++r) {
       Json runs = Json::array();
       std::vector<double> run_costs;
       for (const auto& run : found[r].runs) {
-        runs.push_back({{"start", to_vector(run.start)},
+        runs.push_back({{"from", run.from},
+                        {"start", to_vector(run.start)},
                         {"gains", to_vector(run.gains)},
                         {"cost", run.cost},
                         {"evaluations", run.evaluations}});
@@ -98,14 +100,21 @@ void setup_optimum(CLI::App& sub) {
   add_config_options(sub, o->config);
   sub.add_option("--repeats", o->repeats,
                  "test sets searched: those of repeats 0 .. N-1, as train draws them (protocol.repeats, default 20)");
-  sub.add_option("--restarts", o->budget.restarts, "CMA-ES runs per test set, from the repeats' initial controllers")
+  sub.add_option("--restarts", o->budget.restarts,
+                 "CMA-ES runs per test set: the first from the linearisation's LQR gain, the others from the repeats' "
+                 "initial controllers")
       ->check(CLI::Range(1, 1000));
+  auto no_lqr = std::make_shared<bool>(false);
+  sub.add_flag("--no-lqr-start", *no_lqr, "start every run from a repeat's initial controller");
   sub.add_option("--evaluations", o->budget.evaluations, "test-set evaluations per run")
       ->check(CLI::Range(10, 100000000));
   sub.add_option("--sigma0", o->budget.sigma0, "initial step size of each run, gain units")->check(CLI::PositiveNumber);
   sub.add_option("--threads", o->threads, "worker threads (0: all cores)");
   sub.add_option("-o,--output", o->output, "JSON output file, - for stdout");
-  sub.callback([o, &sub] { run_optimum(*o, sub); });
+  sub.callback([o, no_lqr, &sub] {
+    o->budget.lqr_start = !*no_lqr;
+    run_optimum(*o, sub);
+  });
 }
 
 }  // namespace pgbench::cli

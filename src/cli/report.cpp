@@ -46,6 +46,10 @@ void setup_report(CLI::App& sub) {
   auto no_gnuplot = std::make_shared<bool>(false);
   auto beyond = std::make_shared<bool>(false);
   auto tuning = std::make_shared<std::string>();
+  auto title = std::make_shared<std::string>();
+  auto prefix = std::make_shared<std::string>("beyond");
+  auto levels = std::make_shared<std::vector<double>>();
+  auto optima = std::make_shared<std::vector<std::string>>();
   sub.add_option("results", o->results_dir, "a sweep's output folder (holding index.json)")->required();
   sub.add_option("--paper", o->paper_file, "the paper's numbers (default docs/paper-numbers.json)");
   sub.add_option("-o,--output", o->output, "Markdown file (default docs/reproduction.md)");
@@ -57,7 +61,15 @@ void setup_report(CLI::App& sub) {
                "the 'Beyond the paper' page instead (every method beside the paper's best, rliable's aggregates; "
                "default output docs/beyond.md, figures docs/figures/beyond)");
   sub.add_option("--tuning", *tuning, "with --beyond: the tuning sweep's output folder, shown with the rule's pick");
-  sub.callback([o, no_gnuplot, beyond, tuning, &sub] {
+  sub.add_option("--title", *title, "with --beyond: the page's title (default: the cart-pole's)");
+  sub.add_option("--level", *levels,
+                 "with --beyond: a test cost whose first crossing the tables give (repeatable; default -120 and -80)");
+  sub.add_option("--figure-prefix", *prefix,
+                 "with --beyond: figure file names PREFIX-profile.svg, ... (default beyond)");
+  sub.add_option("--optimum", *optima,
+                 "a `pgbench optimum` result for the same plant, initial controllers and test: adds each method's "
+                 "optimality gap, paired by repeat (repeatable)");
+  sub.callback([o, no_gnuplot, beyond, tuning, title, prefix, levels, optima, &sub] {
     if (!*no_gnuplot) o->render = run_gnuplot;
     if (*beyond) {
       BeyondOptions b;
@@ -68,11 +80,17 @@ void setup_report(CLI::App& sub) {
       b.command = sub.count("--command") ? o->command : "bash scripts/beyond.sh";
       b.render = o->render;
       b.notes_file = o->notes_file;
+      b.title = *title;
+      b.figure_prefix = *prefix;
+      if (!levels->empty()) b.levels = *levels;
+      b.optima = *optima;
       const int figures = write_beyond_report(b);
       spdlog::info("report: wrote {} with {} figures in {}", b.output, figures, b.figures_dir);
       return;
     }
-    if (!tuning->empty()) throw pgbench::UsageError("--tuning needs --beyond");
+    for (const char* flag : {"--tuning", "--title", "--level", "--figure-prefix"})
+      if (sub.count(flag)) throw pgbench::UsageError(std::string(flag) + " needs --beyond");
+    o->optima = *optima;
     const int figures = write_report(*o);
     spdlog::info("report: wrote {} with {} figures in {}", o->output, figures, o->figures_dir);
   });

@@ -2,6 +2,8 @@
 
 #include <Eigen/Dense>
 #include <limits>
+#include <optional>
+#include <string>
 
 #include "core/rng.hpp"
 #include "experiment/evaluate.hpp"
@@ -9,6 +11,7 @@
 #include "experiment/setup.hpp"
 #include "methods/cma_es.hpp"
 #include "plant/lqr.hpp"
+#include "plant/lqr_math.hpp"
 #include "registry/registry.hpp"
 #include "rollout/rollout.hpp"
 
@@ -20,6 +23,18 @@ Vec flat(const Eigen::MatrixXd& k) {  // row-major, as ParamLayout
   for (Eigen::Index a = 0; a < k.rows(); ++a)
     for (Eigen::Index j = 0; j < k.cols(); ++j) v[a * k.cols() + j] = k(a, j);
   return v;
+}
+
+// The LQR gain (Q = I, R = I) of the plant's linearisation, if the Riccati iteration converges to
+// a finite gain that stabilises the linearised loop.
+std::optional<Vec> linearisation_lqr_gain(const Plant& plant) {
+  const Linearisation lin = linearise(plant);
+  const auto n = lin.a.rows(), m = lin.b.cols();
+  const DareSolution d = solve_dare(lin.a, lin.b, Eigen::MatrixXd::Identity(n, n), Eigen::MatrixXd::Identity(m, m));
+  if (!d.converged || !d.K.allFinite()) return std::nullopt;
+  const Vec k = flat(d.K);
+  if (closed_loop_spectral_radius(lin, k) >= 1.0) return std::nullopt;
+  return k;
 }
 
 }  // namespace
@@ -35,11 +50,19 @@ SearchResult search_optimum(const Config& cfg, int repeat, const SearchBudget& b
   out.cost = -std::numeric_limits<double>::infinity();
   std::vector<EpisodeSpec> specs;
   std::vector<Trajectory> batch;
+  const std::optional<Vec> lqr_gain = budget.lqr_start ? linearisation_lqr_gain(*plant) : std::nullopt;
   for (int r = 0; r < budget.restarts; ++r) {
     const auto rr = static_cast<std::uint64_t>(r);
-    Rng init_rng(derive_seed(cfg.protocol.seed, {rr, kStreamInit}));
     SearchRun run;
-    run.start = draw_initial_gains(cfg, *plant, layout, init_rng);
+    if (lqr_gain && r == 0) {
+      run.start = *lqr_gain;
+      run.from = "lqr";
+    } else {
+      const std::uint64_t k = lqr_gain ? rr - 1 : rr;
+      Rng init_rng(derive_seed(cfg.protocol.seed, {k, kStreamInit}));
+      run.start = draw_initial_gains(cfg, *plant, layout, init_rng);
+      run.from = "init " + std::to_string(k);
+    }
     run.gains = run.start;
     run.cost = -std::numeric_limits<double>::infinity();
     Rng rng(derive_seed(cfg.protocol.seed, {static_cast<std::uint64_t>(repeat), rr}));

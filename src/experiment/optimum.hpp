@@ -4,6 +4,7 @@
 // search of the deterministic test cost on one repeat's test set.
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "plant/plant.hpp"
@@ -16,10 +17,14 @@ struct SearchBudget {
   int restarts = 8;         // CMA-ES runs, each from a repeat's initial controller
   int evaluations = 20000;  // test-set evaluations per run
   double sigma0 = 2.0;      // gain units, each run's initial step size
+  // run 0 starts from the LQR gain (Q = I, R = I) of the plant's linearisation when that gain
+  // exists and stabilises the linearised loop; the other runs from the initial controllers
+  bool lqr_start = true;
 };
 
 struct SearchRun {
   Vec start, gains;   // where the run started and the best gains it evaluated
+  std::string from;   // "lqr" (the linearisation's LQR gain) or "init k" (repeat k's initial controller)
   double cost = 0.0;  // their mean test cost (a return: higher is better)
   int evaluations = 0;
 };
@@ -33,9 +38,10 @@ struct SearchResult {
 // CMA-ES (methods/cma_es.hpp, lambda = 4 + floor(3 ln n) per generation; a run whose
 // covariance degenerates restarts at its best gains) on the mean test cost of the noise-free
 // policy over repeat `repeat`'s test set (its starts and, for a noisy plant, its fixed noise
-// streams, so the objective is deterministic). Run r starts from the initial controller of
-// repeat r (init.kind) and draws from derive_seed(protocol.seed, {repeat, r}). Each
-// generation's candidates run in one rollout.
+// streams, so the objective is deterministic). With lqr_start, run 0 starts from the LQR gain
+// of the linearisation (if it exists and stabilises it) and run r >= 1 from the initial
+// controller of repeat r - 1; without, run r from that of repeat r (init.kind). Run r draws
+// from derive_seed(protocol.seed, {repeat, r}). Each generation's candidates run in one rollout.
 SearchResult search_optimum(const Config& cfg, int repeat, const SearchBudget& budget);
 
 // The exact optimum of a plant that knows its cost in closed form (the LQR): the DARE gain with

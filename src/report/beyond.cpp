@@ -8,6 +8,8 @@
 #include "core/error.hpp"
 #include "core/input.hpp"
 #include "io/output.hpp"
+#include "registry/registry.hpp"
+#include "report/optimality.hpp"
 #include "stats/aggregate.hpp"
 #include "stats/stats.hpp"
 
@@ -26,6 +28,7 @@ struct Row {
   double noise = 0.0;  // plant.noise_level: the task
   Json config;
   std::vector<double> finals, bests;  // per repeat: last and best test cost
+  std::optional<Gaps> gaps;           // per repeat: the distance from the best linear controller
 };
 
 // id: the experiment's name up to `suffix` (the task or the tuned value)
@@ -58,10 +61,31 @@ std::string f2(double x) {
 }
 std::string f3(double x) {
   char b[32];
-  std::snprintf(b, sizeof b, "%.3f", x);
+  std::snprintf(b, sizeof b, std::abs(x) < 1e4 ? "%.3f" : "%.3g", x);
   return b;
 }
 std::string ci_text(const Interval& i, std::string (*fmt)(double)) { return "[" + fmt(i.lo) + ", " + fmt(i.hi) + "]"; }
+// a test cost: one decimal, or 3 significant digits once it is too large for that to be read
+// (a controller whose gains have run off on an unbounded plant)
+std::string cost_text(double x) {
+  if (std::abs(x) < 1e6) return f1(x);
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", x);
+  return b;
+}
+std::string level_text(double l) { return format_double(l); }
+std::string significant(double x, int digits) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.*g", digits, x);
+  return b;
+}
+// the finite values of v (a gap is NaN where a run diverged)
+std::vector<double> finite(const std::vector<double>& v) {
+  std::vector<double> out;
+  for (double x : v)
+    if (std::isfinite(x)) out.push_back(x);
+  return out;
+}
 
 // The leaves of a JSON tree as pointer -> value text.
 void leaves(const Json& j, const std::string& at, std::map<std::string, std::string>& out) {
@@ -91,8 +115,11 @@ class Beyond {
 
   int run() {
     ex_ = load_experiments(o_.results_dir, index_);
-    for (const auto& e : index_.at("experiments"))
+    optima_ = load_optima(o_.optima);
+    for (const auto& e : index_.at("experiments")) {
       rows_.push_back(make_row(ex_.at(e.at("name").get<std::string>()), false));
+      rows_.back().gaps = repeat_gaps(*rows_.back().x, optima_);
+    }
     if (!o_.tuning_dir.empty()) {
       tuning_ex_ = load_experiments(o_.tuning_dir, tuning_index_);
       for (const auto& e : tuning_index_.at("experiments"))
@@ -110,6 +137,7 @@ class Beyond {
     header(md);
     aggregates(md);
     for (const double t : tasks_) task_table(md, t);
+    optimality(md);
     profile(md);
     curves(md);
     tuning(md);
@@ -119,6 +147,10 @@ class Beyond {
   }
 
  private:
+  // a task's name: the plant at its noise level ("plant" for a plant without one, the LQR)
+  std::string task(double noise) const {
+    return rows_.front().config.at("plant").contains("noise_level") ? task_name(noise) : std::string("plant");
+  }
   const Row* find(const std::string& method, double noise) const {
     for (const auto& r : rows_)
       if (r.method == method && r.noise == noise) return &r;
@@ -143,7 +175,7 @@ class Beyond {
     for (const double t : tasks_)
       for (const auto& r : rows_)
         if (r.noise == t) {
-          s += (s.empty() ? "" : ", ") + f1(r.x->initial) + " on the " + task_name(t);
+          s += (s.empty() ? "" : ", ") + cost_text(r.x->initial) + " on the " + task(t);
           break;
         }
     return s;
@@ -187,42 +219,83 @@ class Beyond {
     return keys;
   }
 
+  // "the paper's cart-pole", or the plant's name and registry description
+  std::string plant_text(const Json& cfg) const {
+    const std::string name = cfg.at("plant").at("name").get<std::string>();
+    if (name == "cartpole") return "the paper's plant and protocol";
+    for (const auto& p : plant_table())
+      if (name == p.name) return "the plant `" + name + "` (" + p.description + ")";
+    return "the plant `" + name + "`";
+  }
+  static std::string init_text(const Json& cfg) {
+    const std::string kind = cfg.at("init").at("kind").get<std::string>();
+    if (cfg.at("plant").at("name") == "cartpole" && kind == "random_stabilising")
+      return "the paper's random stabilising initial controllers";
+    if (kind == "zero") return "every repeat from the zero controller";
+    if (kind == "random_stabilising")
+      return "random stabilising initial controllers (`init.kind = random_stabilising`)";
+    return "initial controllers of `init.kind = " + kind + "`";
+  }
+
   void header(std::ostringstream& md) const {
     const Json& ctx = index_.at("context");
-    const Json& p = rows_.front().config.at("protocol");
-    md << "# Beyond the paper: today's policy search on the paper's cart-pole\n\n"
+    const Json& cfg = rows_.front().config;
+    const Json& p = cfg.at("protocol");
+    const int per_update = p.at("episodes_per_update").get<int>();
+    md << "# " << (o_.title.empty() ? "Beyond the paper: today's policy search on the paper's cart-pole" : o_.title)
+       << "\n\n"
        << "<!-- generated by `pgbench report --beyond`; do not edit by hand -->\n\n"
-       << "Every method on the paper's plant and protocol: " << p.at("repeats").get<int>() << " repeats x "
-       << p.at("episodes").get<int>() << " training episodes, " << p.at("episodes_per_update").get<int>()
-       << " episodes per update (CMA-ES: one generation of lambda = 10 candidates), a test of "
-       << p.at("test_episodes").get<int>() << " x " << p.at("test_steps").get<int>() << " steps every "
-       << p.at("eval_every").get<int>() << " episodes, the paper's random stabilising initial controllers. All "
+       << "Every method on " << plant_text(cfg) << ": " << p.at("repeats").get<int>() << " repeats x "
+       << p.at("episodes").get<int>() << " training episodes of " << p.at("train_steps").get<int>() << " steps, "
+       << per_update << " episodes per update (CMA-ES: one generation of lambda = " << per_update
+       << " candidates), a test of " << p.at("test_episodes").get<int>() << " x " << p.at("test_steps").get<int>()
+       << " steps every " << p.at("eval_every").get<int>() << " episodes, " << init_text(cfg) << ". All "
        << "methods share the root seed " << p.at("seed").get<std::uint64_t>()
        << ", so repeat k of every method starts from the same controller and is tested on the same starts (paired). "
-       << "Each new method runs at the setting its tuning sweep chose (see [Tuning](#tuning)); the paper's methods "
-       << "run at the paper's settings. Regenerate this page, with its figures, with\n\n```sh\n"
+       << (cfg.at("plant").at("name") == "cartpole"
+               ? "Each new method runs at the setting its tuning sweep chose (see [Tuning](#tuning)); the paper's "
+                 "methods run at the paper's settings"
+               : "Each method runs at the setting its tuning sweep chose (see [Tuning](#tuning))")
+       << ". Regenerate this page, with its figures, with\n\n```sh\n"
        << o_.command << "\n```\n\n"
        << "The sweep of " << rows_.size() << " experiments took " << f1(ctx.at("wall_time_s").get<double>() / 60.0)
        << " minutes on " << ctx.at("threads").get<int>() << " threads (host `" << ctx.at("host").get<std::string>()
        << "`, " << ctx.at("date").get<std::string>() << ", pgbench " << ctx.at("pgbench_version").get<std::string>()
-       << ", commit `" << ctx.at("git_commit").get<std::string>() << "`). Costs are the paper's cumulated test cost "
-       << "(higher is better, 0 is the best possible).\n\n";
+       << ", commit `" << ctx.at("git_commit").get<std::string>() << "`). Costs are the "
+       << (cfg.at("plant").at("name") == "lqr"
+               ? "LQR's cumulated test cost, negated (higher is better)"
+               : "paper's cumulated test cost (higher is better, 0 is the best possible)")
+       << ".\n\n";
   }
 
   void aggregates(std::ostringstream& md) const {
-    md << "## Aggregates over both tasks\n\n"
-       << "In the style of rliable (Agarwal et al., NeurIPS 2021), from the per-repeat results of both tasks. The "
-          "tasks' costs differ in scale, so each cost c is first normalised as 1 - c/c0, with c0 the task's mean "
-          "initial test cost (0: no better than the initial controllers, 1: zero cost; c0 = "
-       << initial_costs()
-       << "). Then the interquartile mean (IQM: the mean of the middle 50% of the pooled repeats) of the normalised "
-          "final test cost and of each repeat's best, and the probability of improvement P(X > Y): the chance that a "
-          "repeat of the method ends with a better final test cost than a repeat of "
-       << o_.baseline
-       << " on the same task (Mann-Whitney, ties counted one half, averaged over tasks). Brackets: 95% stratified "
-          "bootstrap intervals ("
-       << kResamples << " resamples, repeats resampled within each task).\n\n"
-       << "| method | IQM final (normalised) | 95% CI | IQM best (normalised) | 95% CI | P(better than " << o_.baseline
+    if (tasks_.size() > 1) {
+      md << "## Aggregates over " << (tasks_.size() == 2 ? std::string("both") : std::to_string(tasks_.size()))
+         << " tasks\n\n"
+         << "In the style of rliable (Agarwal et al., NeurIPS 2021), from the per-repeat results of every task. The "
+            "tasks' costs differ in scale, so each cost c is first normalised as 1 - c/c0, with c0 the task's mean "
+            "initial test cost (0: no better than the initial controllers, 1: zero cost; c0 = "
+         << initial_costs()
+         << "). Then the interquartile mean (IQM: the mean of the middle 50% of the pooled repeats) of the "
+            "normalised final test cost and of each repeat's best, and the probability of improvement P(X > Y): the "
+            "chance that a repeat of the method ends with a better final test cost than a repeat of "
+         << o_.baseline
+         << " on the same task (Mann-Whitney, ties counted one half, averaged over tasks). Brackets: 95% stratified "
+            "bootstrap intervals ("
+         << kResamples << " resamples, repeats resampled within each task).\n\n";
+    } else {
+      md << "## Aggregates\n\n"
+         << "In the style of rliable (Agarwal et al., NeurIPS 2021), from the per-repeat results, each cost c "
+            "normalised as 1 - c/c0 with c0 the mean initial test cost (0: no better than the initial controllers, "
+            "1: zero cost; c0 = "
+         << initial_costs()
+         << "): the interquartile mean (IQM: the mean of the middle 50% of the repeats) of the normalised final test "
+            "cost and of each repeat's best, and the probability of improvement P(X > Y): the chance that a repeat of "
+            "the method ends with a better final test cost than a repeat of "
+         << o_.baseline << " (Mann-Whitney, ties counted one half). Brackets: 95% bootstrap intervals (" << kResamples
+         << " resamples of the repeats).\n\n";
+    }
+    md << "| method | IQM final (normalised) | 95% CI | IQM best (normalised) | 95% CI | P(better than " << o_.baseline
        << ") | 95% CI |\n"
        << "|---|---:|---:|---:|---:|---:|---:|\n";
     const TaskScores base = scores(o_.baseline, false);
@@ -244,26 +317,90 @@ class Beyond {
   }
 
   void task_table(std::ostringstream& md, double task) const {
-    md << "## The " << task_name(task) << "\n\n"
+    bool any_gap = false;
+    for (const auto& r : rows_) any_gap = any_gap || (r.noise == task && r.gaps);
+    md << "## The " << this->task(task) << "\n\n"
        << "Columns as in the reproduction: the first evaluation at which the mean test cost over repeats reaches "
           "the level (\"-\": never), the best and the final value of the mean curve; then the IQM of the repeats' "
           "final test costs and P(final better than "
-       << o_.baseline << ") on this task alone.\n\n"
-       << "| method | setting | initial | > -120 | > -80 | best | final | IQM final | 95% CI | P(> " << o_.baseline
-       << ") | diverged |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+       << o_.baseline << ") on this task alone"
+       << (any_gap ? "; and the IQM of the repeats' optimality gaps (see [the next section](#distance-from-the-best-"
+                     "linear-controller))"
+                   : "")
+       << ".\n\n"
+       << "| method | setting | initial |";
+    for (const double l : o_.levels) md << " > " << level_text(l) << " |";
+    md << " best | final | IQM final | 95% CI | P(> " << o_.baseline << ") |" << (any_gap ? " IQM gap |" : "")
+       << " diverged |\n|---|---|---:|";
+    for (std::size_t i = 0; i < o_.levels.size(); ++i) md << "---:|";
+    md << "---:|---:|---:|---:|---:|" << (any_gap ? "---:|" : "") << "---:|\n";
     const Row* base = find(o_.baseline, task);
     for (const auto& m : methods_) {
       const Row* r = find(m, task);
       if (!r) continue;
       const Experiment& x = *r->x;
       const TaskScores fin{r->finals};
-      md << "| " << m << " (`" << x.name << "`) | " << setting(*r) << " | " << f1(x.initial) << " | "
-         << episodes_text(x.reach(-120.0)) << " | " << episodes_text(x.reach(-80.0)) << " | " << f1(x.best) << " | "
-         << f1(x.final_cost) << " | " << f1(interquartile_mean(fin)) << " | "
-         << ci_text(iqm_stratified_bootstrap_ci(fin, 0.95, kResamples, kSeed), f1) << " | "
-         << (base && m != o_.baseline ? f2(probability_of_improvement(fin, TaskScores{base->finals})) : "") << " | "
-         << x.diverged << "/" << x.repeats << " |\n";
+      md << "| " << m << " (`" << x.name << "`) | " << setting(*r) << " | " << cost_text(x.initial) << " |";
+      for (const double l : o_.levels) md << " " << episodes_text(x.reach(l)) << " |";
+      md << " " << cost_text(x.best) << " | " << cost_text(x.final_cost) << " | " << cost_text(interquartile_mean(fin))
+         << " | " << ci_text(iqm_stratified_bootstrap_ci(fin, 0.95, kResamples, kSeed), cost_text) << " | "
+         << (base && m != o_.baseline ? f2(probability_of_improvement(fin, TaskScores{base->finals})) : "") << " |";
+      if (any_gap) md << " " << (r->gaps ? gap_iqm(*r) : "") << " |";
+      md << " " << x.diverged << "/" << x.repeats << " |\n";
     }
+    md << "\n";
+  }
+  static std::string gap_iqm(const Row& r) {
+    const auto g = finite(r.gaps->per_repeat);
+    return g.empty() ? "-" : gap_text(interquartile_mean(g));
+  }
+
+  // Every method's distance from the best linear controller of its task, per repeat (paired:
+  // the optimum of repeat k is that of repeat k's test set).
+  void optimality(std::ostringstream& md) const {
+    bool any = false;
+    for (const auto& r : rows_) any = any || r.gaps;
+    if (!any) return;
+    md << "## Distance from the best linear controller\n\n"
+       << "The optimality gap of a repeat is (J_best - J_learned)/|J_best|, with J_learned the test cost of its "
+          "final controller and J_best that of the best linear controller for the same test (0: optimal; 0.1: 10% "
+          "more cost than the optimum). ";
+    bool exact = false;
+    for (const auto& r : rows_) exact = exact || (r.gaps && r.gaps->source == "exact J(K)");
+    if (exact) {
+      const Json& s = rows_.front().x->result.at("summary");
+      md << "On this plant both are exact: J(K) is the closed-form expected cost of the static gain over the test "
+            "horizon, and J_best = "
+         << (s.contains("optimum_cost") ? significant(s.at("optimum_cost").get<double>(), 10) : std::string("?"))
+         << " is its minimum over all static gains (`pgbench optimum`), so the gap does not depend on the test "
+            "set's sampled episodes. ";
+    }
+    for (const auto& o : optima_) {
+      std::vector<double> c(o.costs.begin(), o.costs.end());
+      md << "`" << std::filesystem::path(o.file).filename().string() << "`: the best test cost found "
+         << (o.exact ? "(exact)" : "by `pgbench optimum` on each repeat's own test set (" + o.budget + ")") << ", mean "
+         << f2(mean(c)) << " over " << c.size() << " repeats. ";
+    }
+    md << "A negative gap is a learned controller better than the search found. Gaps of diverged runs are left "
+          "out.\n\n"
+       << "| method | task | IQM gap | 95% CI | mean gap | median | best repeat | worst repeat | source |\n"
+       << "|---|---|---:|---:|---:|---:|---:|---:|---|\n";
+    for (const double t : tasks_)
+      for (const auto& m : methods_) {
+        const Row* r = find(m, t);
+        if (!r || !r->gaps) continue;
+        std::vector<double> g = finite(r->gaps->per_repeat);
+        if (g.empty()) {
+          md << "| " << m << " | " << task(t) << " | - | | | | | | " << r->gaps->source << " |\n";
+          continue;
+        }
+        std::sort(g.begin(), g.end());
+        const double med = g.size() % 2 ? g[g.size() / 2] : 0.5 * (g[g.size() / 2 - 1] + g[g.size() / 2]);
+        md << "| " << m << " | " << task(t) << " | " << gap_text(interquartile_mean(g)) << " | "
+           << ci_text(iqm_stratified_bootstrap_ci(TaskScores{g}, 0.95, kResamples, kSeed), gap_text) << " | "
+           << gap_text(mean(g)) << " | " << gap_text(med) << " | " << gap_text(g.front()) << " | " << gap_text(g.back())
+           << " | " << r->gaps->source << " |\n";
+      }
     md << "\n";
   }
 
@@ -276,13 +413,13 @@ class Beyond {
     }
     md << "## Performance profile\n\n"
        << "The fraction of repeats whose normalised final test cost 1 - c/c0 exceeds tau, against tau (rliable's "
-          "run-score distribution: per task, then averaged over the two tasks). A curve above another is better at "
+          "run-score distribution: per task, then averaged over the tasks). A curve above another is better at "
           "every threshold; the area under a curve is the mean normalised score.\n\n";
     figure_md(
         md,
-        lines_figure(o_.figures_dir, "beyond-profile", "Performance profile of the final test cost",
+        lines_figure(o_.figures_dir, o_.figure_prefix + "-profile", "Performance profile of the final test cost",
                      "tau (normalised final test cost 1 - c/c0)", "fraction of repeats above tau", series, o_.render),
-        "beyond-profile", "Performance profile");
+        o_.figure_prefix + "-profile", "Performance profile");
   }
 
   void curves(std::ostringstream& md) {
@@ -291,10 +428,10 @@ class Beyond {
       std::vector<const Experiment*> xs;
       for (const auto& m : methods_)
         if (const Row* r = find(m, t)) xs.push_back(r->x);
-      const std::string id = t > 0.0 ? "beyond-curves-noisy" : "beyond-curves";
-      const std::string title = "Every method on the " + task_name(t);
+      const std::string id = o_.figure_prefix + (t > 0.0 ? "-curves-noisy" : "-curves");
+      const std::string title = "Every method on the " + task(t);
       md << "### " << title << "\n\n";
-      figure_md(md, curve_figure(o_.figures_dir, id, title, xs, false, o_.render), id, title);
+      figure_md(md, curve_figure(o_.figures_dir, id, title, xs, false, o_.render, true), id, title);
     }
   }
 
@@ -305,13 +442,15 @@ class Beyond {
       return;
     }
     const Json& p = tuning_.front().config.at("protocol");
-    md << "Each new method's main step size or exploration scale was tuned on a log grid of five values, on the "
+    const bool paper_plant = rows_.front().config.at("plant").at("name") == "cartpole";
+    md << (paper_plant ? "Each new method's" : "Each method's")
+       << " main step size or exploration scale was tuned on a log grid of five values, on the "
        << "noise-free plant, with " << p.at("repeats").get<int>() << " repeats of the same protocol under the root "
        << "seed " << p.at("seed").get<std::uint64_t>()
        << " (not the reporting seed, so the reported runs never saw the tuning's starts, initial controllers or "
           "noise). **The rule:** the value with the highest interquartile mean of the final test cost over the "
           "tuning repeats (ties: the first in grid order). The chosen value is marked; the reported experiments use "
-          "it on both tasks.\n\n";
+          "it on every task.\n\n";
     std::vector<std::string> seen;
     for (const auto& t : tuning_) {
       if (std::find(seen.begin(), seen.end(), t.method) != seen.end()) continue;
@@ -348,6 +487,7 @@ class Beyond {
   std::vector<Row> rows_, tuning_;
   std::vector<std::string> methods_;
   std::vector<double> tasks_;
+  std::vector<Optimum> optima_;
   int figures_ = 0;
 };
 

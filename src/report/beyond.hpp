@@ -3,9 +3,11 @@
 // setting beside the paper's best methods, per task (noise-free and noisy plant), with rliable's
 // aggregates over the per-repeat results (Agarwal et al., NeurIPS 2021): interquartile means
 // with stratified-bootstrap confidence intervals, the probability of improvement over a
-// baseline, performance profiles, and the learning curves; and the tuning sweep that chose each
-// method's setting, with the rule that chose it.
+// baseline, performance profiles, and the learning curves; every method's distance from the best
+// linear controller (the optimality gap, report/optimality.hpp); and the tuning sweep that chose
+// each method's setting, with the rule that chose it. The same page serves any plant.
 #include <string>
+#include <vector>
 
 #include "report/figures.hpp"
 
@@ -19,6 +21,11 @@ struct BeyondOptions {
   std::string command;                 // the command that regenerates the page, quoted in it
   std::string notes_file;              // optional hand-written discussion, appended verbatim
   std::string baseline = "vpg-rprop";  // the method the probability of improvement compares with
+  // The page's title; empty: the cart-pole's "Beyond the paper" title.
+  std::string title;
+  std::vector<double> levels = {-120.0, -80.0};  // test costs whose first crossing the tables give
+  std::vector<std::string> optima;               // `pgbench optimum` files (the optimality gap)
+  std::string figure_prefix = "beyond";          // figure file names: PREFIX-profile.svg, ...
   report::Render render;
 };
 

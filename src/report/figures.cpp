@@ -1,5 +1,6 @@
 #include "report/figures.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "io/output.hpp"
@@ -8,8 +9,20 @@ namespace pgbench::report {
 namespace fs = std::filesystem;
 
 bool curve_figure(const std::string& dir_name, const std::string& id, const std::string& title,
-                  const std::vector<const Experiment*>& xs, bool logx, const Render& render) {
+                  const std::vector<const Experiment*>& xs, bool logx, const Render& render, bool clip_runaway) {
   const fs::path dir(dir_name);
+  std::string yrange, note;
+  if (clip_runaway && !xs.empty()) {
+    double worst_initial = 0.0, lowest = 0.0;
+    for (const Experiment* x : xs) {
+      worst_initial = std::min(worst_initial, x->initial);
+      for (double v : x->curve.lo) lowest = std::min(lowest, v);
+    }
+    if (worst_initial < 0.0 && lowest < 10.0 * worst_initial) {
+      yrange = "set yrange [" + format_double(2.0 * worst_initial) + ":*]\n";
+      note = " (cut at " + format_double(2.0 * worst_initial) + ")";
+    }
+  }
   // data: one block per experiment (gnuplot index), columns episode mean lo hi
   std::string dat;
   for (const Experiment* x : xs) {
@@ -22,8 +35,8 @@ bool curve_figure(const std::string& dir_name, const std::string& id, const std:
     dat += "\n\n";
   }
   std::string gp = "set terminal svg size 900,520 dynamic font 'sans,12'\nset output '" +
-                   (dir / (id + ".svg")).string() + "'\nset title \"" + title +
-                   "\"\nset xlabel 'training episodes'\n"
+                   (dir / (id + ".svg")).string() + "'\nset title \"" + title + note +
+                   "\"\nset xlabel 'training episodes'\n" + yrange +
                    "set ylabel 'mean test cost'\nset key bottom right\nset grid\n" +
                    std::string(logx ? "set logscale x\n" : "") + "set style fill transparent solid 0.2 noborder\nplot ";
   for (std::size_t k = 0; k < xs.size(); ++k) {

@@ -12,9 +12,11 @@ namespace pgbench::report {
 using Render = std::function<bool(const std::string& script)>;
 
 // Learning curves: mean test cost with its 95% band, one per experiment, as `dir`/`id`.svg.
-// True when rendered (render is set and succeeded).
+// True when rendered (render is set and succeeded). clip_runaway: when some curve falls below
+// 10 times the worst initial cost (gains that ran off on an unbounded plant), the y axis stops at
+// twice the worst initial cost, so that the other curves stay readable; the title says so.
 bool curve_figure(const std::string& dir, const std::string& id, const std::string& title,
-                  const std::vector<const Experiment*>& xs, bool logx, const Render& render);
+                  const std::vector<const Experiment*>& xs, bool logx, const Render& render, bool clip_runaway = false);
 
 // Lines y_k(x), one per series, with labels and axis titles, as `dir`/`id`.svg.
 struct Series {

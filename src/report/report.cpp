@@ -16,6 +16,7 @@
 #include "registry/registry.hpp"
 #include "report/experiments.hpp"
 #include "report/figures.hpp"
+#include "report/optimality.hpp"
 #include "report/paper.hpp"
 #include "rollout/rollout.hpp"
 
@@ -55,6 +56,7 @@ class Report {
     if (!o_.notes_file.empty()) notes_ = read_input_file(o_.notes_file);
     paper_ = read_json_file(o_.paper_file);
     ex_ = load_experiments(o_.results_dir, index_);
+    optima_ = load_optima(o_.optima);
   }
 
   const Experiment* find(const std::string& name) const {
@@ -92,7 +94,18 @@ class Report {
        << "(\"-\": never within the run), the best value of the mean curve and its value at the end. All runs of "
        << "one seed share their initial controllers and test sets, so rows are paired comparisons. The experiments "
        << "marked *matched* keep the paper's α but divide the gradient by the episode length N (`estimator.scale: "
-       << "step_mean`); see [which reading matches the paper](#which-reading-matches-the-paper).\n\n";
+       << "step_mean`); see [which reading matches the paper](#which-reading-matches-the-paper).";
+    for (const auto& o : optima_) {
+      double sum = 0.0;
+      for (double c : o.costs) sum += c;
+      md << " The last column is the mean over repeats of the optimality gap (J_best - J_final)/|J_best| of the "
+            "repeats' final controllers, against the best linear controller of the same repeat's test set, found by "
+            "`pgbench optimum` ("
+         << o.budget << "; `" << fs::path(o.file).filename().string() << "`, mean best cost "
+         << f1(sum / static_cast<double>(o.costs.size())) << " over " << o.costs.size()
+         << " test sets); n/a: an experiment on another plant or test.";
+    }
+    md << "\n\n";
   }
 
   void table(std::ostringstream& md, const Json& t) const {
@@ -100,9 +113,10 @@ class Report {
     for (const auto& l : t.at("levels")) levels.push_back(l.get<double>());
     md << "## " << t.at("title").get<std::string>() << "\n\n| experiment |";
     for (double l : levels) md << " > " << f1(l).substr(0, f1(l).size() - 2) << " paper | ours |";
-    md << " best paper | ours | ours final | initial | diverged |\n|---|";
+    const bool gaps = !optima_.empty();
+    md << " best paper | ours | ours final | initial | diverged |" << (gaps ? " gap to optimum |" : "") << "\n|---|";
     for (std::size_t i = 0; i < levels.size(); ++i) md << "---:|---:|";
-    md << "---:|---:|---:|---:|---:|\n";
+    md << "---:|---:|---:|---:|---:|" << (gaps ? "---:|" : "") << "\n";
     for (const auto& r : t.at("rows")) {
       const std::string name = r.at("experiment").get<std::string>();
       const Experiment* x = find(name);
@@ -117,9 +131,22 @@ class Report {
       if (r.contains("paper_text")) paper_best = r.at("paper_text").get<std::string>();
       md << " " << paper_best << " | " << (x ? f1(x->best) : "") << " | " << (x ? f1(x->final_cost) : "") << " | "
          << (x ? f1(x->initial) : "") << " | "
-         << (x ? std::to_string(x->diverged) + "/" + std::to_string(x->repeats) : "") << " |\n";
+         << (x ? std::to_string(x->diverged) + "/" + std::to_string(x->repeats) : "") << " |";
+      if (gaps) md << " " << (x ? gap_cell(*x) : "") << " |";
+      md << "\n";
     }
     md << "\n";
+  }
+  // the mean over repeats of the per-repeat optimality gap (diverged runs left out), or "n/a"
+  // when no optimum matches the experiment's plant, initial controllers and test
+  std::string gap_cell(const Experiment& x) const {
+    const auto g = repeat_gaps(x, optima_);
+    if (!g) return "n/a";
+    double sum = 0.0;
+    int n = 0;
+    for (double v : g->per_repeat)
+      if (std::isfinite(v)) sum += v, ++n;
+    return n ? gap_text(sum / n) : "-";
   }
 
   bool gnuplot(const std::string& script_file) const { return o_.render && o_.render(script_file); }
@@ -226,6 +253,7 @@ class Report {
   Json paper_, index_;
   std::string notes_;
   Experiments ex_;
+  std::vector<Optimum> optima_;
   int figures_ = 0;
 };
 

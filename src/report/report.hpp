@@ -5,6 +5,7 @@
 // script files beside them; and the paper's findings checked against our numbers.
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace pgbench {
 
@@ -15,6 +16,9 @@ struct ReportOptions {
   std::string figures_dir;  // where SVG, .dat and .gp files go
   std::string command;      // the command that regenerates the report, quoted in it
   std::string notes_file;   // optional hand-written discussion, appended verbatim
+  // `pgbench optimum` results: each table gets the mean optimality gap of the experiments whose
+  // plant, initial controllers and test match one (report/optimality.hpp)
+  std::vector<std::string> optima;
   // Renders one gnuplot script (the path of a .gp file) to its SVG; true on success. The
   // library never runs a program itself: the command line passes one that runs gnuplot. Unset:
   // data and scripts are written, no figure is rendered.
