@@ -834,3 +834,48 @@ TEST_CASE("cli: unwritable output paths exit 73 before any work", "[cli]") {
   CHECK(fs::is_empty(dir / "sub"));
   CHECK(!fs::exists("/nonexistent/dir/x.json"));
 }
+
+TEST_CASE("cli: the conventions a new user expects (listing, help, typos, global flags, no-ops)", "[cli]") {
+  TempDir dir;
+  // `pgbench` alone lists every subcommand, one line each; `pgbench help` too, with exit 0
+  const Result bare = run(dir, {});
+  CHECK(bare.code == 2);
+  for (const char* c : {"train", "evaluate", "simulate", "optimum", "sweep", "report", "compare", "list"})
+    CHECK(bare.out.find(std::string("\n  ") + c + " ") != std::string::npos);
+  const Result help = run(dir, {"help"});
+  CHECK(help.code == 0);
+  CHECK(help.out == bare.out);
+  // `pgbench help CMD` is CMD's --help, with defaults and examples
+  const Result ht = run_ok(dir, {"help", "train"});
+  CHECK(ht.out == run_ok(dir, {"train", "--help"}).out);
+  CHECK(ht.out.find("--episodes INT=50000") != std::string::npos);
+  CHECK(ht.out.find("Examples:\n  pgbench train ") != std::string::npos);
+  // a mistyped flag gets the nearest of the command's own flags
+  const Result typo = run(dir, {"train", "--episode", "500"});
+  CHECK(typo.code == 2);
+  CHECK(typo.err.find("unknown option --episode (did you mean --episodes?)") != std::string::npos);
+  // the global flags also come after the subcommand
+  const Result q = run_ok(dir, {"evaluate", "-q", "--gains", kGains, "-o", "e.json"});
+  CHECK(q.err.empty());
+  // names are lower-case; a list belongs to sweep; --lr is gd's
+  CHECK(run(dir, {"train", "--method", "VPG", "--episodes", "10"})
+            .err.find("names are lower-case: did you mean "
+                      "\"vpg\"") != std::string::npos);
+  const Result list = run(dir, {"train", "--set", "plant.noise_level=0.05,0.1", "--episodes", "10"});
+  CHECK(list.code == 65);
+  CHECK(list.err.find("is an axis of `pgbench sweep --set`") != std::string::npos);
+  const Result lr =
+      run_ok(dir, {"train", "--update", "rprop", "--lr", "0.1", "--seeds", "1", "--episodes", "10", "-o", "t.json"});
+  CHECK(lr.err.find("--lr is the learning rate of gd and does not apply to rprop") != std::string::npos);
+  // evaluate's --episodes cannot disagree with a starts file's rows
+  dir.write("s.csv", "angle,angular_velocity,position,velocity\n0.1,0,0,0\n-0.1,0,0.2,0\n");
+  const Result starts = run(dir, {"evaluate", "--gains", kGains, "--starts", "s.csv", "--episodes", "10"});
+  CHECK(starts.code == 2);
+  CHECK(starts.err.find("whose 2 rows are the episodes") != std::string::npos);
+  // a bare sweep refuses rather than start the full default protocol into ./sweep
+  const Result sweep = run(dir, {"sweep"});
+  CHECK(sweep.code == 2);
+  CHECK_FALSE(dir.exists("sweep"));
+  // --version says which pgbench this is
+  CHECK(run_ok(dir, {"--version"}).out.find("not PostgreSQL's pgbench") != std::string::npos);
+}

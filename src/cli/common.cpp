@@ -18,22 +18,41 @@ namespace {
 std::vector<std::string> g_argv;
 
 constexpr std::array kCommands{
-    Command{"train", "learn a controller with an estimator/updater pair over parallel repeats", setup_train},
-    Command{"evaluate", "test a fixed controller on the paper's test protocol", setup_evaluate},
-    Command{"simulate", "run one episode of a fixed controller and print its trajectory", setup_simulate},
+    Command{"train", "learn a controller with an estimator/updater pair over parallel repeats", setup_train,
+            "pgbench train --method vpg --update rprop --seeds 4 --episodes 2000 -o vpg.json\n"
+            "pgbench train --preset presets/paper/table3-enac-gd-0.01.json --csv curves.csv\n"
+            "pgbench train --preset presets/lqr/dean.json --method ars-v1 --set estimator.ars.step_size=0.0003"},
+    Command{"evaluate", "test a fixed controller on the paper's test protocol", setup_evaluate,
+            "pgbench evaluate --gains 30.6,7.77,0.45,1.72\n"
+            "pgbench evaluate --gains 66.38,17.2,10.0,11.11 --episodes 4000 --steps 5000\n"
+            "pgbench evaluate --set plant.name=doublepole --gains=-0.68,-1.72,-45.0,-11.9,38.2,3.21"},
+    Command{"simulate", "run one episode of a fixed controller and print its trajectory", setup_simulate,
+            "pgbench simulate --gains 30.6,7.77,0.45,1.72 --state 0.1,0,0,0 --csv trajectory.csv"},
     Command{"optimum",
             "the best linear controller for the test: exact for the LQR, a CMA-ES search of the test cost otherwise",
-            setup_optimum},
+            setup_optimum,
+            "pgbench optimum --preset presets/lqr/dean.json\n"
+            "pgbench optimum --restarts 2 --evaluations 5000 -o optimum.json"},
     Command{"estimate", "estimate the gradient repeatedly at a fixed controller (mean, covariance, dump)",
-            setup_estimate},
-    Command{"sweep", "run many experiments (a sweep file and/or --set axes) as one job list", setup_sweep},
-    Command{"merge", "merge the job files of a sharded sweep into its results", setup_merge},
+            setup_estimate, "pgbench estimate --method vpg --gains 30.6,7.77,0.45,1.72 --estimates 100"},
+    Command{"sweep", "run many experiments (a sweep file and/or --set axes) as one job list", setup_sweep,
+            "pgbench sweep presets/ci-sweep.json -o results/ci\n"
+            "pgbench sweep --preset presets/quick.json --set updater.name=gd,rprop -o results/pair\n"
+            "pgbench sweep presets/paper/sweep.json --shard 0/4 -o results/paper"},
+    Command{"merge", "merge the job files of a sharded sweep into its results", setup_merge,
+            "pgbench merge results/paper"},
     Command{"report", "turn a sweep's result files into Markdown with tables, figures and checked findings",
-            setup_report},
-    Command{"compare", "compare result files for regressions: exact numbers or tests across repeats", setup_compare},
-    Command{"validate", "check a preset (and --set overrides) without running it", setup_validate},
-    Command{"config", "print the resolved configuration, or the reference of every key", setup_config},
-    Command{"list", "list the registered plants, estimators and updaters", setup_list},
+            setup_report,
+            "pgbench report results/paper -o docs/reproduction.md --figures docs/figures\n"
+            "pgbench report results/beyond --beyond --tuning results/beyond-tuning"},
+    Command{"compare", "compare result files for regressions: exact numbers or tests across repeats", setup_compare,
+            "pgbench compare tests/golden/ci-sweep results/ci --mode exact\n"
+            "pgbench compare old.json new.json --mode stat"},
+    Command{"validate", "check a preset (and --set overrides) without running it", setup_validate,
+            "pgbench validate presets/quick.json --set plant.noise_level=0.05"},
+    Command{"config", "print the resolved configuration, or the reference of every key", setup_config,
+            "pgbench config --preset presets/quick.json\npgbench config --reference"},
+    Command{"list", "list the registered plants, estimators and updaters", setup_list, "pgbench list"},
 };
 }  // namespace
 

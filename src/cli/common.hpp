@@ -50,6 +50,7 @@ struct Command {
   const char* name;
   const char* description;
   void (*setup)(CLI::App& sub);
+  const char* examples;  // the footer of its --help: 1-3 command lines, one per line
 };
 // The subcommands, in --help order.
 std::span<const Command> commands();

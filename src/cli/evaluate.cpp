@@ -8,6 +8,7 @@
 
 #include "cli/common.hpp"
 #include "config/load.hpp"
+#include "core/error.hpp"
 #include "experiment/learn.hpp"
 #include "io/output.hpp"
 #include "registry/registry.hpp"
@@ -47,6 +48,10 @@ void run_evaluate(const EvaluateOptions& o, const CLI::App& sub) {
   TestSet test = make_test_set(cfg.protocol, *plant, 0);
   if (!o.starts_file.empty()) {
     test.starts = read_starts_csv(o.starts_file, ps);
+    if (sub.count("--episodes") && static_cast<std::size_t>(o.episodes) != test.starts.size())
+      throw UsageError("evaluate: --episodes " + std::to_string(o.episodes) + " with --starts " + o.starts_file +
+                       ", whose " + std::to_string(test.starts.size()) +
+                       " rows are the episodes; drop --episodes, or give a file of that many rows");
     test.noise_seeds.clear();
     for (std::size_t i = 0; i < test.starts.size(); ++i)
       test.noise_seeds.push_back(derive_seed(cfg.protocol.seed, {0, kStreamTestNoise, i}));

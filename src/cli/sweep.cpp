@@ -95,6 +95,12 @@ std::string job_command(const std::vector<std::string>& argv, const std::string&
 
 void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
   if (sub.count("--shard") && sub.count("--job")) throw UsageError("--shard and --job exclude each other");
+  // a bare `pgbench sweep` would start the full default protocol (20 x 50,000) into ./sweep
+  if (o.sweep_file.empty() && o.preset.empty() && o.sets.empty())
+    throw UsageError(
+        "sweep: nothing to sweep; give a sweep file, a --preset or --set axes, e.g. pgbench sweep "
+        "presets/ci-sweep.json "
+        "-o results/ci (pgbench help sweep)");
   std::vector<std::string> plain;
   std::vector<SweepAxis> axes;
   split_sets(o.sets, plain, axes);
@@ -208,11 +214,12 @@ void setup_sweep(CLI::App& sub) {
   sub.add_option("--seeds", o->seeds, "repeats of every experiment (protocol.repeats)");
   sub.add_option("--episodes", o->episodes, "training episodes of every experiment (protocol.episodes)");
   sub.add_option("--seed", o->seed, "root seed of every experiment (protocol.seed)");
-  sub.add_option("--threads", o->threads, "worker threads (default: all cores); results do not depend on it");
+  sub.add_option("--threads", o->threads, "worker threads (0, the default: all cores); results do not depend on it");
   sub.add_option("-o,--output", o->output, "output folder (default ./sweep)");
   sub.add_flag("--list", o->list, "print the job list (index, id, config hash, command) and run nothing");
   sub.add_option("--shard", o->shard,
-                 "run only the jobs whose index is i mod N (i/N); default: the Slurm array task, if any");
+                 "run only the jobs whose index is i mod N (i/N, 0-based: 0/4 .. 3/4); default: the Slurm array task, "
+                 "if any");
   sub.add_option("--job", o->job, "run one job, by id (experiment/repeat) or index");
   sub.callback([o, &sub] { run_sweep_command(*o, sub); });
 }

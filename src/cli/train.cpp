@@ -40,6 +40,9 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
     if (sub.count("--noise")) set_key(c, "/plant/noise_level", o.noise, "--noise");
     if (o.no_clip) set_key(c, "/plant/clip_force", false, "--no-clip");
   });
+  if (is_gradient_method(cfg) && sub.count("--lr") && cfg.updater.name != "gd")
+    spdlog::warn("train: --lr is the learning rate of gd and does not apply to {}; its settings are /updater/{}",
+                 cfg.updater.name, cfg.updater.name);
   if (!is_gradient_method(cfg) && (sub.count("--update") || sub.count("--lr")))
     spdlog::warn("train: --update and --lr do not apply to the direct-search method {}; its settings are /estimator/{}",
                  cfg.estimator.method, find_search_method(cfg.estimator.method)->section);
@@ -82,10 +85,11 @@ void setup_train(CLI::App& sub) {
   sub.add_option("--seeds", o->seeds, "independent repeats (protocol.repeats, default 20)");
   sub.add_option("--episodes", o->episodes, "training episodes per repeat (protocol.episodes, default 50000)");
   sub.add_option("--seed", o->seed, "root seed (protocol.seed, default 1)");
-  sub.add_option("--lr", o->lr, "gd learning rate (updater.lr; default: the paper's rate for the method)");
+  sub.add_option("--lr", o->lr, "gd learning rate (updater.lr; default: the paper's rate for the method)")
+      ->default_str("the paper's");
   sub.add_option("--noise", o->noise, "plant noise level (plant.noise_level)");
   sub.add_flag("--no-clip", o->no_clip, "unbounded force (plant.clip_force = false)");
-  sub.add_option("--threads", o->threads, "worker threads (default: all cores); results do not depend on it");
+  sub.add_option("--threads", o->threads, "worker threads (0, the default: all cores); results do not depend on it");
   sub.add_option("-o,--output", o->output, "result JSON file, - for stdout (default results.json)");
   sub.add_option("--csv", o->csv, "also write the learning curves as long-format CSV");
   add_config_options(sub, o->config);

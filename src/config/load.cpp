@@ -287,7 +287,16 @@ void apply_set(const std::string& assignment, ConfigBase& cfg, std::vector<std::
   }
   Json patch = Json::object();
   patch[Json::json_pointer(ptr)] = v;
-  apply_json(patch, cfg, source, warnings);
+  try {
+    apply_json(patch, cfg, source, warnings);
+  } catch (const ConfigError& e) {
+    // "k=0.05,0.1" where a number was expected: a list is a sweep axis
+    if (v.is_string() && value.find(',') != std::string::npos)
+      throw ConfigError(std::string(e.what()) +
+                        "; a list of values (key=v1,v2,...) is an axis of `pgbench sweep --set`, while this command "
+                        "runs one value");
+    throw;
+  }
 }
 
 std::vector<std::string> config_keys(ConfigBase& cfg) {

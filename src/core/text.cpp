@@ -1,6 +1,7 @@
 #include "core/text.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <limits>
 
 namespace pgbench {
@@ -34,6 +35,12 @@ std::string did_you_mean(const std::string& key, const std::vector<std::string>&
 }
 
 std::string did_you_mean_suffix(const std::string& key, const std::vector<std::string>& candidates) {
+  // a name in the wrong case: names are lower-case
+  std::string lower = key;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower != key)
+    for (const auto& c : candidates)
+      if (c == lower) return " (names are lower-case: did you mean \"" + c + "\"?)";
   const std::string hint = did_you_mean(key, candidates);
   return hint.empty() ? std::string() : " (did you mean \"" + hint + "\"?)";
 }

@@ -99,8 +99,10 @@ int fd_episodes_per_estimate(const CoreConfig& core, const FdConfig& c, const Pa
 std::string fd_episodes_key(const CoreConfig& core, const FdConfig& c, const ParamLayout& layout) {
   if (c.variant != "sequential")
     return "/protocol/episodes_per_update (" + std::to_string(core.protocol.episodes_per_update) + ")";
-  return "/estimator/fd/perturbations_per_parameter (1 + " + std::to_string(layout.gains()) +
-         "K = " + std::to_string(fd_episodes_per_estimate(core, c, layout)) + " episodes per update)";
+  return "the " + std::to_string(fd_episodes_per_estimate(core, c, layout)) +
+         " episodes of each sequential FD update (1 + " + std::to_string(layout.gains()) + " gains x " +
+         std::to_string(c.perturbations_per_parameter) +
+         " perturbations each, /estimator/fd/perturbations_per_parameter)";
 }
 
 void validate_fd(const CoreConfig& core, const FdConfig& c) {
