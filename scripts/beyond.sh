@@ -11,6 +11,6 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh --report
 cmake --preset release >/dev/null
 cmake --build --preset release -j"$(nproc)"
-build/release/pgbench sweep presets/beyond/tuning.json -o results/beyond-tuning
-build/release/pgbench sweep presets/beyond/sweep.json -o results/beyond
+build/release/pgbench sweep presets/beyond/tuning.json -o results/beyond-tuning --force
+build/release/pgbench sweep presets/beyond/sweep.json -o results/beyond --force
 build/release/pgbench report results/beyond --beyond --tuning results/beyond-tuning --notes docs/beyond-notes.md

@@ -8,6 +8,6 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh --report
 cmake --preset release >/dev/null
 cmake --build --preset release -j"$(nproc)"
-build/release/pgbench sweep presets/paper/sweep.json -o results/paper
+build/release/pgbench sweep presets/paper/sweep.json -o results/paper --force
 build/release/pgbench report results/paper -o docs/reproduction.md --figures docs/figures \
   --notes docs/reproduction-notes.md

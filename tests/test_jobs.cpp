@@ -435,3 +435,32 @@ TEST_CASE("runner: parallel_for hands out no job once the stop flag is set", "[r
       10, 2, [&](std::size_t) { ran.fetch_add(1); }, {}, 250, &stop);
   CHECK(ran.load() == 0);
 }
+
+TEST_CASE("jobs: a sweep refuses a folder that holds another sweep, and --force replaces only that sweep's files",
+          "[jobs][sweep]") {
+  const fs::path d = fs::temp_directory_path() / ("pgbench_stale_" + std::to_string(getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  const std::string base = exe() + " -q sweep --preset " + std::string(PGBENCH_PRESETS_DIR) +
+                           "/quick.json --seeds 2 --episodes 100 -o " + (d / "out").string();
+  REQUIRE(sh(base + " --set estimator.method=vpg,fd") == 0);
+  std::ofstream(d / "out" / "mine.txt") << "a user's file";
+  // the same sweep again: resumes, nothing to refuse
+  REQUIRE(sh(base + " --set estimator.method=vpg,fd") == 0);
+  // another sweep: refused with exit 73, naming the folder, and nothing changes
+  CHECK(sh(base + " --set estimator.method=vpg,enac 2>" + (d / "refused.log").string()) == 73);
+  CHECK_THAT(
+      read_text(d / "refused.log"),
+      Catch::Contains((d / "out").string() + " holds the results of another sweep") && Catch::Contains("--force"));
+  CHECK(fs::exists(d / "out" / "run_estimator.method=fd.json"));
+  // --force: the old sweep's experiment that the new one lacks goes, with its jobs; the shared
+  // experiment's jobs are taken again (same config hash); the user's own file stays
+  const std::string shared = read_text(d / "out" / "jobs" / "run_estimator.method=vpg" / "0.json");
+  REQUIRE(sh(base + " --set estimator.method=vpg,enac --force 2>/dev/null") == 0);
+  CHECK_FALSE(fs::exists(d / "out" / "run_estimator.method=fd.json"));
+  CHECK_FALSE(fs::exists(d / "out" / "jobs" / "run_estimator.method=fd"));
+  CHECK(fs::exists(d / "out" / "run_estimator.method=enac.json"));
+  CHECK(read_text(d / "out" / "jobs" / "run_estimator.method=vpg" / "0.json") == shared);
+  CHECK(read_text(d / "out" / "mine.txt") == "a user's file");
+  fs::remove_all(d);
+}

@@ -25,6 +25,7 @@ namespace {
 
 struct SweepOptions {
   std::string sweep_file, preset, output = "sweep", shard, job;
+  bool force = false;
   std::vector<std::string> sets;
   int threads = 0, seeds = 0, episodes = 0;
   std::uint64_t seed = 1;
@@ -165,6 +166,15 @@ void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
   // every result file must be writable before hours of work go into it
   if (whole)
     for (const auto& e : m.experiments) check_writable((dir / (e.name + ".json")).string());
+  // no stale results: another sweep's files would sit beside this one's index
+  if (const auto old = other_sweep_in(dir, m)) {
+    const std::string held = old->sweep.empty() ? std::string("a sweep") : "the sweep " + old->sweep;
+    if (!o.force)
+      throw OutputError("sweep: " + o.output + " holds the results of another sweep (" + held + ", definition " +
+                        (old->hash.empty() ? std::string("unreadable") : old->hash) +
+                        "); choose another -o folder, or add --force to replace that sweep's files");
+    spdlog::warn("sweep: --force: removed {} files of {} from {}", remove_sweep_files(dir, *old, m), held, o.output);
+  }
   LogObserver log;
   write_sweep_manifest(dir, m, &log);
   if (const auto n = remove_stale_temporaries(dir, std::chrono::seconds(60)))
@@ -221,6 +231,9 @@ void setup_sweep(CLI::App& sub) {
                  "run only the jobs whose index is i mod N (i/N, 0-based: 0/4 .. 3/4); default: the Slurm array task, "
                  "if any");
   sub.add_option("--job", o->job, "run one job, by id (experiment/repeat) or index");
+  sub.add_flag("--force", o->force,
+               "the output folder may hold another sweep: replace that sweep's files (its results, index and the "
+               "job files of experiments this sweep has not)");
   sub.callback([o, &sub] { run_sweep_command(*o, sub); });
 }
 

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <optional>
+#include <set>
 
 #include "core/error.hpp"
 #include "core/input.hpp"
@@ -77,6 +78,40 @@ void write_sweep_manifest(const fs::path& dir, const SweepManifest& m, Observer*
                         ", now " + m.hash + "; job files whose config hash matches are kept");
   }
   write_output(p.string(), text);
+}
+
+std::optional<SweepManifest> other_sweep_in(const fs::path& dir, const SweepManifest& m) {
+  std::error_code ec;
+  if (!fs::exists(manifest_path(dir), ec)) return std::nullopt;
+  try {
+    SweepManifest old = read_sweep_manifest(dir);
+    if (old.hash == m.hash) return std::nullopt;
+    return old;
+  } catch (const std::exception&) {
+    return SweepManifest{};
+  }
+}
+
+std::size_t remove_sweep_files(const fs::path& dir, const SweepManifest& old, const SweepManifest& m) {
+  std::set<std::string> keep;
+  for (const auto& e : m.experiments) keep.insert(e.name);
+  std::size_t removed = 0;
+  std::error_code ec;
+  const auto remove = [&](const fs::path& p) {
+    if (fs::is_directory(p, ec)) {
+      const std::uintmax_t n = fs::remove_all(p, ec);
+      if (!ec) removed += static_cast<std::size_t>(n);
+    } else if (fs::remove(p, ec)) {
+      ++removed;
+    }
+  };
+  for (const auto& e : old.experiments)
+    if (!keep.count(e.name)) {
+      remove(dir / (e.name + ".json"));
+      remove(dir / "jobs" / e.name);
+    }
+  for (const char* f : {"index.json", "summary.md", "summary.csv", "curves.csv"}) remove(dir / f);
+  return removed;
 }
 
 SweepManifest read_sweep_manifest(const fs::path& dir) {

@@ -75,6 +75,15 @@ struct SweepManifest {
 // Writes DIR/jobs/sweep.json unless it already holds the same text; warns when it replaces
 // another sweep's manifest.
 void write_sweep_manifest(const std::filesystem::path& dir, const SweepManifest& m, Observer* observer = nullptr);
+// The sweep whose manifest `dir` holds when that is another sweep than `m` (another definition
+// hash); nullopt when the folder holds none, or `m` itself. A manifest that cannot be read is
+// another sweep with an empty hash and name.
+std::optional<SweepManifest> other_sweep_in(const std::filesystem::path& dir, const SweepManifest& m);
+// Removes the files of the sweep `old` from `dir` that the sweep `m` does not write itself: the
+// result files and job folders of old's experiments that m has not, and old's index.json,
+// summary.md, summary.csv and curves.csv (m writes its own). Job files of experiments both
+// share stay: a job is taken only when its config hash matches. Returns the files removed.
+std::size_t remove_sweep_files(const std::filesystem::path& dir, const SweepManifest& old, const SweepManifest& m);
 // Reads DIR/jobs/sweep.json: InputError when it is missing, ConfigError when it is corrupt.
 SweepManifest read_sweep_manifest(const std::filesystem::path& dir);
 
