@@ -216,3 +216,41 @@ TEST_CASE("compare: exit codes of the command on real result files", "[compare]"
   CHECK(j.at("tests").size() == 4);
   fs::remove_all(d);
 }
+
+TEST_CASE("compare: repeats with the same seeds are paired, and a uniform 30% worsening is a regression", "[compare]") {
+  // 10 repeats whose final costs spread widely across seeds; the new side is the same result with
+  // every cost 30% worse. Unpaired, the spread hides it; paired by seed, every repeat got worse.
+  std::vector<std::vector<double>> ref_costs, new_costs;
+  for (int k = 0; k < 10; ++k) {
+    const double f = -40.0 - 8.0 * k;
+    ref_costs.push_back({-240.0, -160.0, -110.0, f});
+    new_costs.push_back({-240.0 * 1.3, -160.0 * 1.3, -110.0 * 1.3, f * 1.3});
+  }
+  Json ref = result_doc(ref_costs), worse = result_doc(new_costs);
+  for (int k = 0; k < 10; ++k) {
+    ref["runs"][static_cast<std::size_t>(k)]["seed"] = 1000 + k;
+    worse["runs"][static_cast<std::size_t>(k)]["seed"] = 1000 + k;
+  }
+  CompareOptions o;
+  o.mode = "stat";
+  o.metrics = {"best", "final"};
+  const auto paired = pgbench::compare_results(single(worse), single(ref), o);
+  CHECK(paired.regression);
+  for (const auto& t : paired.tests) {
+    CHECK(t.paired);
+    CHECK(t.verdict == "regression");
+    CHECK(t.wsr.p_less == Approx(1.0 / 1024.0));  // all 10 differences negative
+  }
+  CHECK(pgbench::format_compare_report(paired, o).find("Wilcoxon signed-rank, paired by seed") != std::string::npos);
+  o.test = "bootstrap";
+  CHECK(pgbench::compare_results(single(worse), single(ref), o).regression);
+  // unpaired (asked for, or other seeds on one side): the spread across repeats hides it
+  o.test = "mwu";
+  o.paired = false;
+  const auto unpaired = pgbench::compare_results(single(worse), single(ref), o);
+  CHECK_FALSE(unpaired.regression);
+  CHECK(pgbench::format_compare_report(unpaired, o).find("Mann-Whitney U, unpaired") != std::string::npos);
+  o.paired = true;
+  worse["runs"][0]["seed"] = 7;
+  for (const auto& t : pgbench::compare_results(single(worse), single(ref), o).tests) CHECK_FALSE(t.paired);
+}

@@ -134,3 +134,98 @@ TEST_CASE("hypothesis: bootstrap interval of a mean difference", "[hypothesis]")
   CHECK(d.hi - d.lo == Approx(0.88).epsilon(0.25));
   CHECK(pgbench::bootstrap_mean_difference_ci(x, y, 0.95, 4000, 2).lo == d.lo);  // deterministic
 }
+
+TEST_CASE("hypothesis: Wilcoxon signed-rank exact p-values by hand, with ties and zeros", "[hypothesis]") {
+  // five positive differences: W+ = 15 is the largest of the 2^5 sign assignments
+  const std::vector<double> x{1, 2, 3, 4, 5}, y(5, 0.0);
+  const auto r = pgbench::wilcoxon_signed_rank(x, y);
+  CHECK(r.exact);
+  CHECK(r.n == 5);
+  CHECK(r.w_plus == 15.0);
+  CHECK(r.p_greater == Approx(1.0 / 32.0));
+  CHECK(r.p_less == 1.0);
+  // d = (1, 1, -2, 0): the zero is dropped, |d| ranks 1.5, 1.5, 3; W+ = 3. The 8 sums of the
+  // positive ranks are 0, 1.5, 1.5, 3, 3, 4.5, 4.5, 6: P(W+ >= 3) = 5/8 = P(W+ <= 3)
+  const std::vector<double> a{1, 1, -2, 5}, b{0, 0, 0, 5};
+  const auto t = pgbench::wilcoxon_signed_rank(a, b);
+  CHECK(t.n == 3);
+  CHECK(t.w_plus == 3.0);
+  CHECK(t.p_greater == Approx(5.0 / 8.0));
+  CHECK(t.p_less == Approx(5.0 / 8.0));
+  // swapping the samples mirrors the test
+  const auto s = pgbench::wilcoxon_signed_rank(b, a);
+  CHECK(s.p_greater == Approx(t.p_less));
+  // every pair tied: no evidence either way
+  const auto z = pgbench::wilcoxon_signed_rank(b, b);
+  CHECK(z.n == 0);
+  CHECK(z.p_greater == 1.0);
+  CHECK(z.p_less == 1.0);
+}
+
+TEST_CASE("hypothesis: the signed-rank normal approximation agrees with the exact distribution at n = 50",
+          "[hypothesis]") {
+  pgbench::Rng rng(3);
+  for (int t = 0; t < 20; ++t) {
+    std::vector<double> x, y(51, 0.0);
+    for (int i = 0; i < 51; ++i) x.push_back(rng.normal() + 0.2);
+    const auto approx = pgbench::wilcoxon_signed_rank(x, y);  // 51 pairs: the normal approximation
+    REQUIRE_FALSE(approx.exact);
+    const auto exact =
+        pgbench::wilcoxon_signed_rank(std::span<const double>(x).first(50), std::span<const double>(y).first(50));
+    REQUIRE(exact.exact);
+    // the two tests see 50 and 51 pairs, so they agree only roughly; the approximation must be
+    // close to the exact tail of its own sample, checked through the 50-pair approximation
+    const double n = 50, mu = n * (n + 1) / 4, sd = std::sqrt(n * (n + 1) * (2 * n + 1) / 24);
+    const double p_normal = 1.0 - pgbench::normal_cdf((exact.w_plus - mu - 0.5) / sd);
+    CHECK(exact.p_greater == Approx(p_normal).margin(0.005));
+  }
+}
+
+TEST_CASE("hypothesis: one-sided Wilcoxon signed-rank holds its level under the null", "[hypothesis]") {
+  pgbench::Rng rng(17);
+  int rejections = 0;
+  const int trials = 2000;
+  for (int t = 0; t < trials; ++t) {
+    std::vector<double> x, y;
+    for (int i = 0; i < 10; ++i) {
+      const double shared = 5.0 * rng.normal();  // the pair's common part (same seed)
+      x.push_back(shared + rng.normal());
+      y.push_back(shared + rng.normal());
+    }
+    rejections += pgbench::wilcoxon_signed_rank(x, y).p_less < 0.05 ? 1 : 0;
+  }
+  const double rate = static_cast<double>(rejections) / trials;
+  // exact and discrete: the size at n = 10 is P(W+ <= 10) = 0.042
+  CHECK(rate <= 0.06);
+  CHECK(rate >= 0.03);
+}
+
+TEST_CASE("hypothesis: pairing finds a shift that the unpaired test misses when pairs share most variance",
+          "[hypothesis]") {
+  // 10 pairs whose common part (the seed's initial controller and test set) varies 5 times more
+  // than the shift: the signed-rank test sees the shift, Mann-Whitney hardly does
+  pgbench::Rng rng(23);
+  int paired = 0, unpaired = 0;
+  const int trials = 500;
+  for (int t = 0; t < trials; ++t) {
+    std::vector<double> x, y;
+    for (int i = 0; i < 10; ++i) {
+      const double shared = 5.0 * rng.normal();
+      x.push_back(shared - 1.0 + 0.5 * rng.normal());
+      y.push_back(shared + 0.5 * rng.normal());
+    }
+    paired += pgbench::wilcoxon_signed_rank(x, y).p_less < 0.05 ? 1 : 0;
+    unpaired += pgbench::mann_whitney(x, y).p_less < 0.05 ? 1 : 0;
+  }
+  // the paired t-test's power here (d/sd = 1/0.71, n = 10) is about 0.99
+  CHECK(paired > 0.9 * trials);
+  CHECK(unpaired < 0.3 * trials);
+}
+
+TEST_CASE("hypothesis: paired bootstrap interval of the mean difference", "[hypothesis]") {
+  const std::vector<double> x{10, 20, 30, 40}, y{9, 19, 29, 39};
+  const auto ci = pgbench::bootstrap_paired_mean_difference_ci(x, y, 0.95, 1000, 1);
+  // every difference is 1: every resample's mean is 1
+  CHECK(ci.lo == Approx(1.0));
+  CHECK(ci.hi == Approx(1.0));
+}

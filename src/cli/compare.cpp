@@ -79,9 +79,14 @@ void setup_compare(CLI::App& sub) {
   sub.add_option("--tolerance", c->o.tolerance, "exact: largest accepted |new - reference| of a number")
       ->capture_default_str();
   sub.add_option("--alpha", c->o.alpha, "stat: significance level of the whole family of tests")->capture_default_str();
-  sub.add_option("--test", c->o.test, "stat: mwu (one-sided Mann-Whitney U) or bootstrap (CI of the mean difference)")
+  sub.add_option("--test", c->o.test,
+                 "stat: mwu (a one-sided rank test: Wilcoxon signed-rank on repeats paired by seed, Mann-Whitney U "
+                 "otherwise) or bootstrap (CI of the mean paired difference, or of the difference of means)")
       ->check(CLI::IsMember({"mwu", "bootstrap"}))
       ->capture_default_str();
+  sub.add_flag(
+      "--unpaired", [c](std::int64_t) { c->o.paired = false; },
+      "stat: never pair repeats, even when both sides ran the same seeds");
   sub.add_option("--correction", c->o.correction, "stat: holm or none, over every (experiment, metric) test")
       ->check(CLI::IsMember({"holm", "none"}))
       ->capture_default_str();

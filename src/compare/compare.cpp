@@ -189,6 +189,16 @@ std::vector<double> metric_values(const ResultDoc& d, const std::string& metric,
   return v;
 }
 
+// Both sides ran the same seeds, repeat by repeat: their repeats are pairs.
+bool same_seeds(const ResultDoc& a, const ResultDoc& b) {
+  const Json& ra = a.doc.at("runs");
+  const Json& rb = b.doc.at("runs");
+  if (ra.size() != rb.size() || ra.empty()) return false;
+  for (std::size_t i = 0; i < ra.size(); ++i)
+    if (!ra[i].contains("seed") || !rb[i].contains("seed") || ra[i].at("seed") != rb[i].at("seed")) return false;
+  return true;
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return kNoLevel;
   std::sort(v.begin(), v.end());
@@ -308,6 +318,7 @@ CompareReport compare_results(const ResultSet& news, const ResultSet& refs, cons
         t.higher_is_better = !std::isfinite(metric_level(m));
         t.new_values = metric_values(e, m, t.new_unreached);
         t.ref_values = metric_values(ref, m, t.ref_unreached);
+        t.paired = o.paired && same_seeds(e, ref);
         r.tests.push_back(std::move(t));
       }
     }
@@ -324,9 +335,15 @@ CompareReport compare_results(const ResultSet& news, const ResultSet& refs, cons
     t.new_median = median(t.new_values);
     t.ref_median = median(t.ref_values);
     t.mean_diff = mean(t.new_values) - mean(t.ref_values);
-    t.mw = mann_whitney(t.new_values, t.ref_values);
-    t.p_worse = t.higher_is_better ? t.mw.p_less : t.mw.p_greater;
-    t.p_better = t.higher_is_better ? t.mw.p_greater : t.mw.p_less;
+    if (t.paired) {
+      t.wsr = wilcoxon_signed_rank(t.new_values, t.ref_values);
+      t.p_worse = t.higher_is_better ? t.wsr.p_less : t.wsr.p_greater;
+      t.p_better = t.higher_is_better ? t.wsr.p_greater : t.wsr.p_less;
+    } else {
+      t.mw = mann_whitney(t.new_values, t.ref_values);
+      t.p_worse = t.higher_is_better ? t.mw.p_less : t.mw.p_greater;
+      t.p_better = t.higher_is_better ? t.mw.p_greater : t.mw.p_less;
+    }
   }
   const std::size_t m = r.tests.size();
   std::vector<double> pw, pb;
@@ -350,9 +367,10 @@ CompareReport compare_results(const ResultSet& news, const ResultSet& refs, cons
     const bool finite =
         std::all_of(t.new_values.begin(), t.new_values.end(), [](double v) { return std::isfinite(v); }) &&
         std::all_of(t.ref_values.begin(), t.ref_values.end(), [](double v) { return std::isfinite(v); });
-    t.ci = finite ? bootstrap_mean_difference_ci(t.new_values, t.ref_values, level, o.resamples,
-                                                 derive_seed(o.seed, {static_cast<std::uint64_t>(i)}))
-                  : Interval{kNoLevel, kNoLevel};
+    const std::uint64_t stream = derive_seed(o.seed, {static_cast<std::uint64_t>(i)});
+    t.ci = !finite    ? Interval{kNoLevel, kNoLevel}
+           : t.paired ? bootstrap_paired_mean_difference_ci(t.new_values, t.ref_values, level, o.resamples, stream)
+                      : bootstrap_mean_difference_ci(t.new_values, t.ref_values, level, o.resamples, stream);
     // worsening of the mean in metric units (positive = worse)
     const double worsening = t.higher_is_better ? -t.mean_diff : t.mean_diff;
     bool worse = false, better = false;
@@ -421,9 +439,19 @@ std::string format_compare_report(const CompareReport& r, const CompareOptions& 
                       t.verdict == "regression" ? "REGRESSION" : t.verdict});
     }
     os << "\n" << table(rows);
-    os << "\ntest: " << (o.test == "mwu" ? "one-sided Mann-Whitney U" : "bootstrap CI of the mean difference")
-       << ", alpha " << fmt(o.alpha) << ", correction " << o.correction << " over " << r.tests.size()
-       << " tests, min effect " << fmt(o.min_effect) << "\n";
+    std::size_t paired = 0;
+    for (const auto& t : r.tests) paired += t.paired ? 1 : 0;
+    const std::string rank = paired == r.tests.size() ? "one-sided Wilcoxon signed-rank, paired by seed"
+                             : paired == 0            ? "one-sided Mann-Whitney U, unpaired"
+                                                      : "one-sided Wilcoxon signed-rank where paired by seed (" +
+                                                 std::to_string(paired) + " tests), Mann-Whitney U elsewhere";
+    const std::string boot = paired == r.tests.size() ? "bootstrap CI of the mean paired difference"
+                             : paired == 0
+                                 ? "bootstrap CI of the difference of means, unpaired"
+                                 : "bootstrap CI of the mean paired difference where paired (" +
+                                       std::to_string(paired) + " tests), of the difference of means elsewhere";
+    os << "\ntest: " << (o.test == "mwu" ? rank : boot) << ", alpha " << fmt(o.alpha) << ", correction " << o.correction
+       << " over " << r.tests.size() << " tests, min effect " << fmt(o.min_effect) << "\n";
   }
   for (const auto& w : r.warnings) os << "warning: " << w << "\n";
   os << "result: " << (r.regression ? (r.mode == "exact" ? "DIFFERENT (regression)" : "REGRESSION") : "no regression")
@@ -479,8 +507,17 @@ Json compare_report_json(const CompareReport& r, const CompareOptions& o) {
       x["mean_diff"] = finite_or_null(t.mean_diff);
       x["ci"] = {finite_or_null(t.ci.lo), finite_or_null(t.ci.hi)};
       x["ci_level"] = t.ci_level;
-      x["u"] = t.mw.u;
-      x["exact"] = t.mw.exact;
+      x["paired"] = t.paired;
+      if (t.paired) {
+        x["test"] = o.test == "mwu" ? "wilcoxon" : "paired bootstrap";
+        x["w_plus"] = t.wsr.w_plus;
+        x["nonzero_pairs"] = t.wsr.n;
+        x["exact"] = t.wsr.exact;
+      } else {
+        x["test"] = o.test == "mwu" ? "mann-whitney" : "bootstrap";
+        x["u"] = t.mw.u;
+        x["exact"] = t.mw.exact;
+      }
       x["p_worse"] = t.p_worse;
       x["p_better"] = t.p_better;
       x["p_worse_adjusted"] = t.p_worse_adj;

@@ -30,10 +30,15 @@ struct ResultSet {
 ResultSet load_results(const std::string& path);
 
 struct CompareOptions {
-  std::string mode = "exact";           // exact | stat
-  double tolerance = 0.0;               // exact: largest accepted |new - reference|
-  double alpha = 0.05;                  // stat: significance level of the family
-  std::string test = "mwu";             // stat: mwu (Mann-Whitney U) | bootstrap (CI of the mean difference)
+  std::string mode = "exact";  // exact | stat
+  double tolerance = 0.0;      // exact: largest accepted |new - reference|
+  double alpha = 0.05;         // stat: significance level of the family
+  // stat: mwu (a rank test: Wilcoxon signed-rank when paired, Mann-Whitney U otherwise) |
+  // bootstrap (CI of the mean paired difference when paired, of the difference of means otherwise)
+  std::string test = "mwu";
+  // stat: pair repeats by seed when both sides ran the same seeds (the configs are already equal
+  // outside --allow-diff, so repeat k shares its initial controller and test set); false: never
+  bool paired = true;
   std::string correction = "holm";      // stat: holm | none, over all (experiment, metric) tests
   double min_effect = 0.0;              // stat: smallest worsening of the mean that counts (metric units)
   std::vector<std::string> allow_diff;  // config keys (dotted or pointer; a prefix covers a section)
@@ -76,7 +81,9 @@ struct MetricTest {
   double mean_diff = 0.0;  // mean(new) - mean(reference)
   Interval ci;             // bootstrap interval of mean_diff at the decision level
   double ci_level = 0.95;
-  MannWhitney mw;                        // x = new, y = reference
+  bool paired = false;                   // the repeats were paired by seed
+  MannWhitney mw;                        // x = new, y = reference (unpaired)
+  SignedRank wsr;                        // x = new, y = reference (paired)
   double p_worse = 1.0, p_better = 1.0;  // one-sided, before adjustment
   double p_worse_adj = 1.0, p_better_adj = 1.0;
   std::string verdict;  // regression | improvement | no change

@@ -65,12 +65,16 @@ std::string f3(double x) {
   return b;
 }
 std::string ci_text(const Interval& i, std::string (*fmt)(double)) { return "[" + fmt(i.lo) + ", " + fmt(i.hi) + "]"; }
-// a test cost: one decimal, or 3 significant digits once it is too large for that to be read
-// (a controller whose gains have run off on an unbounded plant)
+// a test cost: one decimal; three below 10; 3 significant digits once it is too large for one
+// decimal to be read (a controller whose gains have run off on an unbounded plant)
 std::string cost_text(double x) {
-  if (std::abs(x) < 1e6) return f1(x);
   char b[32];
-  std::snprintf(b, sizeof b, "%.3g", x);
+  if (std::abs(x) < 10.0)  // a small cost (the double integrator's J* = 2.95): three decimals
+    std::snprintf(b, sizeof b, "%.3f", x);
+  else if (std::abs(x) < 1e6)
+    return f1(x);
+  else
+    std::snprintf(b, sizeof b, "%.3g", x);
   return b;
 }
 std::string level_text(double l) { return format_double(l); }
@@ -444,8 +448,8 @@ class Beyond {
     const Json& p = tuning_.front().config.at("protocol");
     const bool paper_plant = rows_.front().config.at("plant").at("name") == "cartpole";
     md << (paper_plant ? "Each new method's" : "Each method's")
-       << " main step size or exploration scale was tuned on a log grid of five values, on the "
-       << "noise-free plant, with " << p.at("repeats").get<int>() << " repeats of the same protocol under the root "
+       << " main step size or exploration scale was tuned on a log grid of five values, on the " << task(0.0)
+       << ", with " << p.at("repeats").get<int>() << " repeats of the same protocol under the root "
        << "seed " << p.at("seed").get<std::uint64_t>()
        << " (not the reporting seed, so the reported runs never saw the tuning's starts, initial controllers or "
           "noise). **The rule:** the value with the highest interquartile mean of the final test cost over the "
@@ -468,7 +472,7 @@ class Beyond {
       md << "**" << t.method << "**, `" << key << "`:";
       for (std::size_t i = 0; i < group.size(); ++i) {
         const Json v = keys.empty() ? Json("-") : group[i]->config.at(Json::json_pointer(keys.front()));
-        const std::string cell = v.dump() + " → " + f1(interquartile_mean(group[i]->finals));
+        const std::string cell = v.dump() + " → " + cost_text(interquartile_mean(group[i]->finals));
         md << (i ? "," : "") << " " << (i == pick ? "**" + cell + "**" : cell);
       }
       // the reported experiments must use the pick

@@ -100,6 +100,80 @@ Interval bootstrap_mean_difference_ci(std::span<const double> x, std::span<const
   return percentile_interval(std::move(d), level);
 }
 
+SignedRank wilcoxon_signed_rank(std::span<const double> x, std::span<const double> y) {
+  SignedRank r;
+  std::vector<std::pair<double, bool>> d;  // |d_i|, d_i > 0
+  for (std::size_t i = 0; i < std::min(x.size(), y.size()); ++i) {
+    const double di = x[i] - y[i];
+    if (std::isnan(di) || di == 0.0) continue;  // a tie within the pair (inf - inf included)
+    d.push_back({std::abs(di), di > 0.0});
+  }
+  std::sort(d.begin(), d.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  const std::size_t n = d.size();
+  r.n = n;
+  if (n == 0) return r;
+  // doubled mid-ranks: integers, so that the exact distribution can be counted over them
+  std::vector<int> rank2(n);
+  double tie_term = 0.0;
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i;
+    while (j < n && d[j].first == d[i].first) ++j;
+    const auto twice_mid = static_cast<int>(i + 1 + j);  // 2 x mean of ranks i+1 .. j
+    for (std::size_t k = i; k < j; ++k) rank2[k] = twice_mid;
+    const auto t = static_cast<double>(j - i);
+    tie_term += t * t * t - t;
+    i = j;
+  }
+  int w2 = 0;  // 2 W+
+  for (std::size_t k = 0; k < n; ++k)
+    if (d[k].second) w2 += rank2[k];
+  r.w_plus = 0.5 * w2;
+  if (n <= kSignedRankExactMax) {
+    // counts[s]: sign assignments whose doubled positive-rank sum is s (at most 2^50: exact in a double)
+    const int total = std::accumulate(rank2.begin(), rank2.end(), 0);
+    std::vector<double> counts(static_cast<std::size_t>(total) + 1, 0.0);
+    counts[0] = 1.0;
+    int reach = 0;
+    for (const int rk : rank2) {
+      for (int s = reach; s >= 0; --s)
+        if (counts[static_cast<std::size_t>(s)] != 0.0)
+          counts[static_cast<std::size_t>(s + rk)] += counts[static_cast<std::size_t>(s)];
+      reach += rk;
+    }
+    const double all = std::ldexp(1.0, static_cast<int>(n));
+    double ge = 0.0, le = 0.0;
+    for (int s = 0; s <= total; ++s) {
+      if (s >= w2) ge += counts[static_cast<std::size_t>(s)];
+      if (s <= w2) le += counts[static_cast<std::size_t>(s)];
+    }
+    r.p_greater = ge / all;
+    r.p_less = le / all;
+    r.exact = true;
+  } else {
+    const double dn = static_cast<double>(n);
+    const double mu = dn * (dn + 1.0) / 4.0;
+    const double sd = std::sqrt(dn * (dn + 1.0) * (2.0 * dn + 1.0) / 24.0 - tie_term / 48.0);
+    if (sd > 0.0) {
+      r.p_greater = 1.0 - normal_cdf((r.w_plus - mu - 0.5) / sd);
+      r.p_less = normal_cdf((r.w_plus - mu + 0.5) / sd);
+    }
+  }
+  r.p_two_sided = std::min(1.0, 2.0 * std::min(r.p_greater, r.p_less));
+  return r;
+}
+
+Interval bootstrap_paired_mean_difference_ci(std::span<const double> x, std::span<const double> y, double level,
+                                             int resamples, std::uint64_t seed) {
+  const std::size_t n = std::min(x.size(), y.size());
+  if (n == 0 || resamples < 1) return {};
+  std::vector<double> diff(n);
+  for (std::size_t i = 0; i < n; ++i) diff[i] = x[i] - y[i];
+  Rng rng(seed);
+  std::vector<double> means(static_cast<std::size_t>(resamples));
+  for (auto& m : means) m = resampled_mean(diff, rng);
+  return percentile_interval(std::move(means), level);
+}
+
 std::vector<double> holm_adjust(std::span<const double> p) {
   const std::size_t m = p.size();
   std::vector<std::size_t> order(m);
