@@ -13,4 +13,13 @@ cmake --preset release >/dev/null
 cmake --build --preset release -j"$(nproc)"
 build/release/pgbench sweep presets/beyond/tuning.json -o results/beyond-tuning --force
 build/release/pgbench sweep presets/beyond/sweep.json -o results/beyond --force
-build/release/pgbench report results/beyond --beyond --tuning results/beyond-tuning --notes docs/beyond-notes.md
+# the best linear controller of each repeat's test set on both tasks (shared with reproduce.sh)
+mkdir -p results/optimum
+for f in cartpole:0 cartpole-noisy:0.05; do
+  if [[ ! -f results/optimum/${f%%:*}.json ]]; then
+    build/release/pgbench optimum --restarts 3 --evaluations 5000 --set "plant.noise_level=${f##*:}" \
+      -o "results/optimum/${f%%:*}.json"
+  fi
+done
+build/release/pgbench report results/beyond --beyond --tuning results/beyond-tuning --notes docs/beyond-notes.md \
+  --optimum results/optimum/cartpole.json --optimum results/optimum/cartpole-noisy.json

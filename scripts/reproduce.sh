@@ -9,5 +9,12 @@ bash scripts/install-deps.sh --report
 cmake --preset release >/dev/null
 cmake --build --preset release -j"$(nproc)"
 build/release/pgbench sweep presets/paper/sweep.json -o results/paper --force
+# the best linear controller of each repeat's test set, noise-free and noisy (Table IV): the
+# tables' optimality-gap column (about 3 minutes)
+mkdir -p results/optimum
+build/release/pgbench optimum --restarts 3 --evaluations 5000 -o results/optimum/cartpole.json
+build/release/pgbench optimum --restarts 3 --evaluations 5000 --set plant.noise_level=0.05 \
+  -o results/optimum/cartpole-noisy.json
 build/release/pgbench report results/paper -o docs/reproduction.md --figures docs/figures \
-  --notes docs/reproduction-notes.md
+  --notes docs/reproduction-notes.md --optimum results/optimum/cartpole.json \
+  --optimum results/optimum/cartpole-noisy.json

@@ -437,13 +437,15 @@ TEST_CASE("cli: train writes the result JSON and the learning-curve CSV", "[cli]
   for (const char* level : {"-120", "-80"}) CHECK((to.at(level).is_null() || to.at(level).is_number_integer()));
 
   const Csv csv = parse_csv(dir.read("c.csv"));
-  CHECK(csv.header == "repeat,seed,episode,cost,status");
+  CHECK(csv.header == "experiment,method,updater,repeat,seed,episode,cost,status");
   REQUIRE(csv.rows.size() == 2 * 3);
   for (std::size_t k = 0; k < 2; ++k)
     for (std::size_t p = 0; p < 3; ++p) {
-      const auto& row = csv.rows[3 * k + p];
+      const auto& full = csv.rows[3 * k + p];
       INFO("row " << 3 * k + p);
-      REQUIRE(row.size() == 5);
+      REQUIRE(full.size() == 8);
+      CHECK(full[0] == full[1] + "-" + full[2]);  // vpg-rprop, as train names the run
+      const std::vector<std::string> row(full.begin() + 3, full.end());
       CHECK(row[0] == std::to_string(k));
       CHECK(row[1] == std::to_string(runs[k].at("seed").get<std::uint64_t>()));
       CHECK(row[2] == std::to_string(50 * p));

@@ -151,3 +151,32 @@ TEST_CASE("sweep: report --beyond tables every method per task, with the tuning 
   CHECK(fs::exists(d / "fig" / "beyond-curves-noisy.gp"));
   fs::remove_all(d);
 }
+
+TEST_CASE("sweep: summary.csv has a column per swept key and curves.csv every curve in long format", "[sweep]") {
+  const fs::path d = temp_dir("csv");
+  const std::string cmd = std::string(PGBENCH_EXE) + " -q sweep --preset " + PGBENCH_PRESETS_DIR +
+                          "/quick.json --seeds 2 --episodes 100 --set plant.noise_level=0,0.05 -o " + d.string();
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  const std::string summary = read_text(d / "summary.csv");
+  const auto lines = [](const std::string& s) {
+    std::vector<std::string> v;
+    std::size_t a = 0;
+    for (std::size_t b; (b = s.find('\n', a)) != std::string::npos; a = b + 1) v.push_back(s.substr(a, b - a));
+    return v;
+  };
+  const auto sl = lines(summary);
+  REQUIRE(sl.size() == 3);
+  // the one swept key is a column of its own; the levels keep their sign
+  CHECK(sl[0].rfind("experiment,method,updater,plant.noise_level,lr,repeats,episodes,initial,episodes_to_-120,"
+                    "episodes_to_-80,",
+                    0) == 0);
+  CHECK(sl[1].find(",vpg,rprop,0.0,") != std::string::npos);
+  CHECK(sl[2].find(",vpg,rprop,0.05,") != std::string::npos);
+  // curves.csv: 2 experiments x 2 repeats x 3 evaluation points (0, 50, 100)
+  const auto cl = lines(read_text(d / "curves.csv"));
+  CHECK(cl[0] == "experiment,method,updater,plant.noise_level,repeat,seed,episode,cost,status");
+  REQUIRE(cl.size() == 1 + 2 * 2 * 3);
+  CHECK(cl[12].find(",vpg,rprop,0.05,1,") != std::string::npos);
+  CHECK(cl[12].find(",100,") != std::string::npos);
+  fs::remove_all(d);
+}

@@ -63,7 +63,7 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
   ctx.wall_time_s = progress.elapsed_s();
 
   std::vector<std::pair<std::string, std::string>> outputs{{o.output, dump_json(train_result_json(cfg, out, ctx))}};
-  if (!o.csv.empty()) outputs.emplace_back(o.csv, train_curves_csv(out));
+  if (!o.csv.empty()) outputs.emplace_back(o.csv, train_curves_csv(cfg, out, method_label(cfg)));
   write_outputs(outputs);  // both or neither
   int diverged = 0;
   for (const auto& r : out.runs) diverged += r.diverged ? 1 : 0;

@@ -86,12 +86,14 @@ Json train_result_json(const Config& cfg, const TrainOutput& out, const RunConte
   return j;
 }
 
-std::string train_curves_csv(const TrainOutput& out) {
-  std::string s = "repeat,seed,episode,cost,status\n";
+std::string train_curves_csv(const Config& cfg, const TrainOutput& out, const std::string& name) {
+  std::string s = "experiment,method,updater,repeat,seed,episode,cost,status\n";
+  const std::string id =
+      name + "," + cfg.estimator.method + "," + (is_gradient_method(cfg) ? cfg.updater.name : std::string()) + ",";
   for (const auto& r : out.runs)
     for (std::size_t p = 0; p < r.eval_episodes.size(); ++p)
-      s += std::to_string(r.repeat) + "," + std::to_string(r.seed) + "," + std::to_string(r.eval_episodes[p]) + "," +
-           format_double(r.eval_costs[p]) + "," + (r.diverged ? "diverged" : "ok") + "\n";
+      s += id + std::to_string(r.repeat) + "," + std::to_string(r.seed) + "," + std::to_string(r.eval_episodes[p]) +
+           "," + format_double(r.eval_costs[p]) + "," + (r.diverged ? "diverged" : "ok") + "\n";
   return s;
 }
 

@@ -15,7 +15,8 @@ Json summary_json(const CurveSummary& s);
 Json curve_json(const std::vector<CurvePoint>& curve);
 // context, config, runs, curve, summary
 Json train_result_json(const Config& cfg, const TrainOutput& out, const RunContext& ctx);
-// header repeat,seed,episode,cost,status
-std::string train_curves_csv(const TrainOutput& out);
+// header experiment,method,updater,repeat,seed,episode,cost,status (the first three as a sweep's
+// curves.csv has them, so that the CSVs of several runs concatenate; experiment is `name`)
+std::string train_curves_csv(const Config& cfg, const TrainOutput& out, const std::string& name);
 
 }  // namespace pgbench

@@ -121,12 +121,28 @@ std::optional<JobRecord> valid_job(const std::filesystem::path& path, const Swee
 std::vector<TrainOutput> gather_sweep(const SweepManifest& m, const std::vector<std::filesystem::path>& dirs,
                                       double* job_seconds = nullptr, int threads = 1, Observer* observer = nullptr);
 
-// Writes the per-experiment result files, index.json, summary.csv and summary.md into `dir`.
+// Writes the per-experiment result files, index.json, summary.csv, curves.csv and summary.md
+// into `dir`.
 void write_sweep_outputs(const std::filesystem::path& dir, const SweepManifest& m, const std::vector<TrainOutput>& out,
                          const RunContext& ctx);
 
-// The summary table with the paper's columns, as CSV and as Markdown.
+// The swept keys of a sweep: every config key (dotted, "plant.noise_level") whose resolved value
+// differs between its experiments, in config order (estimator.method and updater.name aside:
+// they are the method and updater columns), with each experiment's value as text
+// (strings bare, numbers and arrays as JSON; empty where an experiment's config has no such key).
+struct SweptKeys {
+  std::vector<std::string> keys;
+  std::vector<std::vector<std::string>> values;  // [experiment][key]
+};
+SweptKeys swept_keys(const std::vector<SweepExperiment>& ex);
+
+// The summary table as CSV: experiment, method, updater, one column per swept key, then the
+// paper's columns (episodes_to_-120 and episodes_to_-80 keep the level's sign).
 std::string sweep_summary_csv(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out);
+// Every learning curve in long format (seaborn's lineplot takes it as it is): experiment,
+// method, updater, the swept keys, repeat, seed, episode, cost, status.
+std::string sweep_curves_csv(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out);
+// The summary table with the paper's columns as Markdown.
 std::string sweep_summary_markdown(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out);
 
 }  // namespace pgbench

@@ -1,4 +1,5 @@
 // A sweep's outputs: per-experiment result files, index.json and the summary tables.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -36,6 +37,7 @@ void write_sweep_outputs(const fs::path& dir, const SweepManifest& m, const std:
   }
   index["experiments"] = list;
   write_output((dir / "summary.csv").string(), sweep_summary_csv(m.experiments, out));
+  write_output((dir / "curves.csv").string(), sweep_curves_csv(m.experiments, out));
   write_output((dir / "summary.md").string(), sweep_summary_markdown(m.experiments, out));
   write_output((dir / "index.json").string(), dump_json(index));
 }
@@ -64,18 +66,85 @@ std::string lr_text(const Config& c) {
 }
 }  // namespace
 
+namespace {
+void leaves(const Json& j, const std::string& at, std::vector<std::pair<std::string, std::string>>& out) {
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) leaves(it.value(), at.empty() ? it.key() : at + "." + it.key(), out);
+    return;
+  }
+  out.emplace_back(at, j.is_string() ? j.get<std::string>() : j.dump());
+}
+}  // namespace
+
+SweptKeys swept_keys(const std::vector<SweepExperiment>& ex) {
+  SweptKeys s;
+  std::vector<std::vector<std::pair<std::string, std::string>>> all(ex.size());
+  for (std::size_t i = 0; i < ex.size(); ++i) leaves(to_json(ex[i].config), "", all[i]);
+  // the union of the keys, in the order of the first experiment that has each
+  std::vector<std::string> order;
+  for (const auto& l : all)
+    for (const auto& kv : l)
+      if (std::find(order.begin(), order.end(), kv.first) == order.end()) order.push_back(kv.first);
+  const auto value = [](const std::vector<std::pair<std::string, std::string>>& l, const std::string& k,
+                        bool& found) -> std::string {
+    for (const auto& kv : l)
+      if (kv.first == k) return found = true, kv.second;
+    return found = false, std::string();
+  };
+  for (const auto& k : order) {
+    bool first_found = false, differs = false;
+    const std::string first = value(all.front(), k, first_found);
+    for (const auto& l : all) {
+      bool found = false;
+      const std::string v = value(l, k, found);
+      differs = differs || found != first_found || v != first;
+    }
+    // the method and updater have their own columns
+    if (differs && k != "estimator.method" && k != "updater.name") s.keys.push_back(k);
+  }
+  for (const auto& l : all) {
+    std::vector<std::string> row;
+    for (const auto& k : s.keys) {
+      bool found = false;
+      row.push_back(value(l, k, found));
+    }
+    s.values.push_back(std::move(row));
+  }
+  return s;
+}
+
 std::string sweep_summary_csv(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out) {
-  std::string s =
-      "name,method,updater,lr,repeats,episodes,initial,episodes_to_120,episodes_to_80,best,best_episode,final,"
-      "diverged\n";
+  const SweptKeys swept = swept_keys(ex);
+  std::string s = "experiment,method,updater";
+  for (const auto& k : swept.keys) s += "," + csv_field(k);
+  s += ",lr,repeats,episodes,initial,episodes_to_-120,episodes_to_-80,best,best_episode,final,diverged\n";
   for (std::size_t i = 0; i < ex.size(); ++i) {
     const Config& c = ex[i].config;
     const CurveSummary& m = out[i].summary;
-    s += csv_field(ex[i].name) + "," + c.estimator.method + "," + updater_text(c) + "," + lr_text(c) + "," +
-         std::to_string(c.protocol.repeats) + "," + std::to_string(c.protocol.episodes) + "," +
+    s += csv_field(ex[i].name) + "," + c.estimator.method + "," + updater_text(c);
+    for (const auto& v : swept.values[i]) s += "," + csv_field(v);
+    s += "," + lr_text(c) + "," + std::to_string(c.protocol.repeats) + "," + std::to_string(c.protocol.episodes) + "," +
          format_double(m.initial) + "," + opt(m.to_120) + "," + opt(m.to_80) + "," + format_double(m.best) + "," +
          std::to_string(m.best_episode) + "," + format_double(out[i].curve.back().mean) + "," +
          std::to_string(diverged_count(out[i])) + "\n";
+  }
+  return s;
+}
+
+std::string sweep_curves_csv(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out) {
+  const SweptKeys swept = swept_keys(ex);
+  std::string s = "experiment,method,updater";
+  for (const auto& k : swept.keys) s += "," + csv_field(k);
+  s += ",repeat,seed,episode,cost,status\n";
+  for (std::size_t i = 0; i < ex.size(); ++i) {
+    const Config& c = ex[i].config;
+    std::string id = csv_field(ex[i].name) + "," + c.estimator.method + "," + updater_text(c);
+    for (const auto& v : swept.values[i]) id += "," + csv_field(v);
+    for (const auto& r : out[i].runs)
+      for (std::size_t p = 0; p < r.eval_episodes.size(); ++p)
+        s += id + "," + std::to_string(r.repeat) + "," + std::to_string(r.seed) + "," +
+             std::to_string(r.eval_episodes[p]) + "," + format_double(r.eval_costs[p]) + "," +
+             (r.diverged ? "diverged" : "ok") + "\n";
   }
   return s;
 }
