@@ -11,6 +11,7 @@ endif()
 
 option(PGBENCH_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(PGBENCH_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(BUILD_TESTING "Build the tests (CMake's convention; OFF builds without Catch2)" ON)
 option(PGBENCH_FUZZ "Build the libFuzzer targets of the config loader (needs clang)" OFF)
 set(PGBENCH_SANITIZE "" CACHE STRING "Sanitizers: '', 'address;undefined' or 'thread'")
 
@@ -86,7 +87,7 @@ add_executable(pgbench_bench bench/bench_main.cpp)
 target_compile_options(pgbench_bench PRIVATE ${PGBENCH_WARNINGS})
 target_link_libraries(pgbench_bench PRIVATE pgbench_core)
 
-if(PGBENCH_BUILD_TESTS)
+if(PGBENCH_BUILD_TESTS AND BUILD_TESTING)
   pgbench_require(Catch2 catch2 2.13)
   enable_testing()
   add_subdirectory(tests)

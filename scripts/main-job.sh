@@ -3,8 +3,9 @@
 # VPG-Rprop experiment (20 repeats x 50,000 episodes) into results/vpg-rprop.json (+ .csv).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh
-cmake --preset release >/dev/null
-cmake --build --preset release -j"$(nproc)"
+# only what the job runs: the run-time packages and the pgbench target (no tests, no Catch2)
+bash scripts/install-deps.sh --run
+cmake --preset release -DBUILD_TESTING=OFF >/dev/null
+cmake --build --preset release -j"$(nproc)" --target pgbench
 mkdir -p results
 build/release/pgbench train --method vpg --update rprop -o results/vpg-rprop.json --csv results/vpg-rprop.csv

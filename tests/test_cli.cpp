@@ -881,3 +881,25 @@ TEST_CASE("cli: the conventions a new user expects (listing, help, typos, global
   // --version says which pgbench this is
   CHECK(run_ok(dir, {"--version"}).out.find("not PostgreSQL's pgbench") != std::string::npos);
 }
+
+TEST_CASE("cli: evaluate --from and simulate --from take a learned controller from a result file", "[cli]") {
+  TempDir dir;
+  run_ok(dir,
+         {"-q", "train", "--method", "vpg", "--update", "rprop", "--seeds", "2", "--episodes", "100", "-o", "r.json"});
+  const json r = json::parse(dir.read("r.json"));
+  // repeat 1's final controller on repeat 1's test set gives the run's last test cost exactly
+  const json e = json::parse(run_ok(dir, {"-q", "evaluate", "--from", "r.json", "--repeat", "1"}).out);
+  CHECK(e.at("mean_cost").get<double>() == r.at("runs").at(1).at("curve").at("cost").back().get<double>());
+  CHECK(e.at("gains") == r.at("runs").at(1).at("final").at("gains"));
+  // simulate runs the same controller from that repeat's first test start
+  const Result s = run_ok(dir, {"-q", "simulate", "--from", "r.json", "--repeat", "1", "--format", "json"});
+  CHECK(json::parse(s.out).at("gains") == r.at("runs").at(1).at("final").at("gains"));
+  // conflicts and mistakes are named
+  CHECK(run(dir, {"evaluate", "--from", "r.json", "--gains", kGains}).code == 2);
+  CHECK(run(dir, {"evaluate"}).code == 2);
+  const Result missing = run(dir, {"evaluate", "--from", "r.json", "--repeat", "2"});
+  CHECK(missing.code == 65);
+  CHECK(missing.err.find("the result has 2 repeats") != std::string::npos);
+  dir.write("x.json", R"({"a": 1})");
+  CHECK(run(dir, {"evaluate", "--from", "x.json"}).err.find("not a train result") != std::string::npos);
+}

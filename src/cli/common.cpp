@@ -67,12 +67,59 @@ void add_config_options(CLI::App& app, ConfigOptions& o) {
 
 Config build_config(const ConfigOptions& o, const std::function<void(Config&)>& apply_flags, Use use) {
   std::vector<std::string> warnings;
-  Config cfg = load_config(o.preset, o.sets, &warnings);
+  Config cfg;
+  if (!o.base.is_null()) apply_json(o.base, cfg, "--from", &warnings);
+  if (!o.preset.empty()) apply_json(read_json_file(o.preset), cfg, o.preset, &warnings);
+  for (const auto& s : o.sets) apply_set(s, cfg, &warnings);
   for (const auto& w : warnings) spdlog::warn("{}", w);
   if (apply_flags) apply_flags(cfg);
   resolve(cfg);
   validate(cfg, use);
   return cfg;
+}
+
+LearnedController read_learned(const std::string& file, int repeat) {
+  const Json j = read_json_file(file);
+  if (!j.is_object() || !j.contains("config") || !j.contains("runs") || !j.at("runs").is_array())
+    throw ConfigError(file + ": not a train result (no config and runs)");
+  const Json& runs = j.at("runs");
+  if (repeat < 0 || static_cast<std::size_t>(repeat) >= runs.size())
+    throw ConfigError(file + ": --repeat " + std::to_string(repeat) + ": the result has " +
+                      std::to_string(runs.size()) + " repeats (0 .. " + std::to_string(runs.size()) + " - 1)");
+  const Json& run = runs.at(static_cast<std::size_t>(repeat));
+  const auto numbers = [&](const Json& v, const std::string& what) {
+    if (!v.is_array()) throw ConfigError(file + ": runs/" + std::to_string(repeat) + "/" + what + " is not an array");
+    Vec out(static_cast<Eigen::Index>(v.size()));
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (!v[i].is_number())
+        throw ConfigError(file + ": runs/" + std::to_string(repeat) + "/" + what +
+                          " has a non-finite entry (the run diverged)");
+      out[static_cast<Eigen::Index>(i)] = v[i].get<double>();
+    }
+    return out;
+  };
+  LearnedController c;
+  c.repeat = repeat;
+  c.config = j.at("config");
+  c.gains = numbers(run.at("final").at("gains"), "final/gains");
+  if (run.contains("final_offset")) c.offset = numbers(run.at("final_offset"), "final_offset");
+  return c;
+}
+
+std::optional<LearnedController> learned_controller(const CLI::App& sub, const std::string& command,
+                                                    const std::string& from, int repeat, ConfigOptions& config) {
+  if (from.empty()) {
+    if (!sub.count("--gains"))
+      throw UsageError(command + ": give the controller with --gains, or a result file with --from");
+    if (sub.count("--repeat")) throw UsageError(command + ": --repeat chooses a repeat of --from's result");
+    return std::nullopt;
+  }
+  for (const char* flag : {"--gains", "--offset"})
+    if (sub.get_option_no_throw(flag) && sub.count(flag))
+      throw UsageError(command + ": --from takes the controller from " + from + "; drop " + flag);
+  LearnedController c = read_learned(from, repeat);
+  config.base = c.config;
+  return c;
 }
 
 void set_key(Config& cfg, const std::string& pointer, const Json& value, const std::string& flag) {

@@ -2,6 +2,7 @@
 // Shared pieces of the subcommands: config options, flag parsing, the command table.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ namespace pgbench::cli {
 struct ConfigOptions {
   std::string preset;
   std::vector<std::string> sets;
+  Json base;  // applied before the preset: the config of a result (`--from`); null: none
 };
 
 // --preset FILE and --set key=value (repeatable).
@@ -42,6 +44,21 @@ State parse_state(const std::string& text, const PlantSpec& spec, const std::str
 std::string state_header(const PlantSpec& spec);
 // CSV of start states with the header state_header(spec).
 std::vector<State> read_starts_csv(const std::string& path, const PlantSpec& spec);
+
+// A learned controller taken from a result file (`evaluate --from`, `simulate --from`): repeat K's
+// final gains (and final offset, for ARS V2's affine controller) with the config it was learned
+// with. Throws InputError (unreadable) or ConfigError (not a train result, no such repeat).
+struct LearnedController {
+  Vec gains, offset;
+  Json config;
+  int repeat = 0;
+};
+LearnedController read_learned(const std::string& file, int repeat);
+// The controller flags of evaluate and simulate: with --from FILE (not with --gains or
+// --offset), the learned controller, whose config becomes `config.base`; otherwise nullopt, and
+// --gains is required (UsageError naming `command` otherwise).
+std::optional<LearnedController> learned_controller(const CLI::App& sub, const std::string& command,
+                                                    const std::string& from, int repeat, ConfigOptions& config);
 
 void set_argv(int argc, char** argv);
 RunContext make_context(int threads);

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <memory>
+#include <optional>
 
 #include "cli/common.hpp"
 #include "config/load.hpp"
@@ -19,16 +20,19 @@ namespace {
 
 struct EvaluateOptions {
   ConfigOptions config;
-  std::string gains, offset, starts_file, format = "json", output = "-";
-  int episodes = 50, steps = 500;
+  std::string gains, offset, starts_file, format = "json", output = "-", from;
+  int episodes = 50, steps = 500, repeat = 0;
   double noise = 0.0;
   std::uint64_t seed = 1;
   bool no_clip = false;
 };
 
 void run_evaluate(const EvaluateOptions& o, const CLI::App& sub) {
+  // --from: a learned controller with the config it was learned with, tested on its repeat's test set
+  ConfigOptions co = o.config;
+  const std::optional<LearnedController> learned = learned_controller(sub, "evaluate", o.from, o.repeat, co);
   const Config cfg = build_config(
-      o.config,
+      co,
       [&](Config& c) {
         if (sub.count("--episodes")) c.protocol.test_episodes = o.episodes;
         if (sub.count("--steps")) c.protocol.test_steps = o.steps;
@@ -39,13 +43,19 @@ void run_evaluate(const EvaluateOptions& o, const CLI::App& sub) {
       Use::kFixedController);
   const auto plant = make_plant(cfg);
   const PlantSpec& ps = plant->spec();
-  const Vec gains = parse_gains(o.gains, param_layout(cfg, *plant), cfg.plant.name);
+  const ParamLayout layout = param_layout(cfg, *plant);
+  const Vec gains = learned ? learned->gains : parse_gains(o.gains, layout, cfg.plant.name);
+  if (static_cast<std::size_t>(gains.size()) != layout.gains())
+    throw ConfigError("--from " + o.from + ": " + std::to_string(gains.size()) + " gains, while plant " +
+                      cfg.plant.name + " has " + std::to_string(layout.gains()));
   Vec offset;
-  if (sub.count("--offset")) {
+  if (learned) {
+    offset = learned->offset;
+  } else if (sub.count("--offset")) {
     const auto u0 = parse_numbers(o.offset, "--offset", ps.action_dim(), "one per action component");
     offset = Eigen::Map<const Vec>(u0.data(), static_cast<Eigen::Index>(u0.size()));
   }
-  TestSet test = make_test_set(cfg.protocol, *plant, 0);
+  TestSet test = make_test_set(cfg.protocol, *plant, static_cast<std::uint64_t>(learned ? learned->repeat : 0));
   if (!o.starts_file.empty()) {
     test.starts = read_starts_csv(o.starts_file, ps);
     if (sub.count("--episodes") && static_cast<std::size_t>(o.episodes) != test.starts.size())
@@ -103,8 +113,12 @@ void run_evaluate(const EvaluateOptions& o, const CLI::App& sub) {
 void setup_evaluate(CLI::App& sub) {
   auto o = std::make_shared<EvaluateOptions>();
   sub.add_option("--gains", o->gains,
-                 "controller gains K, one per action and state component, row-major, states in `pgbench list` order")
-      ->required();
+                 "controller gains K, one per action and state component, row-major, states in `pgbench list` order");
+  sub.add_option("--from", o->from,
+                 "a train result (or a sweep's experiment file): test repeat --repeat's final controller on that "
+                 "repeat's test set, with the config it was learned with");
+  sub.add_option("--repeat", o->repeat, "with --from: the repeat whose final controller is tested")
+      ->check(CLI::NonNegativeNumber);
   sub.add_option("--offset", o->offset,
                  "constant action term u0 of an affine controller u = K x + u0, one per action component (ARS V2's "
                  "final_offset)");

@@ -2,6 +2,7 @@
 #include <spdlog/spdlog.h>
 
 #include <memory>
+#include <optional>
 
 #include "cli/common.hpp"
 #include "config/load.hpp"
@@ -16,16 +17,19 @@ namespace {
 
 struct SimulateOptions {
   ConfigOptions config;
-  std::string gains, state, format = "csv", output = "-";
-  int steps = 500;
+  std::string gains, state, format = "csv", output = "-", from;
+  int steps = 500, repeat = 0;
   double noise = -1.0;
   std::uint64_t seed = 1;
   bool no_clip = false;
 };
 
 void run_simulate(const SimulateOptions& o, const CLI::App& sub) {
+  // --from: a learned controller with the config it was learned with, from its repeat's first test start
+  ConfigOptions co = o.config;
+  const std::optional<LearnedController> learned = learned_controller(sub, "simulate", o.from, o.repeat, co);
   const Config cfg = build_config(
-      o.config,
+      co,
       [&](Config& c) {
         if (sub.count("--steps")) c.protocol.test_steps = o.steps;
         if (sub.count("--noise")) set_key(c, "/plant/noise_level", o.noise, "--noise");
@@ -35,14 +39,20 @@ void run_simulate(const SimulateOptions& o, const CLI::App& sub) {
       Use::kFixedController);
   const auto plant = make_plant(cfg);
   const PlantSpec& ps = plant->spec();
-  const Vec gains = parse_gains(o.gains, param_layout(cfg, *plant), cfg.plant.name);
-  // without --state: the first start of the test set of repeat 0 (as `evaluate` draws it)
-  const TestSet test = make_test_set(cfg.protocol, *plant, 0);
+  const ParamLayout layout = param_layout(cfg, *plant);
+  const Vec gains = learned ? learned->gains : parse_gains(o.gains, layout, cfg.plant.name);
+  if (static_cast<std::size_t>(gains.size()) != layout.gains())
+    throw ConfigError("--from " + o.from + ": " + std::to_string(gains.size()) + " gains, while plant " +
+                      cfg.plant.name + " has " + std::to_string(layout.gains()));
+  // without --state: the first start of the test set of repeat 0 (as `evaluate` draws it), or of
+  // --from's repeat
+  const TestSet test = make_test_set(cfg.protocol, *plant, static_cast<std::uint64_t>(learned ? learned->repeat : 0));
   const State start = o.state.empty() ? test.starts.front() : parse_state(o.state, ps, cfg.plant.name);
   check_writable(o.output);
 
   EpisodeSpec spec;
   spec.gains = gains;
+  if (learned && learned->offset.size() > 0) spec.offset = learned->offset;
   spec.start = start;
   spec.plant_seed = test.noise_seeds.front();
   std::vector<Trajectory> out;
@@ -101,8 +111,12 @@ void run_simulate(const SimulateOptions& o, const CLI::App& sub) {
 void setup_simulate(CLI::App& sub) {
   auto o = std::make_shared<SimulateOptions>();
   sub.add_option("--gains", o->gains,
-                 "controller gains K, one per action and state component, row-major, states in `pgbench list` order")
-      ->required();
+                 "controller gains K, one per action and state component, row-major, states in `pgbench list` order");
+  sub.add_option("--from", o->from,
+                 "a train result (or a sweep's experiment file): run repeat --repeat's final controller, with the "
+                 "config it was learned with");
+  sub.add_option("--repeat", o->repeat, "with --from: the repeat whose final controller runs")
+      ->check(CLI::NonNegativeNumber);
   sub.add_option("--state", o->state,
                  "start state, one number per state component in `pgbench list` order (default: first test start of "
                  "--seed)");
