@@ -13,7 +13,9 @@ if [[ "${1:-}" == --update ]]; then
   update=1
   shift
 fi
+# the binary: the one given, else the CI build's, else the by-hand release build's (README)
 exe=${1:-build/ci/pgbench}
+if [[ -z "${1:-}" && ! -x $exe && -x build/release/pgbench ]]; then exe=build/release/pgbench; fi
 golden=${2:-tests/golden/ci-sweep}
 sweep=${3:-presets/ci-sweep.json}
 out=$(mktemp -d)

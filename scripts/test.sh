@@ -38,6 +38,10 @@ phase "release tests"
 # the CI-sized paper sweep must reproduce the committed golden results number for number
 bash scripts/regression-check.sh build/ci/pgbench
 phase "regression check"
+# every console example of README.md and docs/*.md prints what the document shows
+# (scripts/check-docs.py build/ci/pgbench --update regenerates them)
+python3 scripts/check-docs.py build/ci/pgbench
+phase "docs examples"
 if [[ "${PGBENCH_FAST:-0}" != 1 ]]; then
   cmake --preset debug >/dev/null
   cmake --build --preset debug -j"$jobs"

@@ -184,10 +184,12 @@ void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
   std::int64_t episodes = 0;
   for (const auto& j : todo) episodes += m.experiments[j.experiment].config.protocol.episodes;
   if (whole && todo.size() == all.size())
-    spdlog::info("sweep: {} experiments, {} jobs on {} threads", m.experiments.size(), all.size(), threads);
+    spdlog::info("sweep: {} experiments, {} jobs on {} thread{}", m.experiments.size(), all.size(), threads,
+                 threads == 1 ? "" : "s");
   else
-    spdlog::info("sweep: {} experiments, {} jobs; {}: {} to run, {} already done, on {} threads", m.experiments.size(),
-                 all.size(), what, todo.size(), selected.size() - todo.size(), threads);
+    spdlog::info("sweep: {} experiments, {} jobs; {}: {} to run, {} already done, on {} thread{}",
+                 m.experiments.size(), all.size(), what, todo.size(), selected.size() - todo.size(), threads,
+                 threads == 1 ? "" : "s");
   Progress progress("sweep", todo.size(), episodes);
   const std::atomic<bool>* stop = install_stop_handlers();
   const std::uint64_t steps0 = plant_steps_taken();
