@@ -187,9 +187,8 @@ void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
     spdlog::info("sweep: {} experiments, {} jobs on {} thread{}", m.experiments.size(), all.size(), threads,
                  threads == 1 ? "" : "s");
   else
-    spdlog::info("sweep: {} experiments, {} jobs; {}: {} to run, {} already done, on {} thread{}",
-                 m.experiments.size(), all.size(), what, todo.size(), selected.size() - todo.size(), threads,
-                 threads == 1 ? "" : "s");
+    spdlog::info("sweep: {} experiments, {} jobs; {}: {} to run, {} already done, on {} thread{}", m.experiments.size(),
+                 all.size(), what, todo.size(), selected.size() - todo.size(), threads, threads == 1 ? "" : "s");
   Progress progress("sweep", todo.size(), episodes);
   const std::atomic<bool>* stop = install_stop_handlers();
   const std::uint64_t steps0 = plant_steps_taken();
