@@ -452,15 +452,15 @@ TEST_CASE("jobs: a sweep refuses a folder that holds another sweep, and --force 
   CHECK_THAT(
       read_text(d / "refused.log"),
       Catch::Contains((d / "out").string() + " holds the results of another sweep") && Catch::Contains("--force"));
-  CHECK(fs::exists(d / "out" / "run_estimator.method=fd.json"));
+  CHECK(fs::exists(d / "out" / "method=fd.json"));
   // --force: the old sweep's experiment that the new one lacks goes, with its jobs; the shared
   // experiment's jobs are taken again (same config hash); the user's own file stays
-  const std::string shared = read_text(d / "out" / "jobs" / "run_estimator.method=vpg" / "0.json");
+  const std::string shared = read_text(d / "out" / "jobs" / "method=vpg" / "0.json");
   REQUIRE(sh(base + " --set estimator.method=vpg,enac --force 2>/dev/null") == 0);
-  CHECK_FALSE(fs::exists(d / "out" / "run_estimator.method=fd.json"));
-  CHECK_FALSE(fs::exists(d / "out" / "jobs" / "run_estimator.method=fd"));
-  CHECK(fs::exists(d / "out" / "run_estimator.method=enac.json"));
-  CHECK(read_text(d / "out" / "jobs" / "run_estimator.method=vpg" / "0.json") == shared);
+  CHECK_FALSE(fs::exists(d / "out" / "method=fd.json"));
+  CHECK_FALSE(fs::exists(d / "out" / "jobs" / "method=fd"));
+  CHECK(fs::exists(d / "out" / "method=enac.json"));
+  CHECK(read_text(d / "out" / "jobs" / "method=vpg" / "0.json") == shared);
   CHECK(read_text(d / "out" / "mine.txt") == "a user's file");
   fs::remove_all(d);
 }

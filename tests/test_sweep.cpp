@@ -30,10 +30,10 @@ TEST_CASE("sweep: axes form a cartesian product in definition order", "[sweep]")
   REQUIRE(axes.size() == 2);
   const auto ex = expand_sweep("", "", plain, axes, {});
   REQUIRE(ex.size() == 4);
-  CHECK(ex[0].name == "run_updater.lr=0.1_estimator.method=fd");
-  CHECK(ex[1].name == "run_updater.lr=0.1_estimator.method=vpg");
-  CHECK(ex[2].name == "run_updater.lr=0.01_estimator.method=fd");
-  CHECK(ex[3].name == "run_updater.lr=0.01_estimator.method=vpg");
+  CHECK(ex[0].name == "lr=0.1,method=fd");
+  CHECK(ex[1].name == "lr=0.1,method=vpg");
+  CHECK(ex[2].name == "lr=0.01,method=fd");
+  CHECK(ex[3].name == "lr=0.01,method=vpg");
   CHECK(*ex[2].config.updater.lr == 0.01);
   CHECK(ex[3].config.estimator.method == "vpg");
   for (const auto& e : ex) CHECK(e.config.protocol.episodes == 100);
@@ -47,8 +47,8 @@ TEST_CASE("sweep: sweep files name experiments and reject unknown keys", "[sweep
     "axes": {"protocol.seed": [1, 2]}})";
   const auto ex = expand_sweep((d / "s.json").string(), "", {}, {}, {});
   REQUIRE(ex.size() == 4);
-  CHECK(ex[0].name == "a_protocol.seed=1");
-  CHECK(ex[3].name == "b_protocol.seed=2");
+  CHECK(ex[0].name == "a,seed=1");
+  CHECK(ex[3].name == "b,seed=2");
   CHECK(ex[0].config.protocol.repeats == 3);
   CHECK(ex[0].config.protocol.episodes == 50);
   CHECK(ex[0].config.estimator.method == "fd");

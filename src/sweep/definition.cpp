@@ -16,11 +16,35 @@ namespace {
 // JSON value -> the text that would follow `--set key=`
 std::string value_text(const Json& v) { return v.is_string() ? v.get<std::string>() : compact_json(v); }
 
-// "updater.lr" (or "/updater/lr") and "0.01" -> "updater.lr=0.01"
-std::string axis_label(const std::string& key, const std::string& value) {
+// "updater.lr" (or "/updater/lr") -> "updater.lr"
+std::string dotted(const std::string& key) {
   std::string k = key[0] == '/' ? key.substr(1) : key;
   std::replace(k.begin(), k.end(), '/', '.');
-  return k + "=" + value;
+  return k;
+}
+// The short name of an axis in experiment names: the key's last part ("lr", "noise_level",
+// "method"), its section for a name ("updater.name" -> "updater"); the whole dotted key where two
+// axes would share a short name.
+std::vector<std::string> axis_names(const std::vector<SweepAxis>& axes) {
+  std::vector<std::string> out;
+  for (const auto& a : axes) {
+    const std::string k = dotted(a.key);
+    const auto dot = k.rfind('.');
+    std::string last = dot == std::string::npos ? k : k.substr(dot + 1);
+    if (last == "name" && dot != std::string::npos) {
+      const std::string section = k.substr(0, dot);
+      const auto d2 = section.rfind('.');
+      last = d2 == std::string::npos ? section : section.substr(d2 + 1);
+    }
+    out.push_back(last);
+  }
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (std::count(out.begin(), out.end(), out[i]) > 1)
+      for (std::size_t j = 0; j < out.size(); ++j)
+        if (j != i && out[j] == out[i]) out[j] = dotted(axes[j].key);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (std::count(out.begin(), out.end(), out[i]) > 1) out[i] = dotted(axes[i].key);
+  return out;
 }
 
 struct Definition {
@@ -123,15 +147,18 @@ std::vector<SweepExperiment> expand_sweep(const std::string& sweep_path, const s
       }
     }
   }
-  if (defs.empty()) defs.push_back(Definition{"run", {}, {}});
+  const bool unnamed = defs.empty();
+  if (unnamed) defs.push_back(Definition{"run", {}, {}});
   axes.insert(axes.end(), cli_axes.begin(), cli_axes.end());
+  const std::vector<std::string> names = axis_names(axes);
 
   std::vector<SweepExperiment> out;
   for (const auto& d : defs) {
     // cartesian product of the axes, the first axis varying slowest
     std::vector<std::size_t> idx(axes.size(), 0);
     while (true) {
-      std::string name = d.name;
+      // "updater=gd,method=fd" for the axes alone, "fd-gd,noise_level=0.05" after a named experiment
+      std::string name = unnamed && !axes.empty() ? std::string() : d.name;
       Config cfg;
       for (const auto& b : base)
         apply_json(b, cfg, sweep_path.empty() ? base_preset : sweep_path + " (base)", warnings);
@@ -140,7 +167,7 @@ std::vector<SweepExperiment> expand_sweep(const std::string& sweep_path, const s
       for (const auto& s : d.sets) apply_set(s, cfg, warnings);
       for (std::size_t a = 0; a < axes.size(); ++a) {
         apply_set(axes[a].key + "=" + axes[a].values[idx[a]], cfg, warnings);
-        name += "_" + axis_label(axes[a].key, axes[a].values[idx[a]]);
+        name += (name.empty() ? "" : ",") + names[a] + "=" + axes[a].values[idx[a]];
       }
       for (const auto& s : sets) apply_set(s, cfg, warnings);
       if (apply_flags) apply_flags(cfg);
