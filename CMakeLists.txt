@@ -54,6 +54,10 @@ endif()
 # Build provenance for the result files' `context` block. The commit is taken at every build
 # (cmake/git_commit.cmake), not when CMake configures, so that it names the code that was built.
 configure_file(src/core/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/pgbench/build_info.hpp)
+# The paper's numbers, compiled into the report (CMake reconfigures when the file changes).
+file(READ docs/paper-numbers.json PGBENCH_PAPER_NUMBERS)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS docs/paper-numbers.json)
+configure_file(src/report/paper_numbers.hpp.in ${CMAKE_BINARY_DIR}/generated/pgbench/paper_numbers.hpp @ONLY)
 add_custom_target(pgbench_git_commit
                   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                           -DOUT=${CMAKE_BINARY_DIR}/generated/pgbench/git_commit.hpp -P

@@ -22,4 +22,5 @@ for f in cartpole:0 cartpole-noisy:0.05; do
   fi
 done
 build/release/pgbench report results/beyond --beyond --tuning results/beyond-tuning --notes docs/beyond-notes.md \
+  -o docs/beyond.md --figures docs/figures/beyond --command "bash scripts/beyond.sh" \
   --optimum results/optimum/cartpole.json --optimum results/optimum/cartpole-noisy.json

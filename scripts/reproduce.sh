@@ -16,5 +16,6 @@ build/release/pgbench optimum --restarts 3 --evaluations 5000 -o results/optimum
 build/release/pgbench optimum --restarts 3 --evaluations 5000 --set plant.noise_level=0.05 \
   -o results/optimum/cartpole-noisy.json
 build/release/pgbench report results/paper -o docs/reproduction.md --figures docs/figures \
+  --command "bash scripts/reproduce.sh" \
   --notes docs/reproduction-notes.md --optimum results/optimum/cartpole.json \
   --optimum results/optimum/cartpole-noisy.json

@@ -87,11 +87,12 @@ TEST_CASE("sweep: report writes Markdown and figure data, with a note in place o
           "[sweep][report]") {
   const fs::path d = temp_dir("report");
   const std::string exe = std::string(PGBENCH_EXE);
-  // two of the paper's experiments, cut short
+  // two of the paper's experiments, cut short, and one of the user's own
   std::ofstream(d / "s.json") << R"({"set": {"protocol.repeats": 2, "protocol.episodes": 200},
     "experiments": [{"name": "table3-enac-gd-0.01", "set": {"estimator.method": "enac", "updater.name": "gd"}},
                     {"name": "figure5-enac-gd-unbounded", "set": {"estimator.method": "enac", "updater.name": "gd",
-                                                                  "plant.clip_force": false}}]})";
+                                                                  "plant.clip_force": false}},
+                    {"name": "mine", "description": "my own's VPG_Rprop", "set": {"estimator.method": "vpg"}}]})";
   const std::string sweep = exe + " -q sweep " + (d / "s.json").string() + " -o " + (d / "runs").string();
   REQUIRE(std::system(sweep.c_str()) == 0);
   const std::string report_base = exe + " -q report " + (d / "runs").string() + " --paper " + PGBENCH_SOURCE_DIR +
@@ -99,18 +100,51 @@ TEST_CASE("sweep: report writes Markdown and figure data, with a note in place o
   const std::string report = report_base + " -o " + (d / "r.md").string();
   REQUIRE(std::system(report.c_str()) == 0);
   const std::string md = read_text(d / "r.md");
-  CHECK(md.find("## Table I: finite differences (FD)") != std::string::npos);
-  CHECK(md.find("not run") != std::string::npos);  // the paper's rows are not in this small sweep
+  // the paper's tables and figures that have a row or curve here, and only those
+  CHECK(md.find("## Table III") != std::string::npos);
+  CHECK(md.find("## Table I: finite differences (FD)") == std::string::npos);
+  CHECK(md.find("not run") == std::string::npos);
+  CHECK(md.find("full run") == std::string::npos);  // 2 of the paper's experiments are not a full run
+  CHECK(md.find(", 2 of them among the paper's") != std::string::npos);
   CHECK(md.find("*Figure not rendered: gnuplot is not installed") != std::string::npos);
   CHECK(fs::exists(d / "fig" / "figure5.dat"));
   CHECK(fs::exists(d / "fig" / "figure5.gp"));
   CHECK_FALSE(fs::exists(d / "fig" / "figure5.svg"));
   CHECK(md.find("## The paper's findings, checked") != std::string::npos);
+  CHECK(md.find("Ours: -inf") == std::string::npos);  // a finding that did not run quotes no numbers
+  // the user's experiment: its row in the sweep's other experiments, and its curve, titled by
+  // its description (quoted for gnuplot, no enhanced-text markup)
+  CHECK(md.find("## The sweep's other experiments") != std::string::npos);
+  CHECK(md.find("| my own's VPG_Rprop `mine` | vpg-rprop | 2 x 200 |") != std::string::npos);
+  const std::string gp = read_text(d / "fig" / "sweep-curves.gp");
+  CHECK(gp.find("title 'my own''s VPG_Rprop'") != std::string::npos);
+  CHECK(gp.find("noenhanced") != std::string::npos);
+  CHECK(gp.find("#0072B2") != std::string::npos);
   // a missing notes file is an I/O error and leaves no report behind
   const std::string bad = report_base + " --notes " + (d / "missing.md").string() + " -o " + (d / "r2.md").string();
   const int status = std::system(bad.c_str());
   CHECK(WEXITSTATUS(status) == 66);
   CHECK_FALSE(fs::exists(d / "r2.md"));
+  fs::remove_all(d);
+}
+
+TEST_CASE("sweep: report of any sweep goes next to it, with the paper's numbers compiled in", "[sweep][report]") {
+  const fs::path d = temp_dir("report-any");
+  // run from a folder that holds no docs/: the paper's numbers are in the binary
+  const std::string in_d = "cd " + d.string() + " && " + std::string(PGBENCH_EXE);
+  const std::string sweep = in_d + " -q sweep --preset " + PGBENCH_PRESETS_DIR +
+                            "/quick.json --seeds 2 --episodes 100 --set plant.noise_level=0,0.05 -o runs";
+  REQUIRE(std::system(sweep.c_str()) == 0);
+  REQUIRE(std::system((in_d + " -q report runs --no-gnuplot").c_str()) == 0);
+  const std::string md = read_text(d / "runs" / "report.md");
+  CHECK(md.find("# Report of a sweep") != std::string::npos);
+  CHECK(md.find("## Table") == std::string::npos);
+  CHECK(md.find("findings") == std::string::npos);
+  CHECK(md.find("## Experiments") != std::string::npos);
+  CHECK(md.find("`noise_level=0.05` | vpg-rprop | 2 x 100 |") != std::string::npos);
+  CHECK(md.find("figures/sweep-curves.dat") != std::string::npos);
+  CHECK(fs::exists(d / "runs" / "figures" / "sweep-curves.gp"));
+  CHECK_FALSE(fs::exists(d / "docs"));
   fs::remove_all(d);
 }
 

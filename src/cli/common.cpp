@@ -43,6 +43,7 @@ constexpr std::array kCommands{
             "pgbench merge results/paper"},
     Command{"report", "turn a sweep's result files into Markdown with tables, figures and checked findings",
             setup_report,
+            "pgbench report my-sweep                  # my-sweep/report.md, figures in my-sweep/figures\n"
             "pgbench report results/paper -o docs/reproduction.md --figures docs/figures\n"
             "pgbench report results/beyond --beyond --tuning results/beyond-tuning"},
     Command{"compare", "compare result files for regressions: exact numbers or tests across repeats", setup_compare,

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <memory>
 
 #include "cli/common.hpp"
@@ -39,10 +40,6 @@ bool run_gnuplot(const std::string& script) {
 
 void setup_report(CLI::App& sub) {
   auto o = std::make_shared<ReportOptions>();
-  o->paper_file = "docs/paper-numbers.json";
-  o->output = "docs/reproduction.md";
-  o->figures_dir = "docs/figures";
-  o->command = "bash scripts/reproduce.sh";
   auto no_gnuplot = std::make_shared<bool>(false);
   auto beyond = std::make_shared<bool>(false);
   auto tuning = std::make_shared<std::string>();
@@ -51,19 +48,23 @@ void setup_report(CLI::App& sub) {
   auto levels = std::make_shared<std::vector<double>>();
   auto optima = std::make_shared<std::vector<std::string>>();
   sub.add_option("results", o->results_dir, "a sweep's output folder (holding index.json)")->required();
-  sub.add_option("--paper", o->paper_file, "the paper's numbers (default docs/paper-numbers.json)");
-  sub.add_option("-o,--output", o->output, "Markdown file (default docs/reproduction.md)");
-  sub.add_option("--figures", o->figures_dir, "folder for SVG figures with their data and gnuplot scripts");
-  sub.add_option("--command", o->command, "the regenerating command quoted in the report");
+  sub.add_option("--paper", o->paper_file,
+                 "the paper's numbers as JSON (default: those compiled in from docs/paper-numbers.json)");
+  sub.add_option("-o,--output", o->output,
+                 "Markdown file (default RESULTS/report.md, with --beyond RESULTS/beyond.md)");
+  sub.add_option("--figures", o->figures_dir,
+                 "folder for SVG figures with their data and gnuplot scripts (default RESULTS/figures)");
+  sub.add_option("--command", o->command,
+                 "the regenerating command quoted in the report (default: `pgbench report RESULTS`)");
   sub.add_option("--notes", o->notes_file, "hand-written Markdown appended to the report (the discussion)");
   sub.add_flag("--no-gnuplot", *no_gnuplot, "write data and scripts but do not call gnuplot");
   sub.add_flag("--beyond", *beyond,
-               "the 'Beyond the paper' page instead (every method beside the paper's best, rliable's aggregates; "
-               "default output docs/beyond.md, figures docs/figures/beyond)");
+               "the 'Beyond the paper' page instead (every method beside the paper's best, rliable's aggregates)");
   sub.add_option("--tuning", *tuning, "with --beyond: the tuning sweep's output folder, shown with the rule's pick");
   sub.add_option("--title", *title, "with --beyond: the page's title (default: the cart-pole's)");
   sub.add_option("--level", *levels,
-                 "with --beyond: a test cost whose first crossing the tables give (repeatable; default -120 and -80)");
+                 "a test cost whose first crossing the tables give (repeatable; default -120 and -80 on the "
+                 "cart-pole; without --beyond, for the sweep's own experiments)");
   sub.add_option("--figure-prefix", *prefix,
                  "with --beyond: figure file names PREFIX-profile.svg, ... (default beyond)");
   sub.add_option("--optimum", *optima,
@@ -71,13 +72,17 @@ void setup_report(CLI::App& sub) {
                  "optimality gap, paired by repeat (repeatable)");
   sub.callback([o, no_gnuplot, beyond, tuning, title, prefix, levels, optima, &sub] {
     if (!*no_gnuplot) o->render = run_gnuplot;
+    // the report goes next to the sweep unless it is named
+    const std::filesystem::path dir(o->results_dir);
+    if (!sub.count("--figures")) o->figures_dir = (dir / "figures").string();
     if (*beyond) {
+      if (sub.count("--paper")) throw pgbench::UsageError("--paper does not apply with --beyond");
       BeyondOptions b;
       b.results_dir = o->results_dir;
       b.tuning_dir = *tuning;
-      b.output = sub.count("--output") ? o->output : "docs/beyond.md";
-      b.figures_dir = sub.count("--figures") ? o->figures_dir : "docs/figures/beyond";
-      b.command = sub.count("--command") ? o->command : "bash scripts/beyond.sh";
+      b.output = sub.count("--output") ? o->output : (dir / "beyond.md").string();
+      b.figures_dir = o->figures_dir;
+      b.command = sub.count("--command") ? o->command : "pgbench report " + o->results_dir + " --beyond";
       b.render = o->render;
       b.notes_file = o->notes_file;
       b.title = *title;
@@ -85,14 +90,18 @@ void setup_report(CLI::App& sub) {
       if (!levels->empty()) b.levels = *levels;
       b.optima = *optima;
       const int figures = write_beyond_report(b);
-      spdlog::info("report: wrote {} with {} figures in {}", b.output, figures, b.figures_dir);
+      spdlog::info("report: wrote {} with {} figure{} in {}", b.output, figures, figures == 1 ? "" : "s",
+                   b.figures_dir);
       return;
     }
-    for (const char* flag : {"--tuning", "--title", "--level", "--figure-prefix"})
+    for (const char* flag : {"--tuning", "--title", "--figure-prefix"})
       if (sub.count(flag)) throw pgbench::UsageError(std::string(flag) + " needs --beyond");
+    if (!sub.count("--output")) o->output = (dir / "report.md").string();
     o->optima = *optima;
+    o->levels = *levels;
     const int figures = write_report(*o);
-    spdlog::info("report: wrote {} with {} figures in {}", o->output, figures, o->figures_dir);
+    spdlog::info("report: wrote {} with {} figure{} in {}", o->output, figures, figures == 1 ? "" : "s",
+                 o->figures_dir);
   });
 }
 

@@ -16,6 +16,7 @@ Experiments load_experiments(const std::string& dir, Json& index) {
   for (const auto& e : index.at("experiments")) {
     Experiment x;
     x.name = e.at("name").get<std::string>();
+    x.description = e.value("description", "");
     x.result = read_json_file((fs::path(dir) / e.at("file").get<std::string>()).string());
     for (const auto& p : x.result.at("curve")) {
       x.curve.episode.push_back(p.at("episode").get<double>());

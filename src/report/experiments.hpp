@@ -17,6 +17,9 @@ struct Curve {
 
 struct Experiment {
   std::string name;
+  std::string description;  // the sweep's (index.json); empty when it has none
+  // what a legend calls it: the description, else the name
+  const std::string& label() const { return description.empty() ? name : description; }
   Json result;  // the whole result file
   Curve curve;
   double initial = 0.0, best = 0.0, final_cost = 0.0;

@@ -8,6 +8,26 @@
 namespace pgbench::report {
 namespace fs = std::filesystem;
 
+std::string gnuplot_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string gnuplot_preamble(const std::string& svg, int width, int height, std::size_t series) {
+  // Okabe & Ito (2008), "Color Universal Design": blue, vermillion, bluish green, reddish purple,
+  // orange, sky blue, black, and grey for the yellow
+  static const char* const palette[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
+                                        "#E69F00", "#56B4E9", "#000000", "#999999"};
+  constexpr std::size_t n = sizeof palette / sizeof palette[0];
+  std::string gp = "set terminal svg size " + std::to_string(width) + "," + std::to_string(height) +
+                   " dynamic noenhanced font 'sans,12'\nset output " + gnuplot_quote(svg) + "\n";
+  for (std::size_t k = 0; k < std::max<std::size_t>(series, 1); ++k)
+    gp += "set linetype " + std::to_string(k + 1) + " lc rgb '" + palette[k % n] + "' dashtype " +
+          std::to_string(k / n + 1) + "\n";
+  return gp;
+}
+
 bool curve_figure(const std::string& dir_name, const std::string& id, const std::string& title,
                   const std::vector<const Experiment*>& xs, bool logx, const Render& render, bool clip_runaway) {
   const fs::path dir(dir_name);
@@ -25,25 +45,34 @@ bool curve_figure(const std::string& dir_name, const std::string& id, const std:
   }
   // data: one block per experiment (gnuplot index), columns episode mean lo hi
   std::string dat;
+  double first_positive = 0.0;
   for (const Experiment* x : xs) {
-    dat += "# " + x->name + "\n";
+    dat += "# " + x->label() + " (" + x->name + ")\n";
     for (std::size_t i = 0; i < x->curve.episode.size(); ++i) {
-      if (logx && x->curve.episode[i] <= 0) continue;
-      dat += format_double(x->curve.episode[i]) + " " + format_double(x->curve.mean[i]) + " " +
-             format_double(x->curve.lo[i]) + " " + format_double(x->curve.hi[i]) + "\n";
+      const double e = x->curve.episode[i];
+      if (e > 0 && (first_positive == 0.0 || e < first_positive)) first_positive = e;
+      dat += format_double(e) + " " + format_double(x->curve.mean[i]) + " " + format_double(x->curve.lo[i]) + " " +
+             format_double(x->curve.hi[i]) + "\n";
     }
     dat += "\n\n";
   }
-  std::string gp = "set terminal svg size 900,520 dynamic font 'sans,12'\nset output '" +
-                   (dir / (id + ".svg")).string() + "'\nset title \"" + title + note +
-                   "\"\nset xlabel 'training episodes'\n" + yrange +
-                   "set ylabel 'mean test cost'\nset key bottom right\nset grid\n" +
-                   std::string(logx ? "set logscale x\n" : "") + "set style fill transparent solid 0.2 noborder\nplot ";
+  // a log axis has no 0: episode 0 sits at half the first evaluated episode, under a tick "0"
+  const std::string zero_at = format_double(first_positive > 0.0 ? first_positive / 2.0 : 0.5);
+  const std::string x_col = logx ? "($1 > 0 ? $1 : " + zero_at + ")" : "1";
+  // the legend below the plot, one column per two rows of labels at most, so that it hides no curve
+  const int height = 520 + 20 * static_cast<int>((xs.size() + 1) / 2);
+  std::string gp = gnuplot_preamble((dir / (id + ".svg")).string(), 900, height, xs.size()) + "set title " +
+                   gnuplot_quote(title + note) + "\nset xlabel 'training episodes'\n" + yrange +
+                   "set ylabel 'mean test cost'\nset key outside below maxcols 2\nset grid\n" +
+                   std::string(logx ? "set logscale x\nset xrange [" + format_double(0.8 * std::stod(zero_at)) +
+                                          ":*]\nset xtics add ('0' " + zero_at + ")\n"
+                                    : "") +
+                   "set style fill transparent solid 0.2 noborder\nplot ";
   for (std::size_t k = 0; k < xs.size(); ++k) {
-    const std::string src = "'" + (dir / (id + ".dat")).string() + "' index " + std::to_string(k);
-    gp += std::string(k ? ", \\\n     " : "") + src + " using 1:3:4 with filledcurves lc " + std::to_string(k + 1) +
-          " notitle, " + src + " using 1:2 with lines lw 2 lc " + std::to_string(k + 1) + " title '" + xs[k]->name +
-          "'";
+    const std::string src = gnuplot_quote((dir / (id + ".dat")).string()) + " index " + std::to_string(k);
+    gp += std::string(k ? ", \\\n     " : "") + src + " using " + x_col + ":3:4 with filledcurves lt " +
+          std::to_string(k + 1) + " notitle, " + src + " using " + x_col + ":2 with lines lw 2 lt " +
+          std::to_string(k + 1) + " title " + gnuplot_quote(xs[k]->label());
   }
   gp += "\n";
   write_output((dir / (id + ".dat")).string(), dat);
@@ -61,12 +90,13 @@ bool lines_figure(const std::string& dir_name, const std::string& id, const std:
     for (std::size_t i = 0; i < s.x.size(); ++i) dat += format_double(s.x[i]) + " " + format_double(s.y[i]) + "\n";
     dat += "\n\n";
   }
-  std::string gp = "set terminal svg size 900,520 dynamic font 'sans,12'\nset output '" +
-                   (dir / (id + ".svg")).string() + "'\nset title \"" + title + "\"\nset xlabel '" + xlabel +
-                   "'\nset ylabel '" + ylabel + "'\nset key outside right\nset grid\nplot ";
+  std::string gp = gnuplot_preamble((dir / (id + ".svg")).string(), 900, 520, series.size()) + "set title " +
+                   gnuplot_quote(title) + "\nset xlabel " + gnuplot_quote(xlabel) + "\nset ylabel " +
+                   gnuplot_quote(ylabel) + "\nset key outside right\nset grid\nplot ";
   for (std::size_t k = 0; k < series.size(); ++k)
-    gp += std::string(k ? ", \\\n     " : "") + "'" + (dir / (id + ".dat")).string() + "' index " + std::to_string(k) +
-          " using 1:2 with lines lw 2 lc " + std::to_string(k + 1) + " title '" + series[k].title + "'";
+    gp += std::string(k ? ", \\\n     " : "") + gnuplot_quote((dir / (id + ".dat")).string()) + " index " +
+          std::to_string(k) + " using 1:2 with lines lw 2 lt " + std::to_string(k + 1) + " title " +
+          gnuplot_quote(series[k].title);
   gp += "\n";
   write_output((dir / (id + ".dat")).string(), dat);
   write_output((dir / (id + ".gp")).string(), gp);

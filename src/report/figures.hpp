@@ -11,10 +11,19 @@ namespace pgbench::report {
 
 using Render = std::function<bool(const std::string& script)>;
 
-// Learning curves: mean test cost with its 95% band, one per experiment, as `dir`/`id`.svg.
-// True when rendered (render is set and succeeded). clip_runaway: when some curve falls below
-// 10 times the worst initial cost (gains that ran off on an unbounded plant), the y axis stops at
-// twice the worst initial cost, so that the other curves stay readable; the title says so.
+// The start of every figure's gnuplot script: an SVG terminal of width x height pixels writing
+// `svg`, text taken literally (no enhanced-text markup: '_' stays '_'), and line types 1..series
+// from the Okabe-Ito colour-blind-safe palette without its yellow (hard to read on white); past
+// its eight colours the same colours come back dashed.
+std::string gnuplot_preamble(const std::string& svg, int width, int height, std::size_t series);
+// `s` as a gnuplot single-quoted string ('' stands for ').
+std::string gnuplot_quote(const std::string& s);
+
+// Learning curves: mean test cost with its 95% band, one per experiment, as `dir`/`id`.svg, each
+// titled by its label (description, else name). On a log x axis episode 0 is drawn at half the
+// first evaluated episode, with its own tick "0". True when rendered (render is set and succeeded). clip_runaway: when
+// some curve falls below 10 times the worst initial cost (gains that ran off on an unbounded plant), the y axis stops
+// at twice the worst initial cost, so that the other curves stay readable; the title says so.
 bool curve_figure(const std::string& dir, const std::string& id, const std::string& title,
                   const std::vector<const Experiment*>& xs, bool logx, const Render& render, bool clip_runaway = false);
 

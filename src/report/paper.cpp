@@ -7,6 +7,27 @@
 namespace pgbench::report {
 namespace {
 
+// Which reading matches the paper: each GD row as printed and with the step_mean scaling.
+struct Pair {
+  const char* label;
+  const char* printed;
+  const char* matched;
+  const char* paper_exp;
+};
+const Pair kReadingPairs[] = {
+    {"VPG-GD, baseline, α = 0.02", "table2-vpg-gd-0.02", "table2-vpg-gd-0.02-matched", "table2-vpg-gd-0.02"},
+    {"VPG-GD, baseline, α = 0.2", "table2-vpg-gd-0.2", "table2-vpg-gd-0.2-matched", "table2-vpg-gd-0.2"},
+    {"VPG-GD, baseline, α = 2.0", "table2-vpg-gd-2.0", "table2-vpg-gd-2.0-matched", "table2-vpg-gd-2.0"},
+    {"VPG-GD, no baseline, α = 0.003", "table2-vpg-gd-nobaseline-0.003", "table2-vpg-gd-nobaseline-0.003-matched",
+     "table2-vpg-gd-nobaseline-0.003"},
+    {"VPG-GD, no baseline, α = 0.03", "table2-vpg-gd-nobaseline-0.03", "table2-vpg-gd-nobaseline-0.03-matched",
+     "table2-vpg-gd-nobaseline-0.03"},
+    {"VPG-GD, no baseline, α = 0.3", "table2-vpg-gd-nobaseline-0.3", "table2-vpg-gd-nobaseline-0.3-matched",
+     "table2-vpg-gd-nobaseline-0.3"},
+    {"FD-GD, α = 0.01", "table1-fd-gd-0.01", "question-fd-gd-0.01-step-mean", "table1-fd-gd-0.01"},
+    {"NG-GD, α = 0.1", "table3-enac-gd-0.1", "question-enac-gd-0.1-step-mean", "table3-enac-gd-0.1"},
+};
+
 class PaperChecks {
  public:
   PaperChecks(const Experiments& ex, const Json& paper) : ex_(ex), paper_(paper) {}
@@ -18,12 +39,15 @@ class PaperChecks {
     return r ? static_cast<double>(*r) : std::numeric_limits<double>::infinity();
   }
   static std::string ep(double v) { return std::isfinite(v) ? episodes_text(static_cast<int>(v)) : "never"; }
+  // A finding whose experiments did not all run gives its rule alone: "Ours: ..." would quote
+  // numbers of experiments that are not there.
   void verdict(std::ostringstream& md, const std::string& claim, bool ok, const std::string& evidence, bool ran) const {
+    const auto ours = evidence.find(" Ours:");
     md << "- **" << claim << "** "
        << (!ran ? "*Not run.*"
            : ok ? "*Reproduced.*"
                 : "*Not reproduced.*")
-       << " " << evidence << "\n";
+       << " " << (ran || ours == std::string::npos ? evidence : evidence.substr(0, ours)) << "\n";
   }
 
   void findings(std::ostringstream& md) const {
@@ -161,32 +185,17 @@ class PaperChecks {
   }
 
   void readings(std::ostringstream& md) const {
+    if (std::none_of(std::begin(kReadingPairs), std::end(kReadingPairs),
+                     [this](const Pair& p) { return find(p.printed) || find(p.matched); }))
+      return;
     md << "## Which reading matches the paper\n\n"
        << "The paper's learning rates mean something only with its gradient's scale (docs/methods.md, "
           "*Gradient scaling*). For each GD row, the table gives the episodes to -120 and the best value of the paper, "
           "of our run with the gradient as printed (`episode_mean`), and with it divided by N = 200 (`step_mean`).\n\n"
        << "| row | paper > -120 | best | as printed > -120 | best | step_mean > -120 | best "
           "|\n|---|---:|---:|---:|---:|---:|---:|\n";
-    struct Pair {
-      const char* label;
-      const char* printed;
-      const char* matched;
-      const char* paper_exp;
-    };
-    const Pair pairs[] = {
-        {"VPG-GD, baseline, α = 0.02", "table2-vpg-gd-0.02", "table2-vpg-gd-0.02-matched", "table2-vpg-gd-0.02"},
-        {"VPG-GD, baseline, α = 0.2", "table2-vpg-gd-0.2", "table2-vpg-gd-0.2-matched", "table2-vpg-gd-0.2"},
-        {"VPG-GD, baseline, α = 2.0", "table2-vpg-gd-2.0", "table2-vpg-gd-2.0-matched", "table2-vpg-gd-2.0"},
-        {"VPG-GD, no baseline, α = 0.003", "table2-vpg-gd-nobaseline-0.003", "table2-vpg-gd-nobaseline-0.003-matched",
-         "table2-vpg-gd-nobaseline-0.003"},
-        {"VPG-GD, no baseline, α = 0.03", "table2-vpg-gd-nobaseline-0.03", "table2-vpg-gd-nobaseline-0.03-matched",
-         "table2-vpg-gd-nobaseline-0.03"},
-        {"VPG-GD, no baseline, α = 0.3", "table2-vpg-gd-nobaseline-0.3", "table2-vpg-gd-nobaseline-0.3-matched",
-         "table2-vpg-gd-nobaseline-0.3"},
-        {"FD-GD, α = 0.01", "table1-fd-gd-0.01", "question-fd-gd-0.01-step-mean", "table1-fd-gd-0.01"},
-        {"NG-GD, α = 0.1", "table3-enac-gd-0.1", "question-enac-gd-0.1-step-mean", "table3-enac-gd-0.1"},
-    };
-    for (const auto& p : pairs) {
+    for (const auto& p : kReadingPairs) {
+      if (!find(p.printed) && !find(p.matched)) continue;
       const Json* pr = paper_row(p.paper_exp);
       const Experiment* a = find(p.printed);
       const Experiment* b = find(p.matched);
@@ -222,6 +231,12 @@ void paper_findings(std::ostringstream& md, const Experiments& ex, const Json& p
 }
 void paper_readings(std::ostringstream& md, const Experiments& ex, const Json& paper) {
   PaperChecks(ex, paper).readings(md);
+}
+
+std::vector<std::string> reading_experiments() {
+  std::vector<std::string> out;
+  for (const auto& p : kReadingPairs) out.insert(out.end(), {p.printed, p.matched});
+  return out;
 }
 
 }  // namespace pgbench::report

@@ -49,6 +49,7 @@ std::vector<std::string> axis_names(const std::vector<SweepAxis>& axes) {
 
 struct Definition {
   std::string name;
+  std::string description;        // its own, else its last preset's with one
   std::vector<Json> presets;      // applied in order (objects)
   std::vector<std::string> sets;  // key=value
 };
@@ -115,6 +116,7 @@ std::vector<SweepExperiment> expand_sweep(const std::string& sweep_path, const s
           const std::string ptr = "/experiments/" + std::to_string(i);
           if (!e.is_object()) fail(ptr, "expected an object with name, preset and/or set");
           Definition d;
+          std::string preset_description;
           for (auto f = e.begin(); f != e.end(); ++f) {
             if (f.key() == "name") {
               if (!f.value().is_string() || f.value().get<std::string>().empty())
@@ -122,14 +124,21 @@ std::vector<SweepExperiment> expand_sweep(const std::string& sweep_path, const s
               d.name = f.value().get<std::string>();
             } else if (f.key() == "preset") {
               d.presets.push_back(load_preset(f.value(), ptr + "/preset"));
+              const Json& p = d.presets.back();
+              if (p.contains("description") && p.at("description").is_string())
+                preset_description = p.at("description").get<std::string>();
             } else if (f.key() == "set") {
               read_sets(f.value(), ptr + "/set", d.sets);
-            } else if (f.key() != "description") {
+            } else if (f.key() == "description") {
+              if (!f.value().is_string()) fail(ptr + "/description", "expected a string");
+              d.description = f.value().get<std::string>();
+            } else {
               const std::string hint = did_you_mean(f.key(), {"name", "preset", "set", "description"});
               fail(ptr + "/" + f.key(), "unknown key" + (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
             }
           }
           if (d.name.empty()) fail(ptr + "/name", "every experiment needs a name");
+          if (d.description.empty()) d.description = preset_description;
           defs.push_back(d);
         }
       } else if (k == "axes") {
@@ -148,7 +157,7 @@ std::vector<SweepExperiment> expand_sweep(const std::string& sweep_path, const s
     }
   }
   const bool unnamed = defs.empty();
-  if (unnamed) defs.push_back(Definition{"run", {}, {}});
+  if (unnamed) defs.push_back(Definition{"run", {}, {}, {}});
   axes.insert(axes.end(), cli_axes.begin(), cli_axes.end());
   const std::vector<std::string> names = axis_names(axes);
 
@@ -158,7 +167,7 @@ std::vector<SweepExperiment> expand_sweep(const std::string& sweep_path, const s
     std::vector<std::size_t> idx(axes.size(), 0);
     while (true) {
       // "updater=gd,method=fd" for the axes alone, "fd-gd,noise_level=0.05" after a named experiment
-      std::string name = unnamed && !axes.empty() ? std::string() : d.name;
+      std::string name = unnamed && !axes.empty() ? std::string() : d.name, axis_part;
       Config cfg;
       for (const auto& b : base)
         apply_json(b, cfg, sweep_path.empty() ? base_preset : sweep_path + " (base)", warnings);
@@ -168,6 +177,7 @@ std::vector<SweepExperiment> expand_sweep(const std::string& sweep_path, const s
       for (std::size_t a = 0; a < axes.size(); ++a) {
         apply_set(axes[a].key + "=" + axes[a].values[idx[a]], cfg, warnings);
         name += (name.empty() ? "" : ",") + names[a] + "=" + axes[a].values[idx[a]];
+        axis_part += (axis_part.empty() ? "" : ", ") + names[a] + " = " + axes[a].values[idx[a]];
       }
       for (const auto& s : sets) apply_set(s, cfg, warnings);
       if (apply_flags) apply_flags(cfg);
@@ -179,7 +189,9 @@ std::vector<SweepExperiment> expand_sweep(const std::string& sweep_path, const s
       }
       for (const auto& prev : out)
         if (prev.name == name) throw ConfigError("experiment name " + name + " is used twice");
-      out.push_back({name, cfg});
+      std::string description = d.description;
+      if (!description.empty() && !axis_part.empty()) description += " (" + axis_part + ")";
+      out.push_back({name, cfg, description});
       // next combination
       std::size_t a = axes.size();
       while (a > 0) {

@@ -49,6 +49,7 @@ std::string manifest_text(const SweepManifest& m) {
     jobs += static_cast<std::size_t>(e.config.protocol.repeats);
     Json x;
     x["name"] = e.name;
+    if (!e.description.empty()) x["description"] = e.description;
     x["config"] = to_json(e.config);
     list.push_back(x);
   }
@@ -129,6 +130,7 @@ SweepManifest read_sweep_manifest(const fs::path& dir) {
     for (const auto& x : j.at("experiments")) {
       SweepExperiment e;
       e.name = x.at("name").get<std::string>();
+      e.description = x.value("description", "");
       apply_json(x.at("config"), e.config, p.string());
       resolve(e.config);
       validate(e.config);

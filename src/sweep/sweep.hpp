@@ -23,6 +23,10 @@ namespace pgbench {
 struct SweepExperiment {
   std::string name;
   Config config;  // resolved and validated
+  // for people (report legends): the sweep file's "description" of the experiment, else that of
+  // its last preset with one, with the axes' values added; empty when neither has one. Not part
+  // of the definition hash: a description never changes a result.
+  std::string description;
 };
 
 struct SweepAxis {

@@ -29,6 +29,7 @@ void write_sweep_outputs(const fs::path& dir, const SweepManifest& m, const std:
     write_output((dir / file).string(), dump_json(train_result_json(m.experiments[i].config, out[i], ctx)));
     Json e;
     e["name"] = m.experiments[i].name;
+    if (!m.experiments[i].description.empty()) e["description"] = m.experiments[i].description;
     e["file"] = file;
     e["method"] = m.experiments[i].config.estimator.method;
     e["updater"] = updater_text(m.experiments[i].config);
