@@ -91,6 +91,59 @@ add_executable(pgbench_bench bench/bench_main.cpp)
 target_compile_options(pgbench_bench PRIVATE ${PGBENCH_WARNINGS})
 target_link_libraries(pgbench_bench PRIVATE pgbench_core)
 
+# ---- install and package (docs/install.md) --------------------------------------------------
+# `cmake --install build [--prefix P]`: P/bin/pgbench, man pages pgbench(1) and pgbench-CMD(1)
+# made by help2man from the built binary's help, the bash completion made by
+# `pgbench completion bash`, and the docs in P/share/doc/pgbench. Both are generated at build
+# time from the binary itself, so they cannot fall behind its command line.
+include(GNUInstallDirs)
+install(TARGETS pgbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(PGBENCH_GEN ${CMAKE_BINARY_DIR}/share)
+add_custom_command(OUTPUT ${PGBENCH_GEN}/bash-completion/pgbench
+                   COMMAND ${CMAKE_COMMAND} -E make_directory ${PGBENCH_GEN}/bash-completion
+                   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:pgbench> -DOUT=${PGBENCH_GEN}/bash-completion/pgbench
+                           -P ${CMAKE_SOURCE_DIR}/cmake/completion.cmake
+                   DEPENDS pgbench ${CMAKE_SOURCE_DIR}/cmake/completion.cmake
+                   COMMENT "bash completion from pgbench completion bash" VERBATIM)
+set(PGBENCH_DOC_OUTPUTS ${PGBENCH_GEN}/bash-completion/pgbench)
+install(FILES ${PGBENCH_GEN}/bash-completion/pgbench DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+find_program(PGBENCH_HELP2MAN help2man)
+if(PGBENCH_HELP2MAN)
+  add_custom_command(OUTPUT ${PGBENCH_GEN}/man1/pgbench.1.gz
+                     COMMAND ${CMAKE_COMMAND} -DHELP2MAN=${PGBENCH_HELP2MAN} -DEXE=$<TARGET_FILE:pgbench>
+                             -DVERSION=${PROJECT_VERSION} -DDIR=${PGBENCH_GEN}/man1 -P
+                             ${CMAKE_SOURCE_DIR}/cmake/man_pages.cmake
+                     DEPENDS pgbench ${CMAKE_SOURCE_DIR}/cmake/man_pages.cmake
+                     COMMENT "man pages from pgbench --help by help2man" VERBATIM)
+  list(APPEND PGBENCH_DOC_OUTPUTS ${PGBENCH_GEN}/man1/pgbench.1.gz)
+  install(DIRECTORY ${PGBENCH_GEN}/man1 DESTINATION ${CMAKE_INSTALL_MANDIR})
+else()
+  message(STATUS "help2man not found: no man pages (apt-get install help2man)")
+endif()
+# part of `all` (a second each); the main job builds --target pgbench alone
+add_custom_target(pgbench_extras ALL DEPENDS ${PGBENCH_DOC_OUTPUTS})
+install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} OPTIONAL)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
+install(DIRECTORY presets DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# a Debian package: cpack -G DEB in the build folder (scripts/package-check.sh checks it). It
+# installs under /opt/pgbench, beside PostgreSQL's /usr/bin/pgbench rather than over it; with
+# /opt/pgbench/bin first on PATH, `pgbench`, `man pgbench` and bash's completion are this one.
+set(CPACK_PACKAGE_NAME pgbench)
+set(CPACK_PACKAGE_VENDOR "pgbench developers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "policy search benchmark (policy gradients on the cart-pole and beyond)")
+set(CPACK_PACKAGE_DESCRIPTION
+    "Reimplements and reproduces Riedmiller, Peters and Schaal (2007), the cart-pole benchmark of policy-gradient "
+    "methods, and compares today's policy search with it on plants where every detail is pinned. Not PostgreSQL's "
+    "pgbench: this package installs under /opt/pgbench.")
+set(CPACK_PACKAGE_CONTACT "pgbench developers <pgbench@localhost>")
+set(CPACK_PACKAGING_INSTALL_PREFIX /opt/pgbench)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+# the run-time packages only: the C++ runtime and libc (Eigen, CLI11 and nlohmann-json are
+# header-only; spdlog's compiled part is linked from libspdlog1.10-fmt9 and libfmt9)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+include(CPack)
+
 if(PGBENCH_BUILD_TESTS AND BUILD_TESTING)
   pgbench_require(Catch2 catch2 2.13)
   enable_testing()

@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages pgbench needs, only those that are missing.
 #   scripts/install-deps.sh --run    what building and running pgbench needs (the main job)
 #   scripts/install-deps.sh          also the test dependencies (Catch2, clang-format, GNU parallel,
-#                                    python3)
+#                                    python3, help2man and man-db)
 #   scripts/install-deps.sh --report also gnuplot-nox, for the figures of `pgbench report`
 #   scripts/install-deps.sh --test   also clang and its fuzzer runtime, for the fuzz targets, and
 #                                    valgrind, which runs the AVX2 code path (scripts/test.sh)
@@ -10,7 +10,8 @@ set -euo pipefail
 pkgs=(build-essential cmake git libeigen3-dev libcli11-dev nlohmann-json3-dev libspdlog-dev)
 # parallel: tests/cluster/run.sh (the Slurm packages are installed by that script)
 # python3: scripts/check-docs.py runs the docs' console examples
-[[ "${1:-}" != "--run" ]] && pkgs+=(clang-format catch2 parallel python3)
+# help2man, man-db: the man pages, made at build time and rendered by scripts/package-check.sh
+[[ "${1:-}" != "--run" ]] && pkgs+=(clang-format catch2 parallel python3 help2man man-db)
 [[ "${1:-}" == "--report" ]] && pkgs+=(gnuplot-nox)
 [[ "${1:-}" == "--test" ]] && pkgs+=(clang libclang-rt-14-dev valgrind)
 missing=()

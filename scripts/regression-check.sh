@@ -4,6 +4,7 @@
 # 1: the results changed; 2: they could not be compared.
 #   scripts/regression-check.sh [PGBENCH] [GOLDEN_DIR] [SWEEP_FILE]
 #   scripts/regression-check.sh --update [PGBENCH]   # after a deliberate change of results
+# PGBENCH_COMPARE, if set, runs the comparison instead of PGBENCH (scripts/arm64-check.sh).
 # PGBENCH_WRAPPER, if set, runs the sweep under it, e.g. PGBENCH_WRAPPER="valgrind -q --tool=none"
 # (valgrind hides AVX-512, so the AVX2+FMA clones run: scripts/test.sh checks every code path).
 set -euo pipefail
@@ -32,4 +33,6 @@ if [[ $update == 1 ]]; then
   echo "regression-check: golden results in $golden updated from $sweep"
   exit 0
 fi
-"$exe" compare "$out/run" "$golden" --mode exact
+# PGBENCH_COMPARE, if set, is the command that compares (a native binary beside a cross-built one)
+read -ra compare <<<"${PGBENCH_COMPARE:-$exe}"
+"${compare[@]}" compare "$out/run" "$golden" --mode exact

@@ -2,7 +2,8 @@
 # Quick start, command 2: install what is missing, build with warnings as errors, and run the
 # whole test suite through CTest; then the same suite under AddressSanitizer+UBSan and the
 # thread-pool tests under ThreadSanitizer, the results of every SIMD code path against the golden
-# ones, and the fuzz targets briefly (skip those with PGBENCH_FAST=1).
+# ones (AVX-512, AVX2, portable, and an arm64 cross build under qemu-user), and the fuzz targets
+# briefly (skip those with PGBENCH_FAST=1). The install and the Debian package are checked too.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 unset PGBENCH_WRAPPER  # set below for the one run under valgrind
@@ -42,6 +43,9 @@ phase "regression check"
 # (scripts/check-docs.py build/ci/pgbench --update regenerates them)
 python3 scripts/check-docs.py build/ci/pgbench
 phase "docs examples"
+# cmake --install and the Debian package: files, Depends, and the unpacked binary runs
+bash scripts/package-check.sh build/ci
+phase "install and package"
 if [[ "${PGBENCH_FAST:-0}" != 1 ]]; then
   cmake --preset debug >/dev/null
   cmake --build --preset debug -j"$jobs"
@@ -66,6 +70,9 @@ if [[ "${PGBENCH_FAST:-0}" != 1 ]]; then
   fi
   PGBENCH_WRAPPER="valgrind -q --tool=none" bash scripts/regression-check.sh build/ci/pgbench
   phase "regression check, portable and AVX2 paths"
+  # the arm64 build (Debian's cross compiler) gives the golden numbers under qemu-user, bit for bit
+  bash scripts/arm64-check.sh
+  phase "arm64 cross build and regression check"
   # libFuzzer on the preset loader and the --set parser, briefly (docs/cli.md#fuzzing)
   cmake --preset fuzz >/dev/null
   cmake --build --preset fuzz -j"$jobs"

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli/common.hpp"
+#include "cli/completion.hpp"
 #include "config/load.hpp"
 #include "core/error.hpp"
 #include "core/simd.hpp"
@@ -26,6 +27,8 @@ void print_commands(std::ostream& out) {
   for (const auto& c : pgbench::cli::commands()) width = std::max(width, std::string(c.name).size());
   for (const auto& c : pgbench::cli::commands())
     out << "  " << c.name << std::string(width + 3 - std::string(c.name).size(), ' ') << c.description << "\n";
+  out << "  completion" << std::string(width + 3 > 10 ? width + 3 - 10 : 1, ' ')
+      << "print a bash completion script (pgbench completion bash)\n";
   out << "\n'pgbench help <command>' or 'pgbench <command> --help' shows a command's options, defaults and examples.\n";
 }
 
@@ -111,6 +114,16 @@ int main(int argc, char** argv) {
     sub.footer(footer);
     // one bound for every command's thread count (0: all cores)
     if (auto* threads = sub.get_option_no_throw("--threads")) threads->check(CLI::Range(0, 1024));
+  }
+
+  // `pgbench completion bash`: the completion script, generated from the definition above
+  if (std::string(args[1]) == "completion") {
+    if (args.size() != 3 || std::string(args[2]) != "bash") {
+      std::cerr << "usage: pgbench completion bash (the only shell it knows)\n";
+      return kExitUsage;
+    }
+    std::cout << cli::bash_completion(app);
+    return kExitOk;
   }
 
   // an unknown subcommand: name it and suggest the nearest (CLI11 only says one is required)

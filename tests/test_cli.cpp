@@ -903,3 +903,28 @@ TEST_CASE("cli: evaluate --from and simulate --from take a learned controller fr
   dir.write("x.json", R"({"a": 1})");
   CHECK(run(dir, {"evaluate", "--from", "x.json"}).err.find("not a train result") != std::string::npos);
 }
+
+TEST_CASE("cli: completion bash completes subcommands, their flags and the registry's names", "[cli]") {
+  TempDir d;
+  const Result r = run_ok(d, {"completion", "bash"});
+  d.write("pgbench.bash", r.out);
+  // bash sources the script and asks it, as readline would, for the words at the cursor
+  const auto complete = [&](const std::string& line) {
+    d.write("ask.sh", "source pgbench.bash\nCOMP_WORDS=(" + line +
+                          ")\nCOMP_CWORD=$((${#COMP_WORDS[@]} - 1))\n_pgbench\nprintf '%s\\n' \"${COMPREPLY[@]}\"\n");
+    const std::string cmd = "cd " + shell_quote(d.work().string()) + " && bash ask.sh > out.txt 2>&1";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    return d.read("out.txt");
+  };
+  CHECK(complete("pgbench tr") == "train\n");
+  CHECK(complete("pgbench -q ev") == "evaluate\n");
+  CHECK(complete("pgbench help sw") == "sweep\n");
+  CHECK(complete("pgbench train --epi") == "--episodes\n");
+  CHECK(complete("pgbench train --method ars-v1") == "ars-v1\nars-v1t\n");
+  CHECK(complete("pgbench train --update irp") == "irprop-\nirprop+\n");
+  CHECK(complete("pgbench compare a b --mode e") == "exact\n");
+  CHECK(complete("pgbench sweep --set plant.noise_l") == "plant.noise_level=\n");
+  // a flag of another subcommand is not offered
+  CHECK(complete("pgbench list --epi") == "\n");
+  CHECK(run(d, {"completion", "zsh"}).code == 2);
+}

@@ -1,14 +1,21 @@
-set terminal svg size 900,520 dynamic font 'sans,12'
+set terminal svg size 925,620 dynamic noenhanced font 'sans,12'
 set output 'docs/figures/figure4.svg'
-set title "Figure 4: VPG with and without baseline"
+set linetype 1 lc rgb '#0072B2' dashtype 1
+set linetype 2 lc rgb '#D55E00' dashtype 1
+set linetype 3 lc rgb '#009E73' dashtype 1
+set linetype 4 lc rgb '#CC79A7' dashtype 1
+set linetype 5 lc rgb '#E69F00' dashtype 1
+set title 'Figure 4: VPG with and without baseline'
 set xlabel 'training episodes'
 set ylabel 'mean test cost'
-set key bottom right
+set key outside below maxcols 1
 set grid
 set logscale x
+set xrange [20:*]
+set xtics add ('0' 25)
 set style fill transparent solid 0.2 noborder
-plot 'docs/figures/figure4.dat' index 0 using 1:3:4 with filledcurves lc 1 notitle, 'docs/figures/figure4.dat' index 0 using 1:2 with lines lw 2 lc 1 title 'table2-vpg-gd-0.2', \
-     'docs/figures/figure4.dat' index 1 using 1:3:4 with filledcurves lc 2 notitle, 'docs/figures/figure4.dat' index 1 using 1:2 with lines lw 2 lc 2 title 'table2-vpg-gd-0.2-matched', \
-     'docs/figures/figure4.dat' index 2 using 1:3:4 with filledcurves lc 3 notitle, 'docs/figures/figure4.dat' index 2 using 1:2 with lines lw 2 lc 3 title 'table2-vpg-gd-nobaseline-0.03-matched', \
-     'docs/figures/figure4.dat' index 3 using 1:3:4 with filledcurves lc 4 notitle, 'docs/figures/figure4.dat' index 3 using 1:2 with lines lw 2 lc 4 title 'table2-vpg-rprop', \
-     'docs/figures/figure4.dat' index 4 using 1:3:4 with filledcurves lc 5 notitle, 'docs/figures/figure4.dat' index 4 using 1:2 with lines lw 2 lc 5 title 'table2-vpg-rprop-nobaseline'
+plot 'docs/figures/figure4.dat' index 0 using ($1 > 0 ? $1 : 25):3:4 with filledcurves lt 1 notitle, 'docs/figures/figure4.dat' index 0 using ($1 > 0 ? $1 : 25):2 with lines lw 2 lt 1 title 'Table II: VPG-GD with the optimal baseline, alpha = 0.2 ...', \
+     'docs/figures/figure4.dat' index 1 using ($1 > 0 ? $1 : 25):3:4 with filledcurves lt 2 notitle, 'docs/figures/figure4.dat' index 1 using ($1 > 0 ? $1 : 25):2 with lines lw 2 lt 2 title 'Table II, matched: VPG-GD with the optimal baseline, alpha = 0.2 ...', \
+     'docs/figures/figure4.dat' index 2 using ($1 > 0 ? $1 : 25):3:4 with filledcurves lt 3 notitle, 'docs/figures/figure4.dat' index 2 using ($1 > 0 ? $1 : 25):2 with lines lw 2 lt 3 title 'Table II, matched: VPG-GD without baseline, alpha = 0.03, step_mean scaling', \
+     'docs/figures/figure4.dat' index 3 using ($1 > 0 ? $1 : 25):3:4 with filledcurves lt 4 notitle, 'docs/figures/figure4.dat' index 3 using ($1 > 0 ? $1 : 25):2 with lines lw 2 lt 4 title 'Table II: VPG-Rprop with the optimal baseline', \
+     'docs/figures/figure4.dat' index 4 using ($1 > 0 ? $1 : 25):3:4 with filledcurves lt 5 notitle, 'docs/figures/figure4.dat' index 4 using ($1 > 0 ? $1 : 25):2 with lines lw 2 lt 5 title 'Table II: VPG-Rprop without baseline'

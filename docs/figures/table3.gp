@@ -1,13 +1,19 @@
-set terminal svg size 900,520 dynamic font 'sans,12'
+set terminal svg size 900,600 dynamic noenhanced font 'sans,12'
 set output 'docs/figures/table3.svg'
-set title "NG (eNAC) with gradient ascent and Rprop"
+set linetype 1 lc rgb '#0072B2' dashtype 1
+set linetype 2 lc rgb '#D55E00' dashtype 1
+set linetype 3 lc rgb '#009E73' dashtype 1
+set linetype 4 lc rgb '#CC79A7' dashtype 1
+set title 'NG (eNAC) with gradient ascent and Rprop'
 set xlabel 'training episodes'
 set ylabel 'mean test cost'
-set key bottom right
+set key outside below maxcols 1
 set grid
 set logscale x
+set xrange [20:*]
+set xtics add ('0' 25)
 set style fill transparent solid 0.2 noborder
-plot 'docs/figures/table3.dat' index 0 using 1:3:4 with filledcurves lc 1 notitle, 'docs/figures/table3.dat' index 0 using 1:2 with lines lw 2 lc 1 title 'table3-enac-gd-0.001', \
-     'docs/figures/table3.dat' index 1 using 1:3:4 with filledcurves lc 2 notitle, 'docs/figures/table3.dat' index 1 using 1:2 with lines lw 2 lc 2 title 'table3-enac-gd-0.01', \
-     'docs/figures/table3.dat' index 2 using 1:3:4 with filledcurves lc 3 notitle, 'docs/figures/table3.dat' index 2 using 1:2 with lines lw 2 lc 3 title 'table3-enac-gd-0.1', \
-     'docs/figures/table3.dat' index 3 using 1:3:4 with filledcurves lc 4 notitle, 'docs/figures/table3.dat' index 3 using 1:2 with lines lw 2 lc 4 title 'table3-enac-rprop'
+plot 'docs/figures/table3.dat' index 0 using ($1 > 0 ? $1 : 25):3:4 with filledcurves lt 1 notitle, 'docs/figures/table3.dat' index 0 using ($1 > 0 ? $1 : 25):2 with lines lw 2 lt 1 title 'Table III: NG-GD (eNAC), alpha = 0.001', \
+     'docs/figures/table3.dat' index 1 using ($1 > 0 ? $1 : 25):3:4 with filledcurves lt 2 notitle, 'docs/figures/table3.dat' index 1 using ($1 > 0 ? $1 : 25):2 with lines lw 2 lt 2 title 'Table III: NG-GD (eNAC), alpha = 0.01', \
+     'docs/figures/table3.dat' index 2 using ($1 > 0 ? $1 : 25):3:4 with filledcurves lt 3 notitle, 'docs/figures/table3.dat' index 2 using ($1 > 0 ? $1 : 25):2 with lines lw 2 lt 3 title 'Table III: NG-GD (eNAC), alpha = 0.1', \
+     'docs/figures/table3.dat' index 3 using ($1 > 0 ? $1 : 25):3:4 with filledcurves lt 4 notitle, 'docs/figures/table3.dat' index 3 using ($1 > 0 ? $1 : 25):2 with lines lw 2 lt 4 title 'Table III: NG-Rprop (eNAC)'

@@ -5,6 +5,10 @@ namespace pgbench {
 const char* simd_code_path() {
 #if defined(__SANITIZE_THREAD__)
   return "default (portable; this build has no clones)";
+#elif defined(__aarch64__)
+  return "aarch64 (Advanced SIMD, FMA)";
+#elif !defined(__x86_64__)
+  return "default (portable; no clones on this architecture)";
 #elif defined(__clang__)
   // clang 14's __builtin_cpu_supports knows no "x86-64-vN", and its resolver's tests are its own
   return "chosen by clang's resolver (not reported in clang builds)";

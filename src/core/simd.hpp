@@ -8,8 +8,10 @@
 // (each fma is a call), several times slower: a CPU without every x86-64-v3 feature (AVX2,
 // BMI1/2, F16C, FMA, LZCNT, MOVBE), or a VM that hides one, gets it.
 // ThreadSanitizer crashes at start-up on ifunc resolvers (they run before its runtime is up),
-// so its builds get the portable version only.
-#if defined(__SANITIZE_THREAD__)
+// so its builds get the portable version only. Other architectures have no clones either:
+// arm64's baseline has Advanced SIMD (NEON) and a fused multiply-add instruction, so its one
+// version is vectorised and std::fma is an instruction there too.
+#if defined(__SANITIZE_THREAD__) || !defined(__x86_64__)
 #define PGBENCH_SIMD_CLONES
 #else
 #define PGBENCH_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))

@@ -57,6 +57,8 @@ Json train_result_json(const Config& cfg, const TrainOutput& out, const RunConte
     Json e;
     e["repeat"] = r.repeat;
     e["seed"] = r.seed;
+    // the same as a decimal string, exact for readers that hold numbers as doubles (jq, JavaScript)
+    e["seed_text"] = std::to_string(r.seed);
     e["initial"] = params_json(r.initial_params, layout);
     e["final"] = params_json(r.final_params, layout);
     if (r.final_offset.size() > 0) e["final_offset"] = r.final_offset;

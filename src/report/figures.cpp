@@ -14,6 +14,20 @@ std::string gnuplot_quote(const std::string& s) {
   return q + "'";
 }
 
+std::string legend_label(const std::string& label) {
+  constexpr std::size_t kMax = 90;
+  if (label.size() <= kMax) return label;
+  // cut at the last ", " or " (" that leaves a whole clause, else at the last space
+  std::size_t cut = std::string::npos;
+  for (const char* sep : {", ", " ("}) {
+    const auto at = label.rfind(sep, kMax);
+    if (at != std::string::npos && at > kMax / 2 && (cut == std::string::npos || at > cut)) cut = at;
+  }
+  if (cut == std::string::npos) cut = label.rfind(' ', kMax);
+  if (cut == std::string::npos || cut == 0) cut = kMax;
+  return label.substr(0, cut) + " ...";
+}
+
 std::string gnuplot_preamble(const std::string& svg, int width, int height, std::size_t series) {
   // Okabe & Ito (2008), "Color Universal Design": blue, vermillion, bluish green, reddish purple,
   // orange, sky blue, black, and grey for the yellow
@@ -59,11 +73,15 @@ bool curve_figure(const std::string& dir_name, const std::string& id, const std:
   // a log axis has no 0: episode 0 sits at half the first evaluated episode, under a tick "0"
   const std::string zero_at = format_double(first_positive > 0.0 ? first_positive / 2.0 : 0.5);
   const std::string x_col = logx ? "($1 > 0 ? $1 : " + zero_at + ")" : "1";
-  // the legend below the plot, one column per two rows of labels at most, so that it hides no curve
-  const int height = 520 + 20 * static_cast<int>((xs.size() + 1) / 2);
-  std::string gp = gnuplot_preamble((dir / (id + ".svg")).string(), 900, height, xs.size()) + "set title " +
+  // the legend below the plot, one label per row, so that it hides no curve; the figure grows
+  // to hold it (gnuplot reckons about 9 px per character of the longest label at 12 pt, 20 px a row)
+  std::size_t longest = 0;
+  for (const Experiment* x : xs) longest = std::max(longest, legend_label(x->label()).size());
+  const int width = std::max(900, 250 + 9 * static_cast<int>(longest));
+  const int height = 520 + 20 * static_cast<int>(xs.size());
+  std::string gp = gnuplot_preamble((dir / (id + ".svg")).string(), width, height, xs.size()) + "set title " +
                    gnuplot_quote(title + note) + "\nset xlabel 'training episodes'\n" + yrange +
-                   "set ylabel 'mean test cost'\nset key outside below maxcols 2\nset grid\n" +
+                   "set ylabel 'mean test cost'\nset key outside below maxcols 1\nset grid\n" +
                    std::string(logx ? "set logscale x\nset xrange [" + format_double(0.8 * std::stod(zero_at)) +
                                           ":*]\nset xtics add ('0' " + zero_at + ")\n"
                                     : "") +
@@ -72,7 +90,7 @@ bool curve_figure(const std::string& dir_name, const std::string& id, const std:
     const std::string src = gnuplot_quote((dir / (id + ".dat")).string()) + " index " + std::to_string(k);
     gp += std::string(k ? ", \\\n     " : "") + src + " using " + x_col + ":3:4 with filledcurves lt " +
           std::to_string(k + 1) + " notitle, " + src + " using " + x_col + ":2 with lines lw 2 lt " +
-          std::to_string(k + 1) + " title " + gnuplot_quote(xs[k]->label());
+          std::to_string(k + 1) + " title " + gnuplot_quote(legend_label(xs[k]->label()));
   }
   gp += "\n";
   write_output((dir / (id + ".dat")).string(), dat);

@@ -16,6 +16,9 @@ using Render = std::function<bool(const std::string& script)>;
 // from the Okabe-Ito colour-blind-safe palette without its yellow (hard to read on white); past
 // its eight colours the same colours come back dashed.
 std::string gnuplot_preamble(const std::string& svg, int width, int height, std::size_t series);
+// A legend's text: `label` itself up to 90 characters, else cut after its last whole clause
+// (at ", " or " (") within them, with " ..." (the .dat file keeps the whole label).
+std::string legend_label(const std::string& label);
 // `s` as a gnuplot single-quoted string ('' stands for ').
 std::string gnuplot_quote(const std::string& s);
 

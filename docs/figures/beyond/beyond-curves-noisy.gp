@@ -1,25 +1,42 @@
-set terminal svg size 900,520 dynamic font 'sans,12'
+set terminal svg size 1096,860 dynamic noenhanced font 'sans,12'
 set output 'docs/figures/beyond/beyond-curves-noisy.svg'
-set title "Every method on the noisy plant (noise level 0.05)"
+set linetype 1 lc rgb '#0072B2' dashtype 1
+set linetype 2 lc rgb '#D55E00' dashtype 1
+set linetype 3 lc rgb '#009E73' dashtype 1
+set linetype 4 lc rgb '#CC79A7' dashtype 1
+set linetype 5 lc rgb '#E69F00' dashtype 1
+set linetype 6 lc rgb '#56B4E9' dashtype 1
+set linetype 7 lc rgb '#000000' dashtype 1
+set linetype 8 lc rgb '#999999' dashtype 1
+set linetype 9 lc rgb '#0072B2' dashtype 2
+set linetype 10 lc rgb '#D55E00' dashtype 2
+set linetype 11 lc rgb '#009E73' dashtype 2
+set linetype 12 lc rgb '#CC79A7' dashtype 2
+set linetype 13 lc rgb '#E69F00' dashtype 2
+set linetype 14 lc rgb '#56B4E9' dashtype 2
+set linetype 15 lc rgb '#000000' dashtype 2
+set linetype 16 lc rgb '#999999' dashtype 2
+set linetype 17 lc rgb '#0072B2' dashtype 3
+set title 'Every method on the noisy plant (noise level 0.05)'
 set xlabel 'training episodes'
 set ylabel 'mean test cost'
-set key bottom right
+set key outside below maxcols 1
 set grid
 set style fill transparent solid 0.2 noborder
-plot 'docs/figures/beyond/beyond-curves-noisy.dat' index 0 using 1:3:4 with filledcurves lc 1 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 0 using 1:2 with lines lw 2 lc 1 title 'fd-rprop-noisy', \
-     'docs/figures/beyond/beyond-curves-noisy.dat' index 1 using 1:3:4 with filledcurves lc 2 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 1 using 1:2 with lines lw 2 lc 2 title 'vpg-rprop-noisy', \
-     'docs/figures/beyond/beyond-curves-noisy.dat' index 2 using 1:3:4 with filledcurves lc 3 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 2 using 1:2 with lines lw 2 lc 3 title 'enac-gd-noisy', \
-     'docs/figures/beyond/beyond-curves-noisy.dat' index 3 using 1:3:4 with filledcurves lc 4 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 3 using 1:2 with lines lw 2 lc 4 title 'reinforce-rprop-noisy', \
-     'docs/figures/beyond/beyond-curves-noisy.dat' index 4 using 1:3:4 with filledcurves lc 5 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 4 using 1:2 with lines lw 2 lc 5 title 'reinforce-gd-noisy', \
-     'docs/figures/beyond/beyond-curves-noisy.dat' index 5 using 1:3:4 with filledcurves lc 6 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 5 using 1:2 with lines lw 2 lc 6 title 'vpg-adam-noisy', \
-     'docs/figures/beyond/beyond-curves-noisy.dat' index 6 using 1:3:4 with filledcurves lc 7 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 6 using 1:2 with lines lw 2 lc 7 title 'vpg-natural-noisy', \
-     'docs/figures/beyond/beyond-curves-noisy.dat' index 7 using 1:3:4 with filledcurves lc 8 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 7 using 1:2 with lines lw 2 lc 8 title 'enac-natural-noisy', \
-     'docs/figures/beyond/beyond-curves-noisy.dat' index 8 using 1:3:4 with filledcurves lc 9 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 8 using 1:2 with lines lw 2 lc 9 title 'pgpe-noisy', \
-     'docs/figures/beyond/beyond-curves-noisy.dat' index 9 using 1:3:4 with filledcurves lc 10 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 9 using 1:2 with lines lw 2 lc 10 title 'ars-v1-noisy', \
-     'docs/figures/beyond/beyond-curves-noisy.dat' index 10 using 1:3:4 with filledcurves lc 11 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 10 using 1:2 with lines lw 2 lc 11 title 'ars-v1t-noisy', \
-     'docs/figures/beyond/beyond-curves-noisy.dat' index 11 using 1:3:4 with filledcurves lc 12 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 11 using 1:2 with lines lw 2 lc 12 title 'ars-v2-noisy', \
-     'docs/figures/beyond/beyond-curves-noisy.dat' index 12 using 1:3:4 with filledcurves lc 13 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 12 using 1:2 with lines lw 2 lc 13 title 'ars-v2-hold-noisy', \
-     'docs/figures/beyond/beyond-curves-noisy.dat' index 13 using 1:3:4 with filledcurves lc 14 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 13 using 1:2 with lines lw 2 lc 14 title 'ars-v2t-noisy', \
-     'docs/figures/beyond/beyond-curves-noisy.dat' index 14 using 1:3:4 with filledcurves lc 15 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 14 using 1:2 with lines lw 2 lc 15 title 'ars-v2t-hold-noisy', \
-     'docs/figures/beyond/beyond-curves-noisy.dat' index 15 using 1:3:4 with filledcurves lc 16 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 15 using 1:2 with lines lw 2 lc 16 title 'cmaes-noisy', \
-     'docs/figures/beyond/beyond-curves-noisy.dat' index 16 using 1:3:4 with filledcurves lc 17 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 16 using 1:2 with lines lw 2 lc 17 title 'cmaes-crn-noisy'
+plot 'docs/figures/beyond/beyond-curves-noisy.dat' index 0 using 1:3:4 with filledcurves lt 1 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 0 using 1:2 with lines lw 2 lt 1 title 'The paper''s FD-Rprop (Table I), the paper''s settings', \
+     'docs/figures/beyond/beyond-curves-noisy.dat' index 1 using 1:3:4 with filledcurves lt 2 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 1 using 1:2 with lines lw 2 lt 2 title 'The paper''s VPG-Rprop (Table II), the paper''s settings; the baseline of the probability of ...', \
+     'docs/figures/beyond/beyond-curves-noisy.dat' index 2 using 1:3:4 with filledcurves lt 3 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 2 using 1:2 with lines lw 2 lt 3 title 'The paper''s NG-GD, eNAC with gradient ascent at alpha = 0.01 (Table III) ...', \
+     'docs/figures/beyond/beyond-curves-noisy.dat' index 3 using 1:3:4 with filledcurves lt 4 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 3 using 1:2 with lines lw 2 lt 4 title 'REINFORCE (Williams 1992) with the optimal constant baseline ...', \
+     'docs/figures/beyond/beyond-curves-noisy.dat' index 4 using 1:3:4 with filledcurves lt 5 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 4 using 1:2 with lines lw 2 lt 5 title 'REINFORCE with the optimal constant baseline and gradient ascent, alpha tuned ...', \
+     'docs/figures/beyond/beyond-curves-noisy.dat' index 5 using 1:3:4 with filledcurves lt 6 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 5 using 1:2 with lines lw 2 lt 6 title 'VPG (the paper''s estimator) with Adam (Kingma & Ba 2015), alpha tuned ...', \
+     'docs/figures/beyond/beyond-curves-noisy.dat' index 6 using 1:3:4 with filledcurves lt 7 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 6 using 1:2 with lines lw 2 lt 7 title 'VPG with the normalised natural step size (fixed length in the Fisher metric), tuned ...', \
+     'docs/figures/beyond/beyond-curves-noisy.dat' index 7 using 1:3:4 with filledcurves lt 8 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 7 using 1:2 with lines lw 2 lt 8 title 'eNAC with the normalised natural step size: a step of fixed Fisher length along the ...', \
+     'docs/figures/beyond/beyond-curves-noisy.dat' index 8 using 1:3:4 with filledcurves lt 9 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 8 using 1:2 with lines lw 2 lt 9 title 'PGPE (Sehnke et al. 2010), symmetric sampling with the paper''s reward normalisation ...', \
+     'docs/figures/beyond/beyond-curves-noisy.dat' index 9 using 1:3:4 with filledcurves lt 10 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 9 using 1:2 with lines lw 2 lt 10 title 'ARS V1 (Mania et al. 2018), nu tuned (ars.noise = 1.0: the pick of ...', \
+     'docs/figures/beyond/beyond-curves-noisy.dat' index 10 using 1:3:4 with filledcurves lt 11 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 10 using 1:2 with lines lw 2 lt 11 title 'ARS V1-t, the top 3 of 5 directions, nu tuned (ars.noise = 3.0: the pick of ...', \
+     'docs/figures/beyond/beyond-curves-noisy.dat' index 11 using 1:3:4 with filledcurves lt 12 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 11 using 1:2 with lines lw 2 lt 12 title 'ARS V2, on states normalised by their running mean and std, nu tuned ...', \
+     'docs/figures/beyond/beyond-curves-noisy.dat' index 12 using 1:3:4 with filledcurves lt 13 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 12 using 1:2 with lines lw 2 lt 13 title 'ARS V2, on states normalised by their running mean and std ...', \
+     'docs/figures/beyond/beyond-curves-noisy.dat' index 13 using 1:3:4 with filledcurves lt 14 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 13 using 1:2 with lines lw 2 lt 14 title 'ARS V2-t, normalised states and the top 3 of 5 directions, nu tuned ...', \
+     'docs/figures/beyond/beyond-curves-noisy.dat' index 14 using 1:3:4 with filledcurves lt 15 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 14 using 1:2 with lines lw 2 lt 15 title 'ARS V2-t, normalised states and the top 3 of 5 directions ...', \
+     'docs/figures/beyond/beyond-curves-noisy.dat' index 15 using 1:3:4 with filledcurves lt 16 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 15 using 1:2 with lines lw 2 lt 16 title 'CMA-ES (Hansen''s tutorial), lambda = 10 candidates per generation ...', \
+     'docs/figures/beyond/beyond-curves-noisy.dat' index 16 using 1:3:4 with filledcurves lt 17 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 16 using 1:2 with lines lw 2 lt 17 title 'CMA-ES with common random numbers: all 10 candidates of a generation share the start state ...'
