@@ -42,6 +42,16 @@ endif()
 # results depend on the machine's instruction set. Fused multiply-adds happen only where the
 # source writes std::fma, which rounds once on every machine (src/core/simd.hpp).
 add_compile_options(-ffp-contract=off)
+# Eigen fuses a*b+c in its packet math wherever the target predefines __ARM_FEATURE_FMA (every
+# arm64), while on x86-64 its SSE2 packets (the baseline Eigen is compiled for) multiply and add
+# apart: the linear algebra of the estimators (FD's regression, eNAC's least squares) would round
+# differently on arm64. Without the macro its NEON pmadd is a multiply and an add, as on x86-64
+# (docs/performance.md#arm64).
+# Its matrix-product kernel fuses with two NEON intrinsics of its own, which
+# src/core/eigen_arm64.hpp redefines as a multiply and an add for every file.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64)$")
+  add_compile_options(-U__ARM_FEATURE_FMA -include ${CMAKE_SOURCE_DIR}/src/core/eigen_arm64.hpp)
+endif()
 if(PGBENCH_SANITIZE)
   string(REPLACE ";" "," _san "${PGBENCH_SANITIZE}")
   add_compile_options(-fsanitize=${_san} -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -23,9 +23,13 @@ cmake -S . -B build/arm64 -DCMAKE_TOOLCHAIN_FILE=cmake/aarch64-linux-gnu.cmake -
 cmake --build build/arm64 -j"$(nproc)" --target pgbench
 file build/arm64/pgbench | grep -q "ARM aarch64" || { echo "arm64-check: build/arm64/pgbench is not an arm64 binary" >&2; exit 1; }
 qemu=$(command -v qemu-aarch64-static || command -v qemu-aarch64)
+# no `-L /usr/aarch64-linux-gnu`: that prefix holds the cross toolchain's glibc (2.36-8cross1),
+# whose ld.so would load multiarch's libc.so.6 (libc6:arm64, 2.36-9+deb12u15, beside libspdlog and
+# libfmt); the two versions' internal layouts differ and the first pthread_create loops forever
+# in glibc's stack cache. Without a prefix, qemu takes /lib/ld-linux-aarch64.so.1 of libc6:arm64.
 # the wrapper runs the sweep under qemu; the comparison runs natively where a native build is
 native=build/ci/pgbench
-[[ -x $native ]] || native="$qemu -L /usr/aarch64-linux-gnu build/arm64/pgbench"
-"$qemu" -L /usr/aarch64-linux-gnu build/arm64/pgbench --version
-PGBENCH_WRAPPER="$qemu -L /usr/aarch64-linux-gnu" PGBENCH_COMPARE="$native" \
+[[ -x $native ]] || native="$qemu build/arm64/pgbench"
+"$qemu" build/arm64/pgbench --version
+PGBENCH_WRAPPER="$qemu" PGBENCH_COMPARE="$native" \
   bash scripts/regression-check.sh build/arm64/pgbench

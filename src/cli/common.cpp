@@ -34,7 +34,7 @@ constexpr std::array kCommands{
             "pgbench optimum --preset presets/lqr/dean.json\n"
             "pgbench optimum --restarts 2 --evaluations 5000 -o optimum.json"},
     Command{"estimate", "estimate the gradient repeatedly at a fixed controller (mean, covariance, dump)",
-            setup_estimate, "pgbench estimate --method vpg --gains 30.6,7.77,0.45,1.72 --estimates 100"},
+            setup_estimate, "pgbench estimate --method vpg --gains 30.6,7.77,0.45,1.72 --repeats 100"},
     Command{"sweep", "run many experiments (a sweep file and/or --set axes) as one job list", setup_sweep,
             "pgbench sweep presets/ci-sweep.json -o results/ci\n"
             "pgbench sweep --preset presets/quick.json --set updater.name=gd,rprop -o results/pair\n"
