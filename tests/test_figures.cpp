@@ -21,7 +21,7 @@ TEST_CASE("figures: legend labels up to 90 characters stay whole, longer ones en
   CHECK(legend_label(std::string(40, 'b') + " " + std::string(100, 'c')) == std::string(40, 'b') + " ...");
 }
 
-TEST_CASE("figures: gnuplot strings are single-quoted with '' for a quote; the palette skips yellow", "[report]") {
+TEST_CASE("figures: gnuplot strings are single-quoted with '' for a quote, and the palette skips yellow", "[report]") {
   CHECK(gnuplot_quote("the paper's") == "'the paper''s'");
   const std::string gp = gnuplot_preamble("out/x.svg", 900, 520, 9);
   CHECK(gp.find("set terminal svg size 900,520 dynamic noenhanced") == 0);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -162,23 +163,35 @@ TEST_CASE("hypothesis: Wilcoxon signed-rank exact p-values by hand, with ties an
   CHECK(z.p_less == 1.0);
 }
 
-TEST_CASE("hypothesis: the signed-rank normal approximation agrees with the exact distribution at n = 50",
+TEST_CASE("hypothesis: the signed-rank normal approximation agrees with the exact tail at n = 51 to 60",
           "[hypothesis]") {
+  // the exact null distribution of W+ without ties, counted here independently of the library:
+  // the number of subsets of the ranks 1..n with each sum (2^60 fits in 64 bits)
+  const auto exact_p_greater = [](std::size_t n, double w) {
+    std::vector<std::uint64_t> count(n * (n + 1) / 2 + 1, 0);
+    count[0] = 1;
+    for (std::size_t r = 1; r <= n; ++r)
+      for (std::size_t s = count.size() - 1; s >= r; --s) count[s] += count[s - r];
+    long double tail = 0.0L;
+    for (std::size_t s = 0; s < count.size(); ++s)
+      if (static_cast<double>(s) >= w) tail += static_cast<long double>(count[s]);
+    return static_cast<double>(tail / std::ldexp(1.0L, static_cast<int>(n)));
+  };
   pgbench::Rng rng(3);
-  for (int t = 0; t < 20; ++t) {
-    std::vector<double> x, y(51, 0.0);
-    for (int i = 0; i < 51; ++i) x.push_back(rng.normal() + 0.2);
-    const auto approx = pgbench::wilcoxon_signed_rank(x, y);  // 51 pairs: the normal approximation
-    REQUIRE_FALSE(approx.exact);
-    const auto exact =
-        pgbench::wilcoxon_signed_rank(std::span<const double>(x).first(50), std::span<const double>(y).first(50));
-    REQUIRE(exact.exact);
-    // the two tests see 50 and 51 pairs, so they agree only roughly; the approximation must be
-    // close to the exact tail of its own sample, checked through the 50-pair approximation
-    const double n = 50, mu = n * (n + 1) / 4, sd = std::sqrt(n * (n + 1) * (2 * n + 1) / 24);
-    const double p_normal = 1.0 - pgbench::normal_cdf((exact.w_plus - mu - 0.5) / sd);
-    CHECK(exact.p_greater == Approx(p_normal).margin(0.005));
-  }
+  double worst = 0.0;
+  for (std::size_t n = 51; n <= 60; ++n)
+    for (int t = 0; t < 4; ++t) {
+      std::vector<double> x, y(n, 0.0);
+      for (std::size_t i = 0; i < n; ++i) x.push_back(rng.normal() + 0.1 * t);  // no ties, no zeros
+      const auto approx = pgbench::wilcoxon_signed_rank(x, y);
+      REQUIRE_FALSE(approx.exact);
+      REQUIRE(approx.n == n);
+      const double exact = exact_p_greater(n, approx.w_plus);
+      INFO("n = " << n << ", W+ = " << approx.w_plus << ": exact " << exact << ", normal " << approx.p_greater);
+      CHECK(approx.p_greater == Approx(exact).margin(0.002));
+      worst = std::max(worst, std::abs(approx.p_greater - exact));
+    }
+  CHECK(worst > 0.0);  // they are two computations, not one
 }
 
 TEST_CASE("hypothesis: one-sided Wilcoxon signed-rank holds its level under the null", "[hypothesis]") {

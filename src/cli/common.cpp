@@ -123,6 +123,24 @@ std::optional<LearnedController> learned_controller(const CLI::App& sub, const s
   return c;
 }
 
+void add_controller_options(CLI::App& sub, ControllerOptions& o, const std::string& from_use,
+                            const std::string& repeat_use) {
+  sub.add_option("--gains", o.gains,
+                 "controller gains K, one per action and state component, row-major, states in `pgbench list` order");
+  sub.add_option("--from", o.from, "a train result (or a sweep's experiment file): " + from_use);
+  sub.add_option("--repeat", o.repeat, "with --from: the repeat whose final controller " + repeat_use)
+      ->check(CLI::NonNegativeNumber);
+}
+
+Vec controller_gains(const ControllerOptions& o, const std::optional<LearnedController>& learned,
+                     const ParamLayout& layout, const std::string& plant) {
+  const Vec gains = learned ? learned->gains : parse_gains(o.gains, layout, plant);
+  if (static_cast<std::size_t>(gains.size()) != layout.gains())
+    throw ConfigError("--from " + o.from + ": " + std::to_string(gains.size()) + " gains, while plant " + plant +
+                      " has " + std::to_string(layout.gains()));
+  return gains;
+}
+
 void set_key(Config& cfg, const std::string& pointer, const Json& value, const std::string& flag) {
   const auto keys = config_keys(cfg);
   if (std::find(keys.begin(), keys.end(), pointer) == keys.end())

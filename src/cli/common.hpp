@@ -54,6 +54,19 @@ struct LearnedController {
   int repeat = 0;
 };
 LearnedController read_learned(const std::string& file, int repeat);
+
+// The controller flags evaluate and simulate share: --gains, --from FILE and --repeat K.
+// `from_use` and `repeat_use` finish their help texts ("test ... on that repeat's test set").
+struct ControllerOptions {
+  std::string gains, from;
+  int repeat = 0;
+};
+void add_controller_options(CLI::App& sub, ControllerOptions& o, const std::string& from_use,
+                            const std::string& repeat_use);
+// The controller's gains: --from's learned ones, else --gains parsed for the layout. ConfigError
+// when a learned controller's gain count does not fit the plant.
+Vec controller_gains(const ControllerOptions& o, const std::optional<LearnedController>& learned,
+                     const ParamLayout& layout, const std::string& plant);
 // The controller flags of evaluate and simulate: with --from FILE (not with --gains or
 // --offset), the learned controller, whose config becomes `config.base`; otherwise nullopt, and
 // --gains is required (UsageError naming `command` otherwise).

@@ -20,8 +20,9 @@ namespace {
 
 struct EvaluateOptions {
   ConfigOptions config;
-  std::string gains, offset, starts_file, format = "json", output = "-", from;
-  int episodes = 50, steps = 500, repeat = 0;
+  ControllerOptions controller;
+  std::string offset, starts_file, format = "json", output = "-";
+  int episodes = 50, steps = 500;
   double noise = 0.0;
   std::uint64_t seed = 1;
   bool no_clip = false;
@@ -30,7 +31,8 @@ struct EvaluateOptions {
 void run_evaluate(const EvaluateOptions& o, const CLI::App& sub) {
   // --from: a learned controller with the config it was learned with, tested on its repeat's test set
   ConfigOptions co = o.config;
-  const std::optional<LearnedController> learned = learned_controller(sub, "evaluate", o.from, o.repeat, co);
+  const std::optional<LearnedController> learned =
+      learned_controller(sub, "evaluate", o.controller.from, o.controller.repeat, co);
   const Config cfg = build_config(
       co,
       [&](Config& c) {
@@ -44,10 +46,7 @@ void run_evaluate(const EvaluateOptions& o, const CLI::App& sub) {
   const auto plant = make_plant(cfg);
   const PlantSpec& ps = plant->spec();
   const ParamLayout layout = param_layout(cfg, *plant);
-  const Vec gains = learned ? learned->gains : parse_gains(o.gains, layout, cfg.plant.name);
-  if (static_cast<std::size_t>(gains.size()) != layout.gains())
-    throw ConfigError("--from " + o.from + ": " + std::to_string(gains.size()) + " gains, while plant " +
-                      cfg.plant.name + " has " + std::to_string(layout.gains()));
+  const Vec gains = controller_gains(o.controller, learned, layout, cfg.plant.name);
   Vec offset;
   if (learned) {
     offset = learned->offset;
@@ -112,13 +111,10 @@ void run_evaluate(const EvaluateOptions& o, const CLI::App& sub) {
 
 void setup_evaluate(CLI::App& sub) {
   auto o = std::make_shared<EvaluateOptions>();
-  sub.add_option("--gains", o->gains,
-                 "controller gains K, one per action and state component, row-major, states in `pgbench list` order");
-  sub.add_option("--from", o->from,
-                 "a train result (or a sweep's experiment file): test repeat --repeat's final controller on that "
-                 "repeat's test set, with the config it was learned with");
-  sub.add_option("--repeat", o->repeat, "with --from: the repeat whose final controller is tested")
-      ->check(CLI::NonNegativeNumber);
+  add_controller_options(
+      sub, o->controller,
+      "test repeat --repeat's final controller on that repeat's test set, with the config it was learned with",
+      "is tested");
   sub.add_option("--offset", o->offset,
                  "constant action term u0 of an affine controller u = K x + u0, one per action component (ARS V2's "
                  "final_offset)");

@@ -17,8 +17,9 @@ namespace {
 
 struct SimulateOptions {
   ConfigOptions config;
-  std::string gains, state, format = "csv", output = "-", from;
-  int steps = 500, repeat = 0;
+  ControllerOptions controller;
+  std::string state, format = "csv", output = "-";
+  int steps = 500;
   double noise = -1.0;
   std::uint64_t seed = 1;
   bool no_clip = false;
@@ -27,7 +28,8 @@ struct SimulateOptions {
 void run_simulate(const SimulateOptions& o, const CLI::App& sub) {
   // --from: a learned controller with the config it was learned with, from its repeat's first test start
   ConfigOptions co = o.config;
-  const std::optional<LearnedController> learned = learned_controller(sub, "simulate", o.from, o.repeat, co);
+  const std::optional<LearnedController> learned =
+      learned_controller(sub, "simulate", o.controller.from, o.controller.repeat, co);
   const Config cfg = build_config(
       co,
       [&](Config& c) {
@@ -40,10 +42,7 @@ void run_simulate(const SimulateOptions& o, const CLI::App& sub) {
   const auto plant = make_plant(cfg);
   const PlantSpec& ps = plant->spec();
   const ParamLayout layout = param_layout(cfg, *plant);
-  const Vec gains = learned ? learned->gains : parse_gains(o.gains, layout, cfg.plant.name);
-  if (static_cast<std::size_t>(gains.size()) != layout.gains())
-    throw ConfigError("--from " + o.from + ": " + std::to_string(gains.size()) + " gains, while plant " +
-                      cfg.plant.name + " has " + std::to_string(layout.gains()));
+  const Vec gains = controller_gains(o.controller, learned, layout, cfg.plant.name);
   // without --state: the first start of the test set of repeat 0 (as `evaluate` draws it), or of
   // --from's repeat
   const TestSet test = make_test_set(cfg.protocol, *plant, static_cast<std::uint64_t>(learned ? learned->repeat : 0));
@@ -110,13 +109,8 @@ void run_simulate(const SimulateOptions& o, const CLI::App& sub) {
 
 void setup_simulate(CLI::App& sub) {
   auto o = std::make_shared<SimulateOptions>();
-  sub.add_option("--gains", o->gains,
-                 "controller gains K, one per action and state component, row-major, states in `pgbench list` order");
-  sub.add_option("--from", o->from,
-                 "a train result (or a sweep's experiment file): run repeat --repeat's final controller, with the "
-                 "config it was learned with");
-  sub.add_option("--repeat", o->repeat, "with --from: the repeat whose final controller runs")
-      ->check(CLI::NonNegativeNumber);
+  add_controller_options(sub, o->controller,
+                         "run repeat --repeat's final controller, with the config it was learned with", "runs");
   sub.add_option("--state", o->state,
                  "start state, one number per state component in `pgbench list` order (default: first test start of "
                  "--seed)");

@@ -3,6 +3,8 @@
 // shortest exact (round-trip) form.
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace pgbench {
 
@@ -16,5 +18,14 @@ std::string compact_json(const Json& j);
 
 // A JSON number, or null when x is not finite.
 Json finite_or_null(double x);
+
+// The leaves of a JSON object tree (the values that are not objects) as (path, value), in
+// document order. A path joins the keys with `sep`: "." gives "plant.noise_level", "/" gives
+// the JSON pointer "/plant/noise_level".
+std::vector<std::pair<std::string, const Json*>> json_leaves(const Json& j, const std::string& sep);
+// The paths whose leaf is not the same in every document (another value, or absent from some),
+// in the order in which they first appear over `docs` (the sweep's swept keys, the tuning's
+// tuned key).
+std::vector<std::string> differing_leaves(const std::vector<const Json*>& docs, const std::string& sep);
 
 }  // namespace pgbench

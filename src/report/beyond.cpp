@@ -91,25 +91,13 @@ std::vector<double> finite(const std::vector<double>& v) {
   return out;
 }
 
-// The leaves of a JSON tree as pointer -> value text.
-void leaves(const Json& j, const std::string& at, std::map<std::string, std::string>& out) {
-  if (j.is_object()) {
-    for (auto it = j.begin(); it != j.end(); ++it) leaves(it.value(), at + "/" + it.key(), out);
-    return;
-  }
-  out[at] = j.dump();
-}
-
-// The settings that differ between configs of one method (the tuned key), as pointer -> value.
+// The settings that differ between configs of one method (the tuned key), as JSON pointers in
+// their sorted order.
 std::vector<std::string> differing_keys(const std::vector<const Row*>& rows) {
-  std::vector<std::map<std::string, std::string>> l(rows.size());
-  for (std::size_t i = 0; i < rows.size(); ++i) leaves(rows[i]->config, "", l[i]);
-  std::vector<std::string> keys;
-  for (const auto& [k, v] : l.front()) {
-    bool differs = false;
-    for (const auto& m : l) differs = differs || m.count(k) == 0 || m.at(k) != v;
-    if (differs) keys.push_back(k);
-  }
+  std::vector<const Json*> docs;
+  for (const Row* r : rows) docs.push_back(&r->config);
+  auto keys = differing_leaves(docs, "/");
+  std::sort(keys.begin(), keys.end());
   return keys;
 }
 

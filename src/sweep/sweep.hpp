@@ -142,10 +142,13 @@ SweptKeys swept_keys(const std::vector<SweepExperiment>& ex);
 
 // The summary table as CSV: experiment, method, updater, one column per swept key, then the
 // paper's columns (episodes_to_-120 and episodes_to_-80 keep the level's sign).
-std::string sweep_summary_csv(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out);
+// `keys`: the sweep's swept_keys when the caller has them (else computed here).
+std::string sweep_summary_csv(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out,
+                              const SweptKeys* keys = nullptr);
 // Every learning curve in long format (seaborn's lineplot takes it as it is): experiment,
 // method, updater, the swept keys, repeat, seed, episode, cost, status.
-std::string sweep_curves_csv(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out);
+std::string sweep_curves_csv(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out,
+                             const SweptKeys* keys = nullptr);
 // The summary table with the paper's columns as Markdown.
 std::string sweep_summary_markdown(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out);
 

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 #include "io/output.hpp"
 #include "io/results.hpp"
@@ -37,8 +38,9 @@ void write_sweep_outputs(const fs::path& dir, const SweepManifest& m, const std:
     list.push_back(e);
   }
   index["experiments"] = list;
-  write_output((dir / "summary.csv").string(), sweep_summary_csv(m.experiments, out));
-  write_output((dir / "curves.csv").string(), sweep_curves_csv(m.experiments, out));
+  const SweptKeys swept = swept_keys(m.experiments);
+  write_output((dir / "summary.csv").string(), sweep_summary_csv(m.experiments, out, &swept));
+  write_output((dir / "curves.csv").string(), sweep_curves_csv(m.experiments, out, &swept));
   write_output((dir / "summary.md").string(), sweep_summary_markdown(m.experiments, out));
   write_output((dir / "index.json").string(), dump_json(index));
 }
@@ -67,55 +69,34 @@ std::string lr_text(const Config& c) {
 }
 }  // namespace
 
-namespace {
-void leaves(const Json& j, const std::string& at, std::vector<std::pair<std::string, std::string>>& out) {
-  if (j.is_object()) {
-    for (auto it = j.begin(); it != j.end(); ++it) leaves(it.value(), at.empty() ? it.key() : at + "." + it.key(), out);
-    return;
-  }
-  out.emplace_back(at, j.is_string() ? j.get<std::string>() : j.dump());
-}
-}  // namespace
-
 SweptKeys swept_keys(const std::vector<SweepExperiment>& ex) {
   SweptKeys s;
-  std::vector<std::vector<std::pair<std::string, std::string>>> all(ex.size());
-  for (std::size_t i = 0; i < ex.size(); ++i) leaves(to_json(ex[i].config), "", all[i]);
-  // the union of the keys, in the order of the first experiment that has each
-  std::vector<std::string> order;
-  for (const auto& l : all)
-    for (const auto& kv : l)
-      if (std::find(order.begin(), order.end(), kv.first) == order.end()) order.push_back(kv.first);
-  const auto value = [](const std::vector<std::pair<std::string, std::string>>& l, const std::string& k,
-                        bool& found) -> std::string {
-    for (const auto& kv : l)
-      if (kv.first == k) return found = true, kv.second;
-    return found = false, std::string();
-  };
-  for (const auto& k : order) {
-    bool first_found = false, differs = false;
-    const std::string first = value(all.front(), k, first_found);
-    for (const auto& l : all) {
-      bool found = false;
-      const std::string v = value(l, k, found);
-      differs = differs || found != first_found || v != first;
-    }
-    // the method and updater have their own columns
-    if (differs && k != "estimator.method" && k != "updater.name") s.keys.push_back(k);
-  }
-  for (const auto& l : all) {
+  std::vector<Json> docs;
+  docs.reserve(ex.size());
+  for (const auto& e : ex) docs.push_back(to_json(e.config));
+  std::vector<const Json*> ptrs;
+  for (const auto& d : docs) ptrs.push_back(&d);
+  // the method and updater have their own columns
+  for (const auto& k : differing_leaves(ptrs, "."))
+    if (k != "estimator.method" && k != "updater.name") s.keys.push_back(k);
+  for (const auto& d : docs) {
+    std::map<std::string, const Json*> leaf;
+    for (const auto& [path, v] : json_leaves(d, ".")) leaf.emplace(path, v);
     std::vector<std::string> row;
     for (const auto& k : s.keys) {
-      bool found = false;
-      row.push_back(value(l, k, found));
+      const auto it = leaf.find(k);
+      row.push_back(it == leaf.end()          ? std::string()
+                    : it->second->is_string() ? it->second->get<std::string>()
+                                              : it->second->dump());
     }
     s.values.push_back(std::move(row));
   }
   return s;
 }
 
-std::string sweep_summary_csv(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out) {
-  const SweptKeys swept = swept_keys(ex);
+std::string sweep_summary_csv(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out,
+                              const SweptKeys* keys) {
+  const SweptKeys swept = keys ? *keys : swept_keys(ex);
   std::string s = "experiment,method,updater";
   for (const auto& k : swept.keys) s += "," + csv_field(k);
   s += ",lr,repeats,episodes,initial,episodes_to_-120,episodes_to_-80,best,best_episode,final,diverged\n";
@@ -132,8 +113,9 @@ std::string sweep_summary_csv(const std::vector<SweepExperiment>& ex, const std:
   return s;
 }
 
-std::string sweep_curves_csv(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out) {
-  const SweptKeys swept = swept_keys(ex);
+std::string sweep_curves_csv(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out,
+                             const SweptKeys* keys) {
+  const SweptKeys swept = keys ? *keys : swept_keys(ex);
   std::string s = "experiment,method,updater";
   for (const auto& k : swept.keys) s += "," + csv_field(k);
   s += ",repeat,seed,episode,cost,status\n";
