@@ -249,6 +249,11 @@ TEST_CASE("cli: simulate --format json has the CSV's columns", "[cli]") {
   CHECK(j.at("length").get<int>() == 500);
   CHECK(j.at("failed").get<bool>() == false);
   CHECK(j.at("gains") == json::array({30.61, 7.77, 0.45, 1.72}));
+  // the context block every result file has
+  REQUIRE(j.contains("context"));
+  CHECK(j.at("context").at("argv").at(1) == "simulate");
+  CHECK(j.at("context").contains("git_commit"));
+  CHECK(j.at("context").at("wall_time_s").get<double>() >= 0.0);
 }
 
 TEST_CASE("cli: simulate of a failing controller stops early with the failure cost", "[cli]") {

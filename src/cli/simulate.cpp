@@ -1,6 +1,7 @@
 // pgbench simulate: one episode of a fixed, noise-free controller from a given start state.
 #include <spdlog/spdlog.h>
 
+#include <chrono>
 #include <memory>
 #include <optional>
 
@@ -55,12 +56,18 @@ void run_simulate(const SimulateOptions& o, const CLI::App& sub) {
   spec.start = start;
   spec.plant_seed = test.noise_seeds.front();
   std::vector<Trajectory> out;
+  const auto t0 = std::chrono::steady_clock::now();
   rollout(*plant, std::span(&spec, 1), cfg.protocol.test_steps, true, out);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const Trajectory& tr = out.front();
 
   std::string text;
   if (o.format == "json") {
     Json j;
+    // the provenance every result file has (version, commit, host, argv, time)
+    RunContext ctx = make_context(1);
+    ctx.wall_time_s = secs;
+    j["context"] = context_json(ctx);
     j["config"] = to_json(cfg);
     j["gains"] = std::vector<double>(gains.begin(), gains.end());
     j["total_cost"] = tr.ret;
