@@ -174,19 +174,9 @@ class Beyond {
   }
   bool complete(const std::string& method) const { return scores(method, false).size() == tasks_.size(); }
 
-  std::string rel_figure(const std::string& file) const {
-    const fs::path out_dir = fs::path(o_.output).parent_path();
-    return fs::relative(fs::path(o_.figures_dir) / file, out_dir.empty() ? fs::path(".") : out_dir).generic_string();
-  }
   void figure_md(std::ostringstream& md, bool rendered, const std::string& id, const std::string& title) {
-    if (rendered) {
-      ++figures_;
-      md << "![" << title << "](" << rel_figure(id + ".svg") << ")\n\n";
-    } else {
-      md << "*Figure not rendered: gnuplot is not installed (`apt-get install gnuplot-nox`). Its data and script are "
-            "in `"
-         << rel_figure(id + ".dat") << "` and `" << rel_figure(id + ".gp") << "`.*\n\n";
-    }
+    figures_ += rendered ? 1 : 0;
+    md << figure_markdown(rendered, o_.output, o_.figures_dir, id, title);
   }
 
   // the tuned setting of a reported row: its value of each key the tuning sweep varied for it

@@ -14,6 +14,18 @@ std::string gnuplot_quote(const std::string& s) {
   return q + "'";
 }
 
+std::string figure_markdown(bool rendered, const std::string& page, const std::string& figures_dir,
+                            const std::string& id, const std::string& title) {
+  const fs::path out_dir = fs::path(page).parent_path();
+  const auto rel = [&](const std::string& file) {
+    return fs::relative(fs::path(figures_dir) / file, out_dir.empty() ? fs::path(".") : out_dir).generic_string();
+  };
+  if (rendered) return "![" + title + "](" + rel(id + ".svg") + ")\n\n";
+  return "*Figure not rendered: gnuplot is not installed (`apt-get install gnuplot-nox`). Its data and script are in "
+         "`" +
+         rel(id + ".dat") + "` and `" + rel(id + ".gp") + "`.*\n\n";
+}
+
 std::string legend_label(const std::string& label) {
   constexpr std::size_t kMax = 90;
   if (label.size() <= kMax) return label;
@@ -71,7 +83,8 @@ bool curve_figure(const std::string& dir_name, const std::string& id, const std:
     dat += "\n\n";
   }
   // a log axis has no 0: episode 0 sits at half the first evaluated episode, under a tick "0"
-  const std::string zero_at = format_double(first_positive > 0.0 ? first_positive / 2.0 : 0.5);
+  const double zero_x = first_positive > 0.0 ? first_positive / 2.0 : 0.5;
+  const std::string zero_at = format_double(zero_x);
   const std::string x_col = logx ? "($1 > 0 ? $1 : " + zero_at + ")" : "1";
   // the legend below the plot, one label per row, so that it hides no curve; the figure grows
   // to hold it (gnuplot reckons about 9 px per character of the longest label at 12 pt, 20 px a row)
@@ -82,7 +95,7 @@ bool curve_figure(const std::string& dir_name, const std::string& id, const std:
   std::string gp = gnuplot_preamble((dir / (id + ".svg")).string(), width, height, xs.size()) + "set title " +
                    gnuplot_quote(title + note) + "\nset xlabel 'training episodes'\n" + yrange +
                    "set ylabel 'mean test cost'\nset key outside below maxcols 1\nset grid\n" +
-                   std::string(logx ? "set logscale x\nset xrange [" + format_double(0.8 * std::stod(zero_at)) +
+                   std::string(logx ? "set logscale x\nset xrange [" + format_double(0.8 * zero_x) +
                                           ":*]\nset xtics add ('0' " + zero_at + ")\n"
                                     : "") +
                    "set style fill transparent solid 0.2 noborder\nplot ";

@@ -19,6 +19,10 @@ std::string gnuplot_preamble(const std::string& svg, int width, int height, std:
 // A legend's text: `label` itself up to 90 characters, else cut after its last whole clause
 // (at ", " or " (") within them, with " ..." (the .dat file keeps the whole label).
 std::string legend_label(const std::string& label);
+// The Markdown of figure `id` in a page written to `page` with its figures in `figures_dir`: the
+// SVG when rendered, else a note naming its data and script (paths relative to the page).
+std::string figure_markdown(bool rendered, const std::string& page, const std::string& figures_dir,
+                            const std::string& id, const std::string& title);
 // `s` as a gnuplot single-quoted string ('' stands for ').
 std::string gnuplot_quote(const std::string& s);
 

@@ -275,14 +275,9 @@ class Report {
 
   void figure_for(std::ostringstream& md, const std::string& id, const std::string& title,
                   const std::vector<const Experiment*>& xs, bool logx) {
-    if (curve_figure(o_.figures_dir, id, title, xs, logx, o_.render)) {
-      ++figures_;
-      md << "![" << title << "](" << rel_figure(id + ".svg") << ")\n\n";
-    } else {
-      md << "*Figure not rendered: gnuplot is not installed (`apt-get install gnuplot-nox`). Its data and script are "
-            "in `"
-         << rel_figure(id + ".dat") << "` and `" << rel_figure(id + ".gp") << "`.*\n\n";
-    }
+    const bool rendered = curve_figure(o_.figures_dir, id, title, xs, logx, o_.render);
+    figures_ += rendered ? 1 : 0;
+    md << figure_markdown(rendered, o_.output, o_.figures_dir, id, title);
   }
 
   void figure2(std::ostringstream& md) {
