@@ -417,3 +417,28 @@ TEST_CASE("rng: normal_lanes with k outputs draws each lane's normals in order",
   for (std::size_t i = 0; i < n; ++i) differ += lanes[i].next_u64() == alone[i].next_u64() ? 0 : 1;
   CHECK(differ == 0);
 }
+
+TEST_CASE("rng: normal_lanes on engines in structure-of-arrays form draws what normal() draws", "[rng]") {
+  for (std::size_t n : {std::size_t{1}, std::size_t{9}, std::size_t{64}, std::size_t{150}}) {
+    CAPTURE(n);
+    pgbench::RngLanes lanes(n + 3);  // a capacity beyond the lanes drawn
+    std::vector<Rng> alone;
+    for (std::size_t i = 0; i < n; ++i) {
+      alone.emplace_back(9000 + i);
+      lanes.set(i, Rng(9000 + i));
+    }
+    std::vector<double> out(n);
+    int differ = 0;
+    for (int round = 0; round < 400; ++round) {  // about 5 slow-path draws per lane
+      pgbench::normal_lanes(lanes, n, out.data());
+      for (std::size_t i = 0; i < n; ++i)
+        differ += std::bit_cast<std::uint64_t>(alone[i].normal()) == std::bit_cast<std::uint64_t>(out[i]) ? 0 : 1;
+    }
+    // the engines end in the same states; move() carries one engine's state to another lane
+    for (std::size_t i = 0; i < n; ++i) differ += lanes.get(i).next_u64() == alone[i].next_u64() ? 0 : 1;
+    lanes.move(0, n);
+    Rng moved = lanes.get(n);
+    differ += moved.next_u64() == lanes.get(0).next_u64() ? 0 : 1;
+    CHECK(differ == 0);
+  }
+}

@@ -1,5 +1,6 @@
 // Tests of rollout/rollout: episode logic of Section III-A on batches run in lockstep.
 #include <algorithm>
+#include <bit>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
@@ -334,4 +335,84 @@ TEST_CASE("rollout: zero steps and an empty batch", "[rollout]") {
   CHECK(tr.ret == 0.0);
   CHECK_FALSE(tr.failed);
   CHECK(tr.states.size() == 1 * kDim);
+}
+
+namespace {
+// The cart-pole without its fused pass: the rollout then takes the per-pass path (the policy,
+// then step_lanes), the reference the fused path must reproduce bit for bit.
+class Unfused final : public pgbench::Plant {
+ public:
+  explicit Unfused(const CartPole& p) : p_(p) {}
+  const pgbench::PlantSpec& spec() const override { return p_.spec(); }
+  bool noisy() const override { return p_.noisy(); }
+  void draw_start(pgbench::Rng& rng, double* x) const override { p_.draw_start(rng, x); }
+  std::size_t step_lanes(pgbench::BatchState& s, std::size_t n, const double* u, pgbench::Rng* noise, int t, int steps,
+                         const pgbench::StepOutput& out) const override {
+    return p_.step_lanes(s, n, u, noise, t, steps, out);
+  }
+  void interval(const double* x, const double* f, double* next) const override { p_.interval(x, f, next); }
+  double worst_return(int steps) const override { return p_.worst_return(steps); }
+
+ private:
+  const CartPole& p_;
+};
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (std::bit_cast<std::uint64_t>(a[i]) != std::bit_cast<std::uint64_t>(b[i])) return false;
+  return true;
+}
+}  // namespace
+
+TEST_CASE("rollout: the fused block path gives bit for bit what the per-pass path gives", "[rollout]") {
+  // 150 episodes: three blocks of 50 lanes. Stabilising, random and violent gains (an unbounded
+  // force then throws the pole far past pi/4 and 2^19 rad within a step: every sin/cos tier),
+  // exploring and deterministic lanes, affine lanes, episodes that fail at every step of the
+  // horizon, so that lanes leave their blocks all the time.
+  CartPoleConfig clipped, noisy, unbounded;
+  noisy.noise_level = 0.05;
+  unbounded.clip_force = false;
+  for (const CartPoleConfig& cfg : {clipped, noisy, unbounded}) {
+    const CartPole fused(cfg);
+    const Unfused reference(fused);
+    REQUIRE(fused.steps_linear());
+    REQUIRE_FALSE(reference.steps_linear());
+    pgbench::Rng rng(77);
+    for (const bool explore : {false, true})
+      for (const bool affine : {false, true}) {
+        std::vector<EpisodeSpec> specs(150);
+        for (std::size_t i = 0; i < specs.size(); ++i) {
+          EpisodeSpec& e = specs[i];
+          e.gains = kStabilising;
+          if (i % 3 == 1)
+            for (int k = 0; k < 4; ++k) e.gains[k] = rng.uniform(-40.0, 40.0);
+          if (i % 10 == 2) e.gains *= 1.0e4;
+          e.start = State{rng.uniform(-0.2, 0.2), 0.0, rng.uniform(-0.5, 0.5), 0.0};
+          e.sigma = explore && i % 4 != 0 ? rng.uniform(0.1, 3.0) : 0.0;
+          if (affine && i % 2 == 0) e.offset = Vec4(rng.uniform(-2.0, 2.0), 0, 0, 0).head(1);
+          e.policy_seed = 1000 + i;
+          e.plant_seed = 5000 + i;
+        }
+        for (const bool record : {false, true}) {
+          CAPTURE(cfg.noise_level, cfg.clip_force, explore, affine, record);
+          std::vector<Trajectory> a, b;
+          pgbench::rollout(fused, specs, 200, record, a);
+          pgbench::rollout(reference, specs, 200, record, b);
+          REQUIRE(a.size() == b.size());
+          int differ = 0, failed = 0;
+          for (std::size_t i = 0; i < a.size(); ++i) {
+            failed += a[i].failed ? 1 : 0;
+            const bool same = a[i].length == b[i].length && a[i].failed == b[i].failed &&
+                              std::bit_cast<std::uint64_t>(a[i].ret) == std::bit_cast<std::uint64_t>(b[i].ret) &&
+                              same_bits(a[i].states, b[i].states) && same_bits(a[i].actions, b[i].actions) &&
+                              same_bits(a[i].forces, b[i].forces) && same_bits(a[i].rewards, b[i].rewards);
+            differ += same ? 0 : 1;
+          }
+          CHECK(differ == 0);
+          CHECK(failed > 20);   // lanes left their blocks
+          CHECK(failed < 150);  // and others ran the whole horizon
+        }
+      }
+  }
 }

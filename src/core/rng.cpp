@@ -133,6 +133,24 @@ void normal_lanes(Rng* rngs, std::size_t n, double* out) {
   normal_lanes(rngs, n, one);
 }
 
+void normal_lanes(RngLanes& rngs, std::size_t n, double* out) {
+  alignas(64) std::uint64_t bits[kLaneChunk], miss[kLaneChunk];
+  alignas(64) double z[kLaneChunk];
+  const std::size_t cap = rngs.cap_;
+  std::uint64_t* const s = rngs.s_.data();
+  for (std::size_t j = 0; j < n; j += kLaneChunk) {
+    const std::size_t m = std::min(kLaneChunk, n - j);
+    for (std::uint64_t left =
+             normal_chunk(m, s + j, s + cap + j, s + 2 * cap + j, s + 3 * cap + j, bits, z, miss, out + j);
+         left != 0; left &= left - 1) {
+      const auto i = static_cast<std::size_t>(std::countr_zero(left));
+      Rng r = rngs.get(j + i);
+      out[j + i] = r.normal_slow(bits[i] & 0xFF, z[i], (bits[i] & 0x100) != 0);
+      rngs.set(j + i, r);
+    }
+  }
+}
+
 std::uint64_t Rng::below(std::uint64_t n) {
   if (n == 0) return 0;
   __extension__ typedef unsigned __int128 u128;

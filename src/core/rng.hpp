@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <initializer_list>
 #include <span>
+#include <vector>
 
 #include "core/ziggurat_table.hpp"
 
@@ -37,6 +38,8 @@ namespace detail {
 // integer-to-double conversion so that it vectorises on every instruction set
 inline double unit52(std::uint64_t b) { return std::bit_cast<double>((b >> 12) | 0x3FF0000000000000ULL) - 1.0; }
 }  // namespace detail
+
+class RngLanes;
 
 class Rng {
  public:
@@ -74,6 +77,8 @@ class Rng {
 
  private:
   friend void normal_lanes(Rng* rngs, std::size_t n, std::span<double* const> out);
+  friend class RngLanes;
+  friend void normal_lanes(RngLanes& rngs, std::size_t n, double* out);
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   // the draws of normal() that missed the fast path: layer i, abscissa z, the sign
   double normal_slow(std::size_t i, double z, bool negative);
@@ -89,5 +94,36 @@ void normal_lanes(Rng* rngs, std::size_t n, double* out);
 // k = out.size() normals per lane: lane i draws out[0][i], out[1][i], ... in that order from its
 // engine, as k calls of the above (with one gather and scatter of the engines' states).
 void normal_lanes(Rng* rngs, std::size_t n, std::span<double* const> out);
+
+// The states of many engines in structure-of-arrays form: word w of engine i at w * capacity + i.
+// What a batch of episodes keeps for its streams, so that normal_lanes steps them in place,
+// with no gather or scatter of engine states per draw.
+class RngLanes {
+ public:
+  RngLanes() = default;
+  explicit RngLanes(std::size_t capacity) : cap_(capacity), s_(4 * capacity, 0) {}
+  std::size_t capacity() const { return cap_; }
+  void set(std::size_t i, const Rng& r) {
+    for (std::size_t w = 0; w < 4; ++w) s_[w * cap_ + i] = r.s_[w];
+  }
+  Rng get(std::size_t i) const {
+    Rng r;
+    for (std::size_t w = 0; w < 4; ++w) r.s_[w] = s_[w * cap_ + i];
+    return r;
+  }
+  // engine `to` takes engine `from`'s state
+  void move(std::size_t from, std::size_t to) {
+    for (std::size_t w = 0; w < 4; ++w) s_[w * cap_ + to] = s_[w * cap_ + from];
+  }
+
+ private:
+  friend void normal_lanes(RngLanes& rngs, std::size_t n, double* out);
+  std::size_t cap_ = 0;
+  std::vector<std::uint64_t> s_;
+};
+
+// out[i] = the next normal of engine i of `rngs`, i < n: the same draws and engine states as
+// Rng::normal, stepped in place.
+void normal_lanes(RngLanes& rngs, std::size_t n, double* out);
 
 }  // namespace pgbench

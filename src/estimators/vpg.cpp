@@ -57,43 +57,37 @@ class VpgEstimator final : public Estimator {
     std::size_t horizon = 0;
     for (const auto& tr : batch) horizon = std::max(horizon, static_cast<std::size_t>(tr.length));
 
-    // cumulative scores G_{p,t}: gains + 1 components per step (the last, sigma's, stays 0
-    // unless sigma is learned), episode p's steps from offset[p]; plain arrays rather than
-    // Eigen's dynamic vectors, whose per-step overhead dominated this estimator
+    // One pass over the batch, step by step: run[p] is episode p's cumulative score G_{p,t}
+    // (gains + 1 components, the last, sigma's, stays 0 unless sigma is learned), updated at t
+    // and used at once for the baseline's sums and the gradient, in the same order of
+    // operations as a pass per quantity. Plain arrays rather than Eigen's dynamic vectors, whose
+    // per-step overhead dominated this estimator.
     const std::size_t kD = S > 0 ? S + 1 : layout_.gains() + 1, ng = kD - 1;
     const auto dim = static_cast<std::size_t>(d);
-    std::vector<std::size_t> offset(batch.size() + 1, 0);
-    for (std::size_t p = 0; p < batch.size(); ++p)
-      offset[p + 1] = offset[p] + kD * static_cast<std::size_t>(batch[p].length);
-    std::vector<double> cum(offset.back());
-    std::conditional_t<(S > 0), std::array<double, S + 1>, std::vector<double>> run{};
-    if constexpr (S == 0) run.resize(kD);
-    for (std::size_t p = 0; p < batch.size(); ++p) {
-      const Trajectory& tr = batch[p];
-      std::fill(run.begin(), run.end(), 0.0);
-      for (std::size_t t = 0; t < static_cast<std::size_t>(tr.length); ++t) {
-        // run += grad log pi (the same sums as add_grad_log_gains)
-        if constexpr (S > 0) {
-          add_grad_log_gains_one_action<S>(gains.data(), sigma, tr.state(t), tr.action(t)[0], run.data());
-        } else {
-          add_grad_log_gains(layout_, gains.data(), sigma, tr.state(t), tr.action(t), run.data());
-        }
-        if (layout_.learn_sigma) run[ng] += grad_log_sigma(layout_, gains.data(), sigma, tr.state(t), tr.action(t));
-        double* dst = cum.data() + offset[p] + kD * t;
-        for (std::size_t k = 0; k < kD; ++k) dst[k] = run[k];
-      }
-    }
-
+    const std::size_t episodes = batch.size();
+    std::vector<double> run(episodes * kD, 0.0);
     std::vector<double> g(kD, 0.0), num(kD), den(kD), b(kD);
     for (std::size_t t = 0; t < horizon; ++t) {
+      for (std::size_t p = 0; p < episodes; ++p) {
+        const Trajectory& tr = batch[p];
+        if (t >= static_cast<std::size_t>(tr.length)) continue;
+        double* gp = run.data() + p * kD;
+        // G += grad log pi (the same sums as add_grad_log_gains)
+        if constexpr (S > 0) {
+          add_grad_log_gains_one_action<S>(gains.data(), sigma, tr.state(t), tr.action(t)[0], gp);
+        } else {
+          add_grad_log_gains(layout_, gains.data(), sigma, tr.state(t), tr.action(t), gp);
+        }
+        if (layout_.learn_sigma) gp[ng] += grad_log_sigma(layout_, gains.data(), sigma, tr.state(t), tr.action(t));
+      }
       // optimal baseline over the episodes running at t
       std::fill(b.begin(), b.end(), 0.0);
       if (optimal_baseline_) {
         std::fill(num.begin(), num.end(), 0.0);
         std::fill(den.begin(), den.end(), 0.0);
-        for (std::size_t p = 0; p < batch.size(); ++p) {
+        for (std::size_t p = 0; p < episodes; ++p) {
           if (t >= static_cast<std::size_t>(batch[p].length)) continue;
-          const double* gp = cum.data() + offset[p] + kD * t;
+          const double* gp = run.data() + p * kD;
           const double r = batch[p].rewards[t];
           for (std::size_t i = 0; i < kD; ++i) {
             const double sq = gp[i] * gp[i];
@@ -103,9 +97,9 @@ class VpgEstimator final : public Estimator {
         }
         for (std::size_t i = 0; i < dim; ++i) b[i] = den[i] > 0.0 ? num[i] / den[i] : 0.0;
       }
-      for (std::size_t p = 0; p < batch.size(); ++p) {
+      for (std::size_t p = 0; p < episodes; ++p) {
         if (t >= static_cast<std::size_t>(batch[p].length)) continue;
-        const double* gp = cum.data() + offset[p] + kD * t;
+        const double* gp = run.data() + p * kD;
         const double r = batch[p].rewards[t];
         if (leave_one_out_) {
           // the same ratio over the other episodes running at t

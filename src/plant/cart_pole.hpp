@@ -25,6 +25,10 @@ CartPoleState cart_pole_interval(const CartPoleConfig& p, const CartPoleState& x
 // vectorised; trajectories agree with cart_pole_interval to the tolerance in docs/performance.md.
 void cart_pole_step_lanes(const CartPoleConfig& p, std::size_t n, double* angle, double* omega, double* pos,
                           double* vel, const double* force);
+// The fused closed-loop interval of a block (Plant::step_linear) under p, for p.rk4_substeps == 1:
+// the policy, the clipping, the batched kernel's RK4 step, the noise from b.noise, the judge and
+// the reward in one vector pass over the lanes, bit for bit what the separate passes give.
+std::size_t cart_pole_step_linear(const CartPoleConfig& p, const LinearBlock& b, int t, int steps);
 // Total mechanical energy [J] (kinetic + potential of the pole's centre of mass, pivot height 0).
 double cart_pole_energy(const CartPoleConfig& p, const CartPoleState& x);
 
@@ -39,6 +43,11 @@ class CartPole final : public Plant {
   void draw_start(Rng& rng, double* x) const override;
   std::size_t step_lanes(BatchState& s, std::size_t n, const double* u, Rng* noise, int t, int steps,
                          const StepOutput& out) const override;
+  // the fused pass (cart_pole_step_linear): the batched kernel with one RK4 step per interval
+  bool steps_linear() const override { return !scalar_ && p_.rk4_substeps == 1; }
+  std::size_t step_linear(const LinearBlock& b, int t, int steps) const override {
+    return cart_pole_step_linear(p_, b, t, steps);
+  }
   void interval(const double* x, const double* f, double* next) const override;
   double worst_return(int steps) const override { return step_reward(Region::kFailed, 0, steps); }
 

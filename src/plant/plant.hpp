@@ -62,6 +62,29 @@ struct StepOutput {
   std::uint8_t* ended;  // n: 1 when the episode ends with this step (failure), else 0
 };
 
+// One block of a closed-loop rollout under the linear policy u = K x (+ u_0) (+ sigma eps), for
+// Plant::step_linear: arrays of `stride` lanes each, component c of lane i at c * stride + i.
+// Lanes [0, n) run. The step may compute lanes up to n rounded up to kPad and ignore them, so
+// stride is at least that, and those lanes hold zeros in x, gains, offset and sigma.
+struct LinearBlock {
+  static constexpr std::size_t kPad = 8;  // lanes of the widest vector (AVX-512)
+  std::size_t n = 0, stride = 0;
+  const double* x = nullptr;       // state_dim x stride: the states before the step
+  const double* ret = nullptr;     // the returns so far
+  const double* gains = nullptr;   // action_dim * state_dim x stride: K's entry (a, j) at row a * state_dim + j
+  const double* offset = nullptr;  // action_dim x stride: u_0; nullptr when no lane has one
+  const double* sigma = nullptr;   // the exploration sigma; nullptr when no lane explores
+  const double* eps = nullptr;     // action_dim x stride: this step's exploration normals (with sigma)
+  RngLanes* noise = nullptr;       // the lanes' plant-noise engines, when noisy()
+  double* x_next = nullptr;        // state_dim x stride: the states after the step
+  double* ret_next = nullptr;      // ret + this step's reward
+  double* action = nullptr;        // action_dim x stride: the commanded u
+  double* applied = nullptr;       // action_dim x stride: the action the plant received
+  double* reward = nullptr;        // the step's reward
+  std::uint64_t* ended = nullptr;  // 1 when the episode ends with this step, else 0 (64 bits, as the
+                                   // doubles beside it, so that one vector holds as many lanes of each)
+};
+
 class Plant {
  public:
   virtual ~Plant() = default;
@@ -76,6 +99,18 @@ class Plant {
   // Returns the number of lanes that ended. Never throws; a non-finite state ends its episode.
   virtual std::size_t step_lanes(BatchState& s, std::size_t n, const double* u, Rng* noise, int t, int steps,
                                  const StepOutput& out) const = 0;
+  // Whether step_linear is available (the fused fast path; the rollout uses step_lanes otherwise).
+  virtual bool steps_linear() const { return false; }
+  // One control interval of a block under the linear policy, fused into one pass over the lanes:
+  // the policy's actions, the applied ones, the interval, the plant noise, the reward and the
+  // end, exactly as the policy's arithmetic followed by step_lanes would give them. Returns the
+  // number of lanes [0, n) that ended. Never throws.
+  virtual std::size_t step_linear(const LinearBlock& b, int t, int steps) const {
+    (void)b;
+    (void)t;
+    (void)steps;
+    return 0;
+  }
   // One noise-free control interval of one state under the applied action f (the scalar
   // reference path): used for linearisations and tests, not for learning.
   virtual void interval(const double* x, const double* f, double* next) const = 0;

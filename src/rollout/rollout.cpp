@@ -5,6 +5,7 @@
 #include <cassert>
 
 #include "core/simd.hpp"
+#include "rollout/blocks.hpp"
 
 namespace pgbench {
 
@@ -117,7 +118,6 @@ void rollout_impl(const Plant& plant, std::span<const EpisodeSpec> specs, int st
   if (affine) l.offset.assign(m * n, 0.0);
   if (stochastic) l.explore.reserve(n);
   if (plant.noisy()) l.noise.reserve(n);
-  const auto cap = static_cast<std::size_t>(steps);
   for (std::size_t i = 0; i < n; ++i) {
     const EpisodeSpec& e = specs[i];
     assert(e.start.size() == dim && static_cast<std::size_t>(e.gains.size()) == dim * m);
@@ -130,17 +130,8 @@ void rollout_impl(const Plant& plant, std::span<const EpisodeSpec> specs, int st
     l.episode[i] = i;
     if (stochastic) l.explore.emplace_back(e.policy_seed);
     if (plant.noisy()) l.noise.emplace_back(e.plant_seed);
-    Trajectory& tr = out[i];
-    tr.state_dim = dim;
-    tr.action_dim = m;
-    if (record) {  // sized for the longest episode, written by index, cut to length at the end
-      tr.states.resize((cap + 1) * dim);
-      tr.actions.resize(cap * m);
-      tr.forces.resize(cap * m);
-      tr.rewards.resize(cap);
-      std::copy(e.start.begin(), e.start.end(), tr.states.begin());
-    }
   }
+  size_trajectories(specs, dim, m, steps, record, out);
   std::size_t running = n;
   int t = 0;
   const StepOutput step_out{l.force.data(), l.reward.data(), l.ended.data()};
@@ -203,23 +194,48 @@ void rollout_impl(const Plant& plant, std::span<const EpisodeSpec> specs, int st
     tr.length = t;
     tr.ret = l.ret[i];
   }
+  g_plant_steps.fetch_add(cut_trajectories(record, out), std::memory_order_relaxed);
+}
+
+}  // namespace
+
+void size_trajectories(std::span<const EpisodeSpec> specs, std::size_t dim, std::size_t m, int steps, bool record,
+                       std::vector<Trajectory>& out) {
+  const auto cap = static_cast<std::size_t>(steps);
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    Trajectory& tr = out[i];
+    tr.state_dim = dim;
+    tr.action_dim = m;
+    if (!record) continue;
+    // sized for the longest episode, written by index, cut to length at the end
+    tr.states.resize((cap + 1) * dim);
+    tr.actions.resize(cap * m);
+    tr.forces.resize(cap * m);
+    tr.rewards.resize(cap);
+    std::copy(specs[i].start.begin(), specs[i].start.end(), tr.states.begin());
+  }
+}
+
+std::uint64_t cut_trajectories(bool record, std::vector<Trajectory>& out) {
   std::uint64_t taken = 0;
   for (Trajectory& tr : out) {
     const auto len = static_cast<std::size_t>(tr.length);
     taken += len;
     if (!record) continue;
-    tr.states.resize((len + 1) * dim);
-    tr.actions.resize(len * m);
-    tr.forces.resize(len * m);
+    tr.states.resize((len + 1) * tr.state_dim);
+    tr.actions.resize(len * tr.action_dim);
+    tr.forces.resize(len * tr.action_dim);
     tr.rewards.resize(len);
   }
-  g_plant_steps.fetch_add(taken, std::memory_order_relaxed);
+  return taken;
 }
-
-}  // namespace
 
 void rollout(const Plant& plant, std::span<const EpisodeSpec> specs, int steps, bool record,
              std::vector<Trajectory>& out) {
+  if (plant.steps_linear()) {
+    g_plant_steps.fetch_add(rollout_blocks(plant, specs, steps, record, out), std::memory_order_relaxed);
+    return;
+  }
   const std::size_t dim = plant.spec().state_dim(), m = plant.spec().action_dim();
   if (dim == 4 && m == 1) return rollout_impl<4, 1>(plant, specs, steps, record, out);
   rollout_impl<0, 0>(plant, specs, steps, record, out);
