@@ -12,6 +12,7 @@ endif()
 option(PGBENCH_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(PGBENCH_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(BUILD_TESTING "Build the tests (CMake's convention; OFF builds without Catch2)" ON)
+option(PGBENCH_PORTABLE_ONLY "Compile only the portable code path, no x86-64-v3/v4 clones (to measure it)" OFF)
 option(PGBENCH_FUZZ "Build the libFuzzer targets of the config loader (needs clang)" OFF)
 set(PGBENCH_SANITIZE "" CACHE STRING "Sanitizers: '', 'address;undefined' or 'thread'")
 
@@ -42,6 +43,9 @@ endif()
 # results depend on the machine's instruction set. Fused multiply-adds happen only where the
 # source writes std::fma, which rounds once on every machine (src/core/simd.hpp).
 add_compile_options(-ffp-contract=off)
+if(PGBENCH_PORTABLE_ONLY)
+  add_compile_definitions(PGBENCH_PORTABLE_ONLY)
+endif()
 # Eigen fuses a*b+c in its packet math wherever the target predefines __ARM_FEATURE_FMA (every
 # arm64), while on x86-64 its SSE2 packets (the baseline Eigen is compiled for) multiply and add
 # apart: the linear algebra of the estimators (FD's regression, eNAC's least squares) would round

@@ -94,7 +94,9 @@ int main(int argc, char** argv) {
     int restart_every;
     const char* what;
   };
-  for (const KernelCase kc : {KernelCase{32, 10, "plant kernel, 32 lanes, operating range"},
+  for (const KernelCase kc : {KernelCase{8, 10, "plant kernel, 8 lanes, operating range"},
+                              KernelCase{16, 10, "plant kernel, 16 lanes, operating range"},
+                              KernelCase{32, 10, "plant kernel, 32 lanes, operating range"},
                               KernelCase{50, 10, "plant kernel, 50 lanes, operating range"},
                               KernelCase{32, 100, "plant kernel, 32 lanes, falling pole"}}) {
     const std::size_t lanes = kc.lanes;
@@ -131,19 +133,24 @@ int main(int argc, char** argv) {
     line(kc.what, work / ts, work / tb);
   }
 
-  // 2. an evaluation: 50 noise-free test episodes x 500 steps (record=false)
-  {
+  // 2. an evaluation: 50 noise-free test episodes x 500 steps (record=false); and 200, the test
+  // of a group of 4 repeats as learning runs it
+  for (const std::size_t copies : {std::size_t{1}, std::size_t{4}}) {
+    std::vector<State> starts;
+    for (std::size_t c = 0; c < copies; ++c) starts.insert(starts.end(), test.starts.begin(), test.starts.end());
     auto eval = [&](const Plant& plant) {
-      return [&] { sink += evaluate_controller(plant, gains, test.starts, {}, 500).mean_cost; };
+      return [&] { sink += evaluate_controller(plant, gains, starts, {}, 500).mean_cost; };
     };
-    const double work = 50.0 * 500.0;
+    const double work = static_cast<double>(starts.size()) * 500.0;
     const auto [ts, tb] = per_call(eval(scalar), eval(batched), min_s);
-    line("evaluation 50x500, stabilising gains", work / ts, work / tb);
+    line(copies == 1 ? "evaluation 50x500, stabilising gains" : "evaluation 200x500 (4 repeats' tests)", work / ts,
+         work / tb);
   }
 
-  // 3. a recorded training batch: 10 episodes x 200 steps, stochastic policy
-  {
-    std::vector<EpisodeSpec> specs(10);
+  // 3. a recorded training batch: 10 episodes x 200 steps, stochastic policy; and 40, the batch
+  // of a group of 4 repeats as learning runs it
+  for (const std::size_t episodes : {std::size_t{10}, std::size_t{40}}) {
+    std::vector<EpisodeSpec> specs(episodes);
     for (std::size_t j = 0; j < specs.size(); ++j) {
       specs[j].gains = gains;
       specs[j].sigma = 1.0;
@@ -157,9 +164,10 @@ int main(int argc, char** argv) {
         sink += out[0].ret;
       };
     };
-    const double work = 10.0 * 200.0;
+    const double work = static_cast<double>(episodes) * 200.0;
     const auto [ts, tb] = per_call(batch(scalar), batch(batched), min_s);
-    line("training batch 10x200, recorded, sigma 1", work / ts, work / tb);
+    line(episodes == 10 ? "training batch 10x200, recorded, sigma 1" : "training batch 40x200 (4 repeats' batches)",
+         work / ts, work / tb);
   }
   // 4. the reference sweep: wall time on 1 and 2 threads (batched) and on 1 thread (scalar)
   {

@@ -11,6 +11,7 @@
 #include "plant/cart_pole.hpp"
 #include "plant/cart_pole_config.hpp"
 #include "registry/config.hpp"
+#include "rollout/blocks.hpp"
 #include "rollout/rollout.hpp"
 
 using pgbench::CartPole;
@@ -366,10 +367,10 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 }  // namespace
 
 TEST_CASE("rollout: the fused block path gives bit for bit what the per-pass path gives", "[rollout]") {
-  // 150 episodes: three blocks of 50 lanes. Stabilising, random and violent gains (an unbounded
-  // force then throws the pole far past pi/4 and 2^19 rad within a step: every sin/cos tier),
-  // exploring and deterministic lanes, affine lanes, episodes that fail at every step of the
-  // horizon, so that lanes leave their blocks all the time.
+  // 600 episodes: three blocks of 200 lanes (kMaxBlockLanes is 256). Stabilising, random and violent gains (an
+  // unbounded force then throws the pole far past pi/4 and 2^19 rad within a step: every sin/cos tier), exploring and
+  // deterministic lanes, affine lanes, episodes that fail at every step of the horizon, so that lanes leave their
+  // blocks all the time.
   CartPoleConfig clipped, noisy, unbounded;
   noisy.noise_level = 0.05;
   unbounded.clip_force = false;
@@ -378,10 +379,11 @@ TEST_CASE("rollout: the fused block path gives bit for bit what the per-pass pat
     const Unfused reference(fused);
     REQUIRE(fused.steps_linear());
     REQUIRE_FALSE(reference.steps_linear());
+    STATIC_REQUIRE(pgbench::kMaxBlockLanes == 256);  // so that 600 lanes make three blocks
     pgbench::Rng rng(77);
     for (const bool explore : {false, true})
       for (const bool affine : {false, true}) {
-        std::vector<EpisodeSpec> specs(150);
+        std::vector<EpisodeSpec> specs(600);
         for (std::size_t i = 0; i < specs.size(); ++i) {
           EpisodeSpec& e = specs[i];
           e.gains = kStabilising;
@@ -411,7 +413,7 @@ TEST_CASE("rollout: the fused block path gives bit for bit what the per-pass pat
           }
           CHECK(differ == 0);
           CHECK(failed > 20);   // lanes left their blocks
-          CHECK(failed < 150);  // and others ran the whole horizon
+          CHECK(failed < 600);  // and others ran the whole horizon
         }
       }
   }

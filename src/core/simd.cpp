@@ -3,7 +3,7 @@
 namespace pgbench {
 
 const char* simd_code_path() {
-#if defined(__SANITIZE_THREAD__)
+#if defined(__SANITIZE_THREAD__) || defined(PGBENCH_PORTABLE_ONLY)
   return "default (portable; this build has no clones)";
 #elif defined(__aarch64__)
   return "aarch64 (Advanced SIMD, FMA)";

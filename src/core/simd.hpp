@@ -8,10 +8,11 @@
 // (each fma is a call), several times slower: a CPU without every x86-64-v3 feature (AVX2,
 // BMI1/2, F16C, FMA, LZCNT, MOVBE), or a VM that hides one, gets it.
 // ThreadSanitizer crashes at start-up on ifunc resolvers (they run before its runtime is up),
-// so its builds get the portable version only. Other architectures have no clones either:
-// arm64's baseline has Advanced SIMD (NEON) and a fused multiply-add instruction, so its one
-// version is vectorised and std::fma is an instruction there too.
-#if defined(__SANITIZE_THREAD__) || !defined(__x86_64__)
+// so its builds get the portable version only, as do builds with -DPGBENCH_PORTABLE_ONLY=ON
+// (what a CPU without FMA runs, to measure it on one that has it: docs/performance.md). Other architectures have no
+// clones either: arm64's baseline has Advanced SIMD (NEON) and a fused multiply-add instruction, so its one version is
+// vectorised and std::fma is an instruction there too.
+#if defined(__SANITIZE_THREAD__) || !defined(__x86_64__) || defined(PGBENCH_PORTABLE_ONLY)
 #define PGBENCH_SIMD_CLONES
 #else
 #define PGBENCH_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))

@@ -10,8 +10,11 @@
 
 namespace pgbench {
 
-// Lanes per block at most: a block's arrays stay in the L1 cache over all its steps.
-inline constexpr std::size_t kMaxBlockLanes = 64;
+// Lanes per block at most. A block's arrays (about 20 doubles per lane) stay in the L1 and L2
+// caches over all its steps. Running episodes are packed only within their block, so smaller
+// blocks leave more vectors part-filled once episodes fail: at 64 lanes the 216-job sweep took
+// as long as the per-pass path, at 256 lanes 13% less CPU (docs/performance.md).
+inline constexpr std::size_t kMaxBlockLanes = 256;
 
 // The trajectories' sizes and start states before a rollout of both paths (recorded arrays
 // sized for the whole horizon), and their cut to length after it; returns the steps taken.
