@@ -79,23 +79,29 @@ add_custom_target(pgbench_git_commit
                   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/pgbench/git_commit.hpp
                   COMMENT "git commit for the build stamp" VERBATIM)
 
-# Two libraries along the layer order (docs/extending.md#layers): the model (core .. registry:
-# plants, methods, the config and its loader) and the application on top of it (experiment ..
-# cli). The fuzz targets need only the model, so their sanitizer build compiles half the code.
+# Three libraries along the layer order (docs/extending.md#layers): the model (core .. registry:
+# plants, methods, the config and its loader), the runs and their files (experiment, io: the
+# result, job, index, optimum and paper readers) and the application on top (sweep .. cli). The
+# fuzz targets need only the first two, so their sanitizer build compiles about half the code.
 file(GLOB PGBENCH_MODEL_SOURCES CONFIGURE_DEPENDS
      src/core/*.cpp src/runner/*.cpp src/stats/*.cpp src/config/*.cpp src/plant/*.cpp src/policy/*.cpp
      src/rollout/*.cpp src/estimators/*.cpp src/updaters/*.cpp src/methods/*.cpp src/registry/*.cpp)
+file(GLOB PGBENCH_IO_SOURCES CONFIGURE_DEPENDS src/experiment/*.cpp src/io/*.cpp)
 file(GLOB PGBENCH_CORE_SOURCES CONFIGURE_DEPENDS
-     src/experiment/*.cpp src/io/*.cpp src/sweep/*.cpp src/report/*.cpp src/compare/*.cpp src/cli/*.cpp)
+     src/sweep/*.cpp src/report/*.cpp src/compare/*.cpp src/cli/*.cpp)
 add_library(pgbench_model STATIC ${PGBENCH_MODEL_SOURCES})
 target_include_directories(pgbench_model PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(pgbench_model PRIVATE ${PGBENCH_WARNINGS})
 target_link_libraries(pgbench_model PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(pgbench_model PUBLIC PGBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_library(pgbench_io STATIC ${PGBENCH_IO_SOURCES})
+add_dependencies(pgbench_io pgbench_git_commit)
+target_compile_options(pgbench_io PRIVATE ${PGBENCH_WARNINGS})
+target_link_libraries(pgbench_io PUBLIC pgbench_model)
 add_library(pgbench_core STATIC ${PGBENCH_CORE_SOURCES})
 add_dependencies(pgbench_core pgbench_git_commit)
 target_compile_options(pgbench_core PRIVATE ${PGBENCH_WARNINGS})
-target_link_libraries(pgbench_core PUBLIC pgbench_model CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(pgbench_core PUBLIC pgbench_io CLI11::CLI11 spdlog::spdlog)
 
 add_executable(pgbench src/main.cpp)
 target_compile_options(pgbench PRIVATE ${PGBENCH_WARNINGS})
@@ -164,12 +170,13 @@ if(PGBENCH_BUILD_TESTS AND BUILD_TESTING)
   add_subdirectory(tests)
 endif()
 
-# libFuzzer targets for the config loader (clang only): cmake --preset fuzz; see docs/cli.md.
+# libFuzzer targets for the config loader and the file readers (clang only): cmake --preset
+# fuzz; see docs/cli.md.
 if(PGBENCH_FUZZ)
-  foreach(target fuzz_preset fuzz_set)
+  foreach(target fuzz_preset fuzz_set fuzz_result fuzz_job fuzz_index fuzz_optimum fuzz_paper)
     add_executable(${target} fuzz/${target}.cpp)
     target_compile_options(${target} PRIVATE ${PGBENCH_WARNINGS} -fsanitize=fuzzer)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
-    target_link_libraries(${target} PRIVATE pgbench_model)
+    target_link_libraries(${target} PRIVATE pgbench_io)
   endforeach()
 endif()

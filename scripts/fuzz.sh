@@ -1,13 +1,18 @@
 #!/usr/bin/env bash
-# Runs the libFuzzer targets of the config loader for SECONDS each (default 30), seeded with
-# the presets and fuzz/corpus; the learned corpus is kept in build/fuzz/corpus-*. Exit non-zero
-# when a target finds a crash, a leak or a sanitizer report. Build first:
+# Runs the libFuzzer targets for SECONDS each (default 30): the config loader and the --set
+# parser, seeded with the presets and fuzz/corpus, and the readers of the files pgbench reads
+# back (results, job files, sweep indexes, optimum results, the paper's numbers), seeded with the
+# golden files, docs/paper-numbers.json and the files a short run of PGBENCH (default
+# build/ci/pgbench) writes. The learned corpus is kept in build/fuzz/corpus-*. Exit non-zero when
+# a target finds a crash, a leak or a sanitizer report. Build first:
 #   cmake --preset fuzz && cmake --build --preset fuzz -j2
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-30}
+pgbench=${2:-build/ci/pgbench}
 dir=build/fuzz
-for target in fuzz_preset fuzz_set; do
+readers=(fuzz_result fuzz_job fuzz_index fuzz_optimum fuzz_paper)
+for target in fuzz_preset fuzz_set "${readers[@]}"; do
   [[ -x $dir/$target ]] || { echo "fuzz.sh: $dir/$target is not built (cmake --preset fuzz && cmake --build --preset fuzz)" >&2; exit 2; }
 done
 mkdir -p "$dir/corpus-preset" "$dir/corpus-set" "$dir/seeds-preset"
@@ -35,4 +40,28 @@ run() {
 }
 run fuzz_preset "$dir/corpus-preset" "$dir/seeds-preset"
 run fuzz_set "$dir/corpus-set" fuzz/corpus/set
+# the readers' seeds: what pgbench writes (a sweep with its job files, a train result, an
+# optimum of the LQR and of the cart-pole) and the golden results
+seeds=$dir/seeds-files
+rm -rf "$seeds"
+mkdir -p "$seeds"/{result,job,index,optimum,paper}
+if [[ -x $pgbench ]]; then
+  # the job files: presets/quick.json with 2 repeats of 100 episodes (fuzz/fuzz_job.cpp's config)
+  "$pgbench" -q sweep --preset presets/quick.json --seeds 2 --episodes 100 -o "$seeds/sweep" --threads 2
+  cp "$seeds"/sweep/jobs/run/*.json "$seeds/job/"
+  cp "$seeds/sweep/run.json" "$seeds/result/"
+  cp "$seeds/sweep/index.json" "$seeds/index/"
+  "$pgbench" -q train --preset presets/lqr/dean.json --method ars-v2 --seeds 2 --episodes 200 -o "$seeds/result/ars.json"
+  "$pgbench" -q optimum --preset presets/lqr/dean.json -o "$seeds/optimum/lqr.json"
+  "$pgbench" -q optimum --preset presets/quick.json --repeats 2 --restarts 1 --evaluations 40 -o "$seeds/optimum/cartpole.json"
+else
+  echo "fuzz.sh: $pgbench is not built; the readers are seeded with the golden files alone" >&2
+fi
+cp tests/golden/ci-sweep/index.json "$seeds/index/golden.json"
+for f in tests/golden/ci-sweep/*.json; do [[ $(basename "$f") == index.json ]] || cp "$f" "$seeds/result/"; done
+cp docs/paper-numbers.json "$seeds/paper/"
+for kind in result job index optimum paper; do
+  mkdir -p "$dir/corpus-$kind"
+  run "fuzz_$kind" "$dir/corpus-$kind" "$seeds/$kind"
+done
 exit $status

@@ -114,6 +114,9 @@ int main(int argc, char** argv) {
     sub.footer(footer);
     // one bound for every command's thread count (0: all cores)
     if (auto* threads = sub.get_option_no_throw("--threads")) threads->check(CLI::Range(0, 1024));
+    // one check for every real-valued flag: a finite number (nan, inf and 1e999 are refused)
+    for (CLI::Option* opt : sub.get_options())
+      if (opt->get_type_name().find("FLOAT") != std::string::npos) opt->check(cli::finite_number());
   }
 
   // `pgbench completion bash`: the completion script, generated from the definition above
@@ -172,6 +175,9 @@ int main(int argc, char** argv) {
   } catch (const OutputError& e) {
     spdlog::error("{}", e.what());
     return kExitCantCreate;
+  } catch (const FolderBusy& e) {
+    spdlog::error("{}", e.what());
+    return kExitTempFail;
   } catch (const Interrupted& e) {
     spdlog::warn("{}", e.what());
     return kExitInterrupted;

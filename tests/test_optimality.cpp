@@ -4,7 +4,10 @@
 #include <cmath>
 #include <fstream>
 
+#include "config/load.hpp"
 #include "core/error.hpp"
+#include "io/context.hpp"
+#include "registry/registry.hpp"
 #include "report/optimality.hpp"
 #include "test_support.hpp"
 
@@ -13,31 +16,50 @@ using namespace pgbench::report;
 using pgbench::testing::fresh_temp_dir;
 
 namespace {
-Json task_config(std::uint64_t seed) {
-  return Json{{"plant", {{"name", "cartpole"}, {"noise_level", 0.0}}},
-              {"init", {{"kind", "random_stabilising"}}},
-              {"protocol", {{"seed", seed}, {"test_episodes", 50}, {"test_steps", 500}, {"repeats", 2}}}};
+// the whole resolved config of a task, as result and optimum files echo it
+Json task_config(std::uint64_t seed, double noise = 0.0) {
+  Config c;
+  apply_json(Json{{"plant", {{"name", "cartpole"}, {"noise_level", noise}}},
+                  {"init", {{"kind", "random_stabilising"}}},
+                  {"protocol", {{"seed", seed}, {"test_episodes", 50}, {"test_steps", 500}, {"repeats", 2}}}},
+             c, "test");
+  resolve(c);
+  validate(c);
+  return to_json(c);
 }
 Experiment experiment(const Json& config, const std::vector<double>& finals) {
   Experiment x;
   x.name = "x";
-  Json runs = Json::array();
-  for (std::size_t k = 0; k < finals.size(); ++k)
-    runs.push_back({{"repeat", k}, {"curve", {{"episode", {0, 100}}, {"cost", {-250.0, finals[k]}}}}});
-  x.result = {{"config", config}, {"runs", runs}};
+  x.file.doc = {{"config", config}};
+  for (std::size_t k = 0; k < finals.size(); ++k) {
+    ResultRun r;
+    r.run.repeat = static_cast<int>(k);
+    r.run.eval_episodes = {0, 100};
+    r.run.eval_costs = {-250.0, finals[k]};
+    x.file.runs.push_back(r);
+  }
   return x;
+}
+Json optimum_file(const Json& config, const std::vector<double>& costs) {
+  Json per = Json::array();
+  for (std::size_t r = 0; r < costs.size(); ++r)
+    per.push_back({{"repeat", r},
+                   {"gains", {1.0, 2.0, 3.0, 4.0}},
+                   {"cost", costs[r]},
+                   {"restart_cost_std", 0.0},
+                   {"runs", Json::array()}});
+  return Json{{"context", context_json(RunContext{})},
+              {"config", config},
+              {"exact", false},
+              {"budget", {{"restarts", 2}, {"evaluations_per_restart", 5000}, {"sigma0", 0.5}, {"lqr_start", true}}},
+              {"repeats", per},
+              {"mean_cost", -45.0}};
 }
 }  // namespace
 
 TEST_CASE("optimality: gaps against an optimum file are (J_best - J_final) / |J_best|, per repeat", "[optimality]") {
   const auto d = fresh_temp_dir("optimality");
-  {
-    Json o{{"config", task_config(1)},
-           {"exact", false},
-           {"budget", {{"restarts", 2}, {"evaluations_per_restart", 5000}}},
-           {"repeats", {{{"repeat", 0}, {"cost", -40.0}}, {{"repeat", 1}, {"cost", -50.0}}}}};
-    std::ofstream(d / "opt.json") << o.dump();
-  }
+  { std::ofstream(d / "opt.json") << optimum_file(task_config(1), {-40.0, -50.0}).dump(); }
   const auto optima = load_optima(std::vector<std::string>{(d / "opt.json").string()});
   REQUIRE(optima.size() == 1);
   CHECK(optima[0].costs == std::vector<double>{-40.0, -50.0});
@@ -51,9 +73,7 @@ TEST_CASE("optimality: gaps against an optimum file are (J_best - J_final) / |J_
   CHECK(g->source == "opt.json");
   // another root seed is another test set: no gap, rather than a wrong one
   CHECK_FALSE(repeat_gaps(experiment(task_config(2), {-60.0, -50.0}), optima));
-  Json noisy = task_config(1);
-  noisy["plant"]["noise_level"] = 0.05;
-  CHECK_FALSE(repeat_gaps(experiment(noisy, {-60.0, -50.0}), optima));
+  CHECK_FALSE(repeat_gaps(experiment(task_config(1, 0.05), {-60.0, -50.0}), optima));
   // more repeats than the optimum has test sets
   CHECK_FALSE(repeat_gaps(experiment(task_config(1), {-60.0, -50.0, -45.0}), optima));
   std::filesystem::remove_all(d);
@@ -61,8 +81,8 @@ TEST_CASE("optimality: gaps against an optimum file are (J_best - J_final) / |J_
 
 TEST_CASE("optimality: a plant with a closed form carries its exact gaps in the results", "[optimality]") {
   Experiment x = experiment(task_config(1), {-12.0, -13.0});
-  x.result["runs"][0]["optimality_gap"] = 0.25;
-  x.result["runs"][1]["optimality_gap"] = nullptr;  // a run whose gains ran off
+  x.file.runs[0].optimality_gap = 0.25;
+  x.file.runs[1].optimality_gap = NAN;  // a run whose gains ran off (null in the file)
   const auto g = repeat_gaps(x, {});
   REQUIRE(g);
   CHECK(g->source == "exact J(K)");
@@ -73,9 +93,29 @@ TEST_CASE("optimality: a plant with a closed form carries its exact gaps in the 
   CHECK(gap_text(2.6e63) == "2.6e+63");
 }
 
-TEST_CASE("optimality: a file that is not an optimum result is refused", "[optimality]") {
+TEST_CASE("optimality: a file that is not an optimum result is refused with exit 65, naming the pointer",
+          "[optimality]") {
   const auto d = fresh_temp_dir("optimality-bad");
-  std::ofstream(d / "x.json") << R"({"runs": []})";
-  CHECK_THROWS_AS(load_optima(std::vector<std::string>{(d / "x.json").string()}), InputError);
+  const auto refused = [&](const Json& doc, const std::string& what) {
+    std::ofstream(d / "x.json") << doc.dump();
+    INFO(doc.dump().substr(0, 300));
+    CHECK_THROWS_WITH(load_optima(std::vector<std::string>{(d / "x.json").string()}), Catch::Contains(what));
+    CHECK_THROWS_AS(load_optima(std::vector<std::string>{(d / "x.json").string()}), ConfigError);
+  };
+  refused(Json{{"runs", Json::array()}}, "not a result of pgbench optimum");
+  Json o = optimum_file(task_config(1), {-40.0, -50.0});
+  Json x = o;
+  x["repeats"].erase(1);
+  refused(x, "/repeats: expected an array of 2");
+  x = o;
+  x["repeats"][0]["gains"] = {1.0};
+  refused(x, "/repeats/0/gains: expected an array of 4");
+  x = o;
+  x["repeats"][1]["cost"] = "cheap";
+  refused(x, "/repeats/1/cost: expected a number");
+  x = o;
+  x["config"].erase("protocol");
+  refused(x, "/config/protocol/");
+  CHECK_THROWS_AS(load_optima(std::vector<std::string>{(d / "missing.json").string()}), InputError);
   std::filesystem::remove_all(d);
 }

@@ -12,6 +12,7 @@
 #include "config/load.hpp"
 #include "core/error.hpp"
 #include "core/input.hpp"
+#include "io/result_file.hpp"
 
 namespace pgbench::cli {
 namespace {
@@ -80,30 +81,18 @@ Config build_config(const ConfigOptions& o, const std::function<void(Config&)>& 
 }
 
 LearnedController read_learned(const std::string& file, int repeat) {
-  const Json j = read_json_file(file);
-  if (!j.is_object() || !j.contains("config") || !j.contains("runs") || !j.at("runs").is_array())
-    throw ConfigError(file + ": not a train result (no config and runs)");
-  const Json& runs = j.at("runs");
-  if (repeat < 0 || static_cast<std::size_t>(repeat) >= runs.size())
+  const ResultFile r = read_result_file(file);
+  if (repeat < 0 || static_cast<std::size_t>(repeat) >= r.runs.size())
     throw ConfigError(file + ": --repeat " + std::to_string(repeat) + ": the result has " +
-                      std::to_string(runs.size()) + " repeats (0 .. " + std::to_string(runs.size()) + " - 1)");
-  const Json& run = runs.at(static_cast<std::size_t>(repeat));
-  const auto numbers = [&](const Json& v, const std::string& what) {
-    if (!v.is_array()) throw ConfigError(file + ": runs/" + std::to_string(repeat) + "/" + what + " is not an array");
-    Vec out(static_cast<Eigen::Index>(v.size()));
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      if (!v[i].is_number())
-        throw ConfigError(file + ": runs/" + std::to_string(repeat) + "/" + what +
-                          " has a non-finite entry (the run diverged)");
-      out[static_cast<Eigen::Index>(i)] = v[i].get<double>();
-    }
-    return out;
-  };
+                      std::to_string(r.runs.size()) + " repeats (0 .. " + std::to_string(r.runs.size() - 1) + ")");
+  const RunResult& run = r.runs[static_cast<std::size_t>(repeat)].run;
   LearnedController c;
   c.repeat = repeat;
-  c.config = j.at("config");
-  c.gains = numbers(run.at("final").at("gains"), "final/gains");
-  if (run.contains("final_offset")) c.offset = numbers(run.at("final_offset"), "final_offset");
+  c.config = r.doc.at("config");
+  c.gains = r.layout.gains_of(run.final_params);
+  c.offset = run.final_offset;
+  if (!c.gains.allFinite() || !c.offset.allFinite())
+    throw ConfigError(file + ": /runs/" + std::to_string(repeat) + "/final: a non-finite value (the run diverged)");
   return c;
 }
 
@@ -138,6 +127,10 @@ Vec controller_gains(const ControllerOptions& o, const std::optional<LearnedCont
   if (static_cast<std::size_t>(gains.size()) != layout.gains())
     throw ConfigError("--from " + o.from + ": " + std::to_string(gains.size()) + " gains, while plant " + plant +
                       " has " + std::to_string(layout.gains()));
+  if (learned && learned->offset.size() > 0 && static_cast<std::size_t>(learned->offset.size()) != layout.action_dim)
+    throw ConfigError("--from " + o.from + ": " + std::to_string(learned->offset.size()) +
+                      " offset values, while plant " + plant + " has " + std::to_string(layout.action_dim) +
+                      " actions");
   return gains;
 }
 
@@ -207,6 +200,22 @@ std::vector<State> read_starts_csv(const std::string& path, const PlantSpec& spe
   }
   if (starts.empty()) throw ConfigError(path + ": no start states");
   return starts;
+}
+
+CLI::Validator finite_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double x = 0.0;
+        const char* b = text.data();
+        const char* e = b + text.size();
+        if (b < e && *b == '+') ++b;
+        const auto res = std::from_chars(b, e, x);
+        if (res.ec == std::errc::result_out_of_range) return "\"" + text + "\" is out of range for a number";
+        if (res.ec != std::errc() || res.ptr != e) return "";  // not a number: CLI11's conversion says so
+        if (!std::isfinite(x)) return "\"" + text + "\" is not a finite number";
+        return "";
+      },
+      "", "finite");
 }
 
 void set_argv(int argc, char** argv) { g_argv.assign(argv, argv + argc); }

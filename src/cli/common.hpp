@@ -73,6 +73,10 @@ Vec controller_gains(const ControllerOptions& o, const std::optional<LearnedCont
 std::optional<LearnedController> learned_controller(const CLI::App& sub, const std::string& command,
                                                     const std::string& from, int repeat, ConfigOptions& config);
 
+// A CLI11 check that a real-valued flag's text is a finite number ("nan", "inf", "1e999" are
+// refused: one line, exit 2).
+CLI::Validator finite_number();
+
 void set_argv(int argc, char** argv);
 RunContext make_context(int threads);
 

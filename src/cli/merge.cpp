@@ -7,6 +7,7 @@
 #include "cli/common.hpp"
 #include "cli/progress.hpp"
 #include "core/error.hpp"
+#include "io/folder.hpp"
 #include "runner/thread_pool.hpp"
 #include "sweep/sweep.hpp"
 
@@ -38,14 +39,26 @@ void run_merge(const MergeOptions& o) {
   }
   const fs::path out_dir = o.output.empty() ? dirs.front() : fs::path(o.output);
   std::error_code ec;
+  const bool created = !fs::exists(out_dir, ec);
   fs::create_directories(out_dir, ec);
   if (ec || !fs::is_directory(out_dir)) throw OutputError("cannot create the output folder " + out_dir.string());
-  double job_seconds = 0.0;
-  LogObserver log;
-  const auto out = gather_sweep(m, dirs, &job_seconds, o.threads > 0 ? o.threads : hardware_threads(), &log);
-  RunContext ctx = make_context(1);
-  ctx.wall_time_s = job_seconds;  // the sum of the jobs' wall times
-  write_sweep_outputs(out_dir, m, out, ctx);
+  try {
+    const FolderLock lock(out_dir, FolderLock::Mode::kExclusive, "merge");
+    FolderFiles(out_dir).check_writable(sweep_output_names(m), "merge");
+    double job_seconds = 0.0;
+    LogObserver log;
+    const auto out = gather_sweep(m, dirs, &job_seconds, o.threads > 0 ? o.threads : hardware_threads(), &log);
+    RunContext ctx = make_context(1);
+    ctx.wall_time_s = job_seconds;  // the sum of the jobs' wall times
+    write_sweep_outputs(out_dir, m, out, ctx, "merge");
+  } catch (...) {
+    // a folder this merge created holds nothing of use when it fails: only its lock
+    if (created) {
+      fs::remove(out_dir / kFolderLockName, ec);
+      fs::remove(out_dir, ec);
+    }
+    throw;
+  }
   spdlog::info(
       "merge: sweep {}: {} experiments from {} folder(s); wrote {} result files, index.json, summary.md "
       "and summary.csv to {}",

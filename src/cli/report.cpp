@@ -8,16 +8,72 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <memory>
 
 #include "cli/common.hpp"
 #include "core/error.hpp"
+#include "core/input.hpp"
+#include "io/folder.hpp"
+#include "io/jobfile.hpp"
 #include "report/beyond.hpp"
 
 extern char** environ;
 
 namespace pgbench::cli {
 namespace {
+namespace fs = std::filesystem;
+
+// The path of `p` inside `dir`, relative to it, or "" when it is outside.
+std::string inside(const fs::path& dir, const fs::path& p) {
+  std::error_code ec;
+  const fs::path rel = fs::weakly_canonical(p, ec).lexically_relative(fs::weakly_canonical(dir, ec));
+  if (ec || rel.empty() || *rel.begin() == "..") return "";
+  return rel.string();
+}
+
+// The hashes of the regular files below `dir` (relative to `base`).
+std::map<std::string, std::string> snapshot(const fs::path& base, const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (it->is_regular_file(ec)) {
+      std::string text;
+      try {
+        text = read_input_file(it->path().string());
+      } catch (const std::exception&) {
+      }
+      out[it->path().lexically_relative(base).string()] = hex64(fnv1a64(text));
+    }
+  return out;
+}
+
+// Runs the report `write` with the sweep folder locked (no sweep or merge writes it meanwhile):
+// a report.md inside the folder may replace only pgbench's own, and what the report writes
+// there (its Markdown and figures) is listed in the folder's manifest.
+int in_results_folder(const std::string& results, const std::string& output, const std::string& figures,
+                      const std::function<int()>& write) {
+  const fs::path dir(results);
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return write();  // the reader names the problem
+  const FolderLock lock(dir, FolderLock::Mode::kExclusive, "report");
+  FolderFiles folder(dir);
+  const std::string md = inside(dir, output);
+  if (!md.empty()) folder.check_writable({md}, "report");
+  const std::string fig = inside(dir, figures);
+  const auto before = fig.empty() ? std::map<std::string, std::string>{} : snapshot(dir, dir / fig);
+  const int n = write();
+  std::vector<std::string> written;
+  if (!md.empty()) written.push_back(md);
+  if (!fig.empty())
+    for (const auto& [rel, hash] : snapshot(dir, dir / fig)) {
+      const auto it = before.find(rel);
+      if (it == before.end() || it->second != hash || folder.ours(rel)) written.push_back(rel);
+    }
+  folder.record(written);
+  return n;
+}
 
 // gnuplot SCRIPT, without a shell (the path needs no quoting), its stderr discarded; true when
 // it ran and exited with 0
@@ -89,7 +145,8 @@ void setup_report(CLI::App& sub) {
       b.figure_prefix = *prefix;
       if (!levels->empty()) b.levels = *levels;
       b.optima = *optima;
-      const int figures = write_beyond_report(b);
+      const int figures =
+          in_results_folder(o->results_dir, b.output, b.figures_dir, [&] { return write_beyond_report(b); });
       spdlog::info("report: wrote {} with {} figure{} in {}", b.output, figures, figures == 1 ? "" : "s",
                    b.figures_dir);
       return;
@@ -99,7 +156,7 @@ void setup_report(CLI::App& sub) {
     if (!sub.count("--output")) o->output = (dir / "report.md").string();
     o->optima = *optima;
     o->levels = *levels;
-    const int figures = write_report(*o);
+    const int figures = in_results_folder(o->results_dir, o->output, o->figures_dir, [&] { return write_report(*o); });
     spdlog::info("report: wrote {} with {} figure{} in {}", o->output, figures, figures == 1 ? "" : "s",
                  o->figures_dir);
   });

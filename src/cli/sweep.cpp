@@ -15,6 +15,7 @@
 #include "cli/common.hpp"
 #include "cli/progress.hpp"
 #include "core/error.hpp"
+#include "io/folder.hpp"
 #include "io/jobfile.hpp"
 #include "rollout/rollout.hpp"
 #include "runner/signals.hpp"
@@ -162,6 +163,9 @@ void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir)) throw OutputError("cannot create the output folder " + o.output);
+  // one writer per folder: the whole list writes results (exclusive); shards and single jobs
+  // write only their own job files, so several may run at once (shared)
+  const FolderLock lock(dir, whole ? FolderLock::Mode::kExclusive : FolderLock::Mode::kShared, "sweep");
   check_writable((dir / "index.json").string());
   // every result file must be writable before hours of work go into it
   if (whole)
@@ -173,8 +177,20 @@ void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
       throw OutputError("sweep: " + o.output + " holds the results of another sweep (" + held + ", definition " +
                         (old->hash.empty() ? std::string("unreadable") : old->hash) +
                         "); choose another -o folder, or add --force to replace that sweep's files");
-    spdlog::warn("sweep: --force: removed {} files of {} from {}", remove_sweep_files(dir, *old, m), held, o.output);
+    if (!whole) throw UsageError("sweep: --force replaces another sweep's results: run the whole sweep, not a shard");
+    std::vector<std::string> left;
+    spdlog::warn("sweep: --force: removed {} files of {} from {}", remove_sweep_files(dir, *old, m, &left), held,
+                 o.output);
+    if (!left.empty()) {
+      std::string list;
+      for (std::size_t i = 0; i < left.size() && i < 20; ++i) list += (i ? ", " : "") + left[i];
+      if (left.size() > 20) list += fmt::format(" and {} more", left.size() - 20);
+      spdlog::warn("sweep: --force: left {} file{} that pgbench did not write or that changed since: {}", left.size(),
+                   left.size() == 1 ? "" : "s", list);
+    }
   }
+  // the results may not overwrite a file that is not pgbench's: refused now, not after the run
+  if (whole) FolderFiles(dir).check_writable(sweep_output_names(m), "sweep");
   LogObserver log;
   write_sweep_manifest(dir, m, &log);
   if (const auto n = remove_stale_temporaries(dir, std::chrono::seconds(60)))
@@ -233,8 +249,8 @@ void setup_sweep(CLI::App& sub) {
                  "if any");
   sub.add_option("--job", o->job, "run one job, by id (experiment/repeat) or index");
   sub.add_flag("--force", o->force,
-               "the output folder may hold another sweep: replace that sweep's files (its results, index and the "
-               "job files of experiments this sweep has not)");
+               "the output folder may hold another sweep: remove that sweep's files (those its manifest lists "
+               "unchanged, and the job files of experiments this sweep has not); nothing else");
   sub.callback([o, &sub] { run_sweep_command(*o, sub); });
 }
 

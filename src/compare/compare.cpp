@@ -10,6 +10,7 @@
 #include "config/load.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "io/sweep_index.hpp"
 
 namespace pgbench {
 namespace {
@@ -27,11 +28,6 @@ std::string escape_token(const std::string& key) {
       t += c;
   }
   return t;
-}
-
-void require_result(const Json& doc, const std::string& source) {
-  if (!doc.is_object() || !doc.contains("config") || !doc.contains("runs") || !doc.at("runs").is_array())
-    throw ConfigError(source + ": not a pgbench result file (expected \"config\" and \"runs\")");
 }
 
 // --- configs ---------------------------------------------------------------------------------
@@ -253,25 +249,21 @@ ResultSet load_results(const std::string& path) {
   std::error_code ec;
   fs::path file(path);
   if (fs::is_directory(file, ec)) file /= "index.json";
-  const Json j = read_json_file(file.string());
-  if (j.is_object() && j.contains("experiments") && j.at("experiments").is_array()) {
+  Json j = read_json_file(file.string());
+  if (looks_like_index(j)) {
     s.sweep = true;
     const fs::path dir = file.parent_path();
-    for (const auto& e : j.at("experiments")) {
-      if (!e.is_object() || !e.contains("name") || !e.contains("file") || !e.at("name").is_string() ||
-          !e.at("file").is_string())
-        throw ConfigError(file.string() + ": /experiments: every entry needs a name and a file");
+    const SweepIndex ix = parse_sweep_index(std::move(j), file.string());
+    for (const auto& e : ix.experiments) {
       ResultDoc d;
-      d.name = e.at("name").get<std::string>();
-      d.source = (dir / e.at("file").get<std::string>()).string();
-      d.doc = read_json_file(d.source);
-      require_result(d.doc, d.source);
+      d.name = e.name;
+      d.source = (dir / e.file).string();
+      d.doc = read_result_file(d.source).doc;
       s.experiments.push_back(std::move(d));
     }
     return s;
   }
-  require_result(j, file.string());
-  s.experiments.push_back({"run", file.string(), j});
+  s.experiments.push_back({"run", file.string(), parse_result(std::move(j), file.string()).doc});
   return s;
 }
 

@@ -6,7 +6,7 @@
 
 namespace pgbench {
 
-// Documented exit codes (docs/cli.md#exit-codes); 65, 66, 70 and 73 follow BSD sysexits.h.
+// Documented exit codes (docs/cli.md#exit-codes); 65, 66, 70, 73 and 75 follow BSD sysexits.h.
 enum ExitCode : int {
   kExitOk = 0,
   kExitFailure = 1,       // the command ran and found a failure (compare: a regression)
@@ -15,6 +15,7 @@ enum ExitCode : int {
   kExitNoInput = 66,      // an input file does not exist or cannot be read
   kExitSoftware = 70,     // internal error: a bug, please report it
   kExitCantCreate = 73,   // an output file or folder cannot be created or written (incl. a full disk)
+  kExitTempFail = 75,     // another pgbench is writing the same folder (its lock is held); try later
   kExitInterrupted = 130  // stopped by SIGINT or SIGTERM; finished work is kept
 };
 
@@ -32,6 +33,12 @@ class InputError : public std::runtime_error {
 
 // An output that cannot be created or written: exit code 73.
 class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Another process holds the output folder's lock: exit code 75 (EX_TEMPFAIL).
+class FolderBusy : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

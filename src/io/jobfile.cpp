@@ -6,22 +6,14 @@
 #include "config/load.hpp"
 #include "core/error.hpp"
 #include "core/input.hpp"
+#include "io/checked_json.hpp"
+#include "io/result_file.hpp"
+#include "registry/registry.hpp"
 
 namespace pgbench {
 namespace {
 
 Json exact(double x) { return std::isfinite(x) ? Json(x) : Json(format_double(x)); }
-
-double exact_value(const Json& v, const char* what) {
-  if (v.is_number()) return v.get<double>();
-  if (v.is_string()) {
-    const auto& s = v.get_ref<const std::string&>();
-    if (s == "nan") return std::numeric_limits<double>::quiet_NaN();
-    if (s == "inf") return std::numeric_limits<double>::infinity();
-    if (s == "-inf") return -std::numeric_limits<double>::infinity();
-  }
-  throw ConfigError(std::string(what) + ": expected a number, \"nan\", \"inf\" or \"-inf\"");
-}
 
 Json exact_array(const Vec& v) {
   Json a = Json::array();
@@ -29,10 +21,11 @@ Json exact_array(const Vec& v) {
   return a;
 }
 
-Vec vec_from(const Json& a, const char* what) {
-  if (!a.is_array() || a.empty()) throw ConfigError(std::string(what) + ": expected an array of numbers");
-  Vec v(static_cast<Eigen::Index>(a.size()));
-  for (std::size_t i = 0; i < a.size(); ++i) v(static_cast<Eigen::Index>(i)) = exact_value(a[i], what);
+Vec vec_from(const JsonIn& a) {
+  const std::size_t n = a.array();
+  if (n == 0) a.fail("expected a non-empty array of numbers");
+  Vec v(static_cast<Eigen::Index>(n));
+  for (std::size_t i = 0; i < n; ++i) v(static_cast<Eigen::Index>(i)) = a[i].exact_number();
   return v;
 }
 
@@ -76,28 +69,25 @@ Json run_to_json(const RunResult& r) {
   return j;
 }
 
-RunResult run_from_json(const Json& j) {
-  try {
-    RunResult r;
-    r.repeat = j.at("repeat").get<int>();
-    r.seed = j.at("seed").get<std::uint64_t>();
-    r.initial_params = vec_from(j.at("initial"), "initial");
-    r.final_params = vec_from(j.at("final"), "final");
-    if (j.contains("final_offset")) r.final_offset = vec_from(j.at("final_offset"), "final_offset");
-    r.diverged = j.at("diverged").get<bool>();
-    r.diverged_at_episode = j.at("diverged_at_episode").get<int>();
-    r.updates = j.at("updates").get<int>();
-    r.episodes_used = j.at("episodes_used").get<int>();
-    r.eval_episodes = j.at("eval_episodes").get<std::vector<int>>();
-    const Json& costs = j.at("eval_costs");
-    if (!costs.is_array()) throw ConfigError("eval_costs: expected an array");
-    for (const auto& c : costs) r.eval_costs.push_back(exact_value(c, "eval_costs"));
-    if (r.eval_costs.size() != r.eval_episodes.size())
-      throw ConfigError("eval_costs and eval_episodes differ in length");
-    return r;
-  } catch (const Json::exception& e) {
-    throw ConfigError(std::string("malformed run: ") + e.what());
-  }
+RunResult run_from_json(const JsonIn& j) {
+  j.object({"repeat", "seed", "initial", "final", "final_offset", "diverged", "diverged_at_episode", "updates",
+            "episodes_used", "eval_episodes", "eval_costs"});
+  RunResult r;
+  r.repeat = j.at("repeat").int_in(0, std::numeric_limits<int>::max());
+  r.seed = j.at("seed").uint64();
+  r.initial_params = vec_from(j.at("initial"));
+  r.final_params = vec_from(j.at("final"));
+  if (const auto o = j.find("final_offset")) r.final_offset = vec_from(*o);
+  r.diverged = j.at("diverged").boolean();
+  r.diverged_at_episode = j.at("diverged_at_episode").int_in(-1, std::numeric_limits<int>::max());
+  r.updates = j.at("updates").int_in(0, std::numeric_limits<int>::max());
+  r.episodes_used = j.at("episodes_used").int_in(0, std::numeric_limits<int>::max());
+  const std::size_t n = j.at("eval_episodes").array();
+  for (std::size_t i = 0; i < n; ++i)
+    r.eval_episodes.push_back(j.at("eval_episodes")[i].int_in(0, std::numeric_limits<int>::max()));
+  j.at("eval_costs").array(n);
+  for (std::size_t i = 0; i < n; ++i) r.eval_costs.push_back(j.at("eval_costs")[i].exact_number());
+  return r;
 }
 
 std::string job_file_text(const JobRecord& job, const RunContext& ctx) {
@@ -128,31 +118,57 @@ std::optional<JobRecord> read_job_file(const std::filesystem::path& path, std::s
     why = e.what();
     return std::nullopt;
   }
+  return parse_job_text(text, path.string(), why);
+}
+
+std::optional<JobRecord> parse_job_text(const std::string& text, const std::string& source, std::string& why) {
   const Json j = Json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) {
     why = "not valid JSON (a truncated or corrupt file)";
     return std::nullopt;
   }
   try {
-    if (j.value("format", "") != kJobFormat) {
+    const JsonIn root(j, source);
+    if (const auto f = root.find("format"); !f || !f->json().is_string() || f->json() != kJobFormat) {
       why = "format is not " + std::string(kJobFormat);
       return std::nullopt;
     }
+    root.object({"format", "id", "experiment", "repeat", "config_hash", "sweep_hash", "context", "run"});
     JobRecord r;
-    r.id = j.at("id").get<std::string>();
-    r.experiment = j.at("experiment").get<std::string>();
-    r.repeat = j.at("repeat").get<int>();
-    r.config_hash = j.at("config_hash").get<std::string>();
-    r.sweep_hash = j.at("sweep_hash").get<std::string>();
-    r.wall_time_s = j.at("context").value("wall_time_s", 0.0);
-    r.git_commit = j.at("context").value("git_commit", "");
-    r.run = run_from_json(j.at("run"));
-    if (r.run.repeat != r.repeat) throw ConfigError("run.repeat differs from repeat");
+    r.id = root.at("id").string();
+    r.experiment = root.at("experiment").string();
+    r.repeat = root.at("repeat").int_in(0, std::numeric_limits<int>::max());
+    r.config_hash = root.at("config_hash").string();
+    r.sweep_hash = root.at("sweep_hash").string();
+    const JsonIn ctx = root.at("context");
+    ctx.object(
+        {"pgbench_version", "git_commit", "compiler", "build_type", "date", "host", "threads", "argv", "wall_time_s"});
+    if (const auto w = ctx.find("wall_time_s")) r.wall_time_s = w->number();
+    if (const auto g = ctx.find("git_commit")) r.git_commit = g->string();
+    r.run = run_from_json(root.at("run"));
+    if (r.run.repeat != r.repeat) root.at("run").at("repeat").fail("differs from /repeat");
     return r;
-  } catch (const std::exception& e) {
+  } catch (const ConfigError& e) {
     why = std::string("incomplete job file: ") + e.what();
     return std::nullopt;
   }
+}
+
+std::optional<JobRecord> read_job_for(const std::filesystem::path& path, const Config& cfg, std::string& why) {
+  auto rec = read_job_file(path, why);
+  if (!rec) return std::nullopt;
+  try {
+    const Json dummy;
+    const std::string source = path.string();
+    const auto plant = make_plant(cfg);
+    check_run(rec->run, cfg, param_layout(cfg, *plant), JsonIn(dummy, source, "/run"));
+  } catch (const ConfigError& e) {
+    std::string what = e.what();
+    if (what.rfind(path.string() + ": ", 0) == 0) what = what.substr(path.string().size() + 2);  // named already
+    why = "does not fit its config: " + what;
+    return std::nullopt;
+  }
+  return rec;
 }
 
 bool is_temporary_name(const std::string& filename) {

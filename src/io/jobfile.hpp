@@ -45,10 +45,18 @@ std::string job_file_text(const JobRecord& job, const RunContext& ctx);
 // Reads a job file back; nullopt with the reason in `why` when it is missing, unreadable,
 // not JSON, of another format or incomplete.
 std::optional<JobRecord> read_job_file(const std::filesystem::path& path, std::string& why);
+// The same for a job file's text (`source` names it in `why`).
+std::optional<JobRecord> parse_job_text(const std::string& text, const std::string& source, std::string& why);
 
-// The run of a job as exact JSON and back (throws ConfigError on a malformed value).
+// The same, and the run checked against the config it ran (io/result_file.hpp's check_run:
+// parameter sizes, offset, evaluation points, seed, status): a job file whose hash matches but
+// whose run was edited is not a finished job.
+std::optional<JobRecord> read_job_for(const std::filesystem::path& path, const Config& cfg, std::string& why);
+
+// The run of a job as exact JSON and back (throws ConfigError naming the pointer).
 Json run_to_json(const RunResult& r);
-RunResult run_from_json(const Json& j);
+class JsonIn;
+RunResult run_from_json(const JsonIn& j);
 
 // True for the name of a temporary file of write_output ("<name>.tmp.<pid>.<n>").
 bool is_temporary_name(const std::string& filename);

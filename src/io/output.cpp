@@ -26,6 +26,15 @@ void check_writable(const std::string& path) {
     throw OutputError("cannot write " + path + ": no such directory " + dir.string());
   if (std::filesystem::is_directory(p, ec)) throw OutputError("cannot write " + path + ": it is a directory");
   if (access(dir.c_str(), W_OK) != 0) throw OutputError("cannot write " + path + ": directory not writable");
+  // a device or pipe is written as it is; a regular file through a temporary beside it: make
+  // (and remove) one now, so that a file system that refuses it (/proc, a name too long, no
+  // space for an inode) fails before the work, not after
+  if (std::filesystem::exists(p, ec) && !std::filesystem::is_regular_file(p, ec)) return;
+  const std::string probe = path + ".tmp." + std::to_string(::getpid()) + ".999999";
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) throw OutputError("cannot write " + path + ": " + std::strerror(errno));
+  ::close(fd);
+  ::unlink(probe.c_str());
 }
 
 namespace {

@@ -2,6 +2,7 @@
 
 #include "config/load.hpp"
 #include "experiment/optimum.hpp"
+#include "io/result_file.hpp"
 #include "registry/registry.hpp"
 #include "stats/aggregate.hpp"
 
@@ -44,6 +45,7 @@ Json curve_json(const std::vector<CurvePoint>& curve) {
 
 Json train_result_json(const Config& cfg, const TrainOutput& out, const RunContext& ctx) {
   Json j;
+  j["format"] = kResultFormat;
   j["context"] = context_json(ctx);
   j["config"] = to_json(cfg);
   const auto plant = make_plant(cfg);

@@ -35,14 +35,14 @@ struct Row {
 Row make_row(const Experiment& x, bool tuning) {
   Row r;
   r.x = &x;
-  r.config = x.result.at("config");
+  r.config = x.file.doc.at("config");
   const std::string& n = x.name;
   if (tuning)
     r.method = n.substr(0, n.rfind('-'));
   else
     r.method = n.size() > 6 && n.ends_with("-noisy") ? n.substr(0, n.size() - 6) : n;
   r.noise = r.config.at("plant").value("noise_level", 0.0);
-  for (const auto& run : x.result.at("runs")) {
+  for (const auto& run : x.file.doc.at("runs")) {
     const auto costs = run.at("curve").at("cost").get<std::vector<double>>();
     r.finals.push_back(costs.back());
     r.bests.push_back(*std::max_element(costs.begin(), costs.end()));
@@ -350,7 +350,7 @@ class Beyond {
     bool exact = false;
     for (const auto& r : rows_) exact = exact || (r.gaps && r.gaps->source == "exact J(K)");
     if (exact) {
-      const Json& s = rows_.front().x->result.at("summary");
+      const Json& s = rows_.front().x->file.doc.at("summary");
       md << "On this plant both are exact: J(K) is the closed-form expected cost of the static gain over the test "
             "horizon, and J_best = "
          << (s.contains("optimum_cost") ? significant(s.at("optimum_cost").get<double>(), 10) : std::string("?"))

@@ -2,37 +2,35 @@
 
 #include <filesystem>
 
-#include "config/load.hpp"
 #include "core/error.hpp"
+#include "io/sweep_index.hpp"
 
 namespace pgbench::report {
 namespace fs = std::filesystem;
 
 Experiments load_experiments(const std::string& dir, Json& index) {
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw InputError("cannot read " + dir + ": not a folder of sweep results");
-  index = read_json_file((fs::path(dir) / "index.json").string());
+  SweepIndex ix = read_sweep_index(dir);
   Experiments ex;
-  for (const auto& e : index.at("experiments")) {
+  for (const auto& e : ix.experiments) {
     Experiment x;
-    x.name = e.at("name").get<std::string>();
-    x.description = e.value("description", "");
-    x.result = read_json_file((fs::path(dir) / e.at("file").get<std::string>()).string());
-    for (const auto& p : x.result.at("curve")) {
-      x.curve.episode.push_back(p.at("episode").get<double>());
-      x.curve.mean.push_back(p.at("mean").get<double>());
-      x.curve.lo.push_back(p.at("ci95").at(0).get<double>());
-      x.curve.hi.push_back(p.at("ci95").at(1).get<double>());
+    x.name = e.name;
+    x.description = e.description;
+    x.file = read_result_file((fs::path(dir) / e.file).string());
+    for (const auto& p : x.file.curve) {
+      x.curve.episode.push_back(p.episode);
+      x.curve.mean.push_back(p.mean);
+      x.curve.lo.push_back(p.ci95.lo);
+      x.curve.hi.push_back(p.ci95.hi);
     }
-    const Json& s = x.result.at("summary");
-    x.initial = s.at("initial").get<double>();
-    x.best = s.at("best").get<double>();
-    x.best_episode = s.at("best_episode").get<int>();
+    x.initial = x.file.summary.curve.initial;
+    x.best = x.file.summary.curve.best;
+    x.best_episode = x.file.summary.curve.best_episode;
     x.final_cost = x.curve.mean.empty() ? 0.0 : x.curve.mean.back();
-    for (const auto& r : x.result.at("runs")) x.diverged += r.at("status") == "diverged" ? 1 : 0;
-    x.repeats = static_cast<int>(x.result.at("runs").size());
+    for (const auto& r : x.file.runs) x.diverged += r.run.diverged ? 1 : 0;
+    x.repeats = static_cast<int>(x.file.runs.size());
     ex[x.name] = std::move(x);
   }
+  index = std::move(ix.doc);
   return ex;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/json.hpp"
+#include "io/result_file.hpp"
 
 namespace pgbench::report {
 
@@ -20,7 +21,7 @@ struct Experiment {
   std::string description;  // the sweep's (index.json); empty when it has none
   // what a legend calls it: the description, else the name
   const std::string& label() const { return description.empty() ? name : description; }
-  Json result;  // the whole result file
+  ResultFile file;  // the whole result file, checked (file.doc: its JSON)
   Curve curve;
   double initial = 0.0, best = 0.0, final_cost = 0.0;
   int best_episode = 0, diverged = 0, repeats = 0;
@@ -47,8 +48,9 @@ inline std::string paper_episodes(const Json& v) { return v.is_null() ? "-" : ep
 // The experiments of a sweep by name.
 using Experiments = std::map<std::string, Experiment>;
 
-// Reads a sweep's output folder: `index` gets its index.json, and every experiment listed there
-// is read from its result file. Throws InputError / ConfigError.
+// Reads a sweep's output folder through the checked readers (io/sweep_index.hpp): `index` gets
+// its index.json, and every experiment listed there is read from its result file. Throws
+// InputError / ConfigError naming the file and the JSON pointer.
 Experiments load_experiments(const std::string& dir, Json& index);
 
 }  // namespace pgbench::report

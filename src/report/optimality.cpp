@@ -3,31 +3,23 @@
 #include <cmath>
 #include <filesystem>
 
-#include "config/load.hpp"
 #include "core/error.hpp"
+#include "io/optimum_file.hpp"
 
 namespace pgbench::report {
 
 std::vector<Optimum> load_optima(const std::vector<std::string>& files) {
   std::vector<Optimum> out;
   for (const auto& f : files) {
-    const Json j = read_json_file(f);
-    if (!j.is_object() || !j.contains("config") || !j.contains("exact"))
-      throw InputError(f + ": not a result of pgbench optimum (no config or exact field)");
+    const OptimumFile file = read_optimum_file(f);
     Optimum o;
     o.file = f;
-    o.config = j.at("config");
-    o.exact = j.at("exact").get<bool>();
-    if (o.exact) {
-      o.costs.assign(static_cast<std::size_t>(o.config.at("protocol").at("repeats").get<int>()),
-                     j.at("optimum").at("cost").get<double>());
-      o.budget = "exact";
-    } else {
-      for (const auto& r : j.at("repeats")) o.costs.push_back(r.at("cost").get<double>());
-      const Json& b = j.at("budget");
-      o.budget = std::to_string(b.at("restarts").get<int>()) + " CMA-ES restarts x " +
-                 episodes_text(b.at("evaluations_per_restart").get<int>()) + " evaluations";
-    }
+    o.config = file.config_doc;
+    o.exact = file.exact;
+    o.costs = file.costs;
+    o.budget = file.exact ? std::string("exact")
+                          : std::to_string(file.restarts) + " CMA-ES restarts x " + episodes_text(file.evaluations) +
+                                " evaluations";
     out.push_back(std::move(o));
   }
   return out;
@@ -46,22 +38,21 @@ bool same_task(const Json& a, const Json& b) {
 }  // namespace
 
 std::optional<Gaps> repeat_gaps(const Experiment& x, const std::vector<Optimum>& optima) {
-  const Json& runs = x.result.at("runs");
-  if (!runs.empty() && runs.front().contains("optimality_gap")) {
+  const auto& runs = x.file.runs;
+  if (!runs.empty() && runs.front().optimality_gap.has_value()) {
     Gaps g{{}, "exact J(K)"};
-    for (const auto& r : runs)
-      g.per_repeat.push_back(r.at("optimality_gap").is_number() ? r.at("optimality_gap").get<double>() : NAN);
+    for (const auto& r : runs) g.per_repeat.push_back(r.optimality_gap.value_or(NAN));
     return g;
   }
-  const Json& cfg = x.result.at("config");
+  const Json& cfg = x.file.doc.at("config");
   for (const auto& o : optima) {
     if (!same_task(cfg, o.config) || o.costs.size() < runs.size()) continue;
     Gaps g{{}, std::filesystem::path(o.file).filename().string()};
     for (const auto& r : runs) {
-      const auto k = r.at("repeat").get<std::size_t>();
+      const auto k = static_cast<std::size_t>(r.run.repeat);
       if (k >= o.costs.size()) return std::nullopt;
       const double opt = o.costs[k];
-      const double final_cost = r.at("curve").at("cost").back().get<double>();
+      const double final_cost = r.run.eval_costs.back();
       g.per_repeat.push_back((opt - final_cost) / std::abs(opt));
     }
     return g;

@@ -15,6 +15,7 @@
 #include "core/error.hpp"
 #include "core/input.hpp"
 #include "io/output.hpp"
+#include "io/paper_file.hpp"
 #include "pgbench/paper_numbers.hpp"
 #include "registry/registry.hpp"
 #include "report/experiments.hpp"
@@ -67,8 +68,8 @@ class Report {
     if (!fs::is_directory(o_.results_dir, ec))
       throw InputError("cannot read " + o_.results_dir + ": not a folder of sweep results");
     if (!o_.notes_file.empty()) notes_ = read_input_file(o_.notes_file);
-    paper_ = o_.paper_file.empty() ? parse_json_text(kPaperNumbersJson, "the compiled-in paper numbers")
-                                   : read_json_file(o_.paper_file);
+    paper_ = o_.paper_file.empty() ? parse_paper_numbers(kPaperNumbersJson, "the compiled-in paper numbers")
+                                   : read_paper_numbers(o_.paper_file);
     ex_ = load_experiments(o_.results_dir, index_);
     optima_ = load_optima(o_.optima);
     // the paper's experiments: its tables' rows, its figures', Figure 2's and the readings'
@@ -114,7 +115,7 @@ class Report {
     if (!index_.at("experiments").empty()) {
       // the protocol of the first experiment in sweep order
       const Json& c =
-          ex_.at(index_.at("experiments").at(0).at("name").get<std::string>()).result.at("config").at("protocol");
+          ex_.at(index_.at("experiments").at(0).at("name").get<std::string>()).file.doc.at("config").at("protocol");
       repeats = c.at("repeats").get<int>();
       episodes = c.at("episodes").get<int>();
     }
@@ -167,7 +168,7 @@ class Report {
     md << "## " << (paper_present_ > 0 ? "The sweep's other experiments" : "Experiments") << "\n\n";
     std::vector<double> levels = o_.levels;
     const bool cartpole = std::all_of(xs.begin(), xs.end(), [](const Experiment* x) {
-      return x->result.at("config").at("plant").at("name") == "cartpole";
+      return x->file.doc.at("config").at("plant").at("name") == "cartpole";
     });
     if (levels.empty() && cartpole) levels = {-120.0, -80.0};
     const bool gaps = !optima_.empty() || std::any_of(xs.begin(), xs.end(), [this](const Experiment* x) {
@@ -179,7 +180,7 @@ class Report {
     for (std::size_t i = 0; i < levels.size(); ++i) md << "---:|";
     md << "---:|---:|---:|---:|" << (gaps ? "---:|" : "") << "\n";
     for (const Experiment* x : xs) {
-      const Json& c = x->result.at("config");
+      const Json& c = x->file.doc.at("config");
       const std::string method = c.at("estimator").at("method").get<std::string>();
       const Json& idx = index_entry(x->name);
       const std::string updater = idx.value("updater", "");
@@ -284,10 +285,10 @@ class Report {
     const Experiment* x = find(kFigure2);
     if (!x) return;
     // the episodes this run learned for (the paper's: 1,500)
-    const std::string learned = episodes_text(x->result.at("config").at("protocol").at("episodes").get<int>());
+    const std::string learned = episodes_text(x->file.doc.at("config").at("protocol").at("episodes").get<int>());
     md << "### Figure 2: an initial controller and one learned by VPG-Rprop in " << learned << " episodes\n\n";
     // the repeat whose initial test cost is nearest the paper's example (-384)
-    const Json& runs = x->result.at("runs");
+    const Json& runs = x->file.doc.at("runs");
     std::size_t pick = 0;
     double dist = 1e300;
     for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -300,7 +301,7 @@ class Report {
     }
     const Json& run = runs[pick];
     Config cfg;
-    apply_json(x->result.at("config"), cfg, "figure2 config");
+    apply_json(x->file.doc.at("config"), cfg, "figure2 config");
     const auto plant = make_plant(cfg);
     auto gains = [](const Json& g) {
       const auto v = g.get<std::vector<double>>();

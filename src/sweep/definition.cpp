@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "core/input.hpp"
 #include "io/jobfile.hpp"
+#include "io/sweep_index.hpp"
 #include "registry/registry.hpp"
 #include "sweep/sweep.hpp"
 
@@ -211,10 +212,9 @@ std::vector<SweepExperiment> expand_sweep(const std::string& sweep_path, const s
 
 void check_experiment_names(const std::vector<SweepExperiment>& experiments) {
   for (const auto& e : experiments)
-    if (e.name.find('/') != std::string::npos || e.name.size() > 200 || e.name == "." || e.name == ".." ||
-        e.name == "jobs" || is_temporary_name(e.name))
-      throw ConfigError("experiment name \"" + e.name +
-                        "\" cannot be a file name (no '/', not \".\", \"..\" or \"jobs\", at most 200 bytes)");
+    if (const std::string why = experiment_name_problem(e.name); !why.empty())
+      throw ConfigError("experiment name \"" + e.name + "\" cannot name its result file " + e.name + ".json: " + why +
+                        " (reserved: " + join_names(reserved_experiment_names(), ", ") + ")");
 }
 
 }  // namespace pgbench

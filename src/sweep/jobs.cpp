@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/input.hpp"
+#include "io/folder.hpp"
 #include "io/jobfile.hpp"
 #include "io/output.hpp"
 #include "pgbench/build_info.hpp"
@@ -73,6 +74,9 @@ void write_sweep_manifest(const fs::path& dir, const SweepManifest& m, Observer*
     }
     if (old == text) return;  // shards of one sweep write the same manifest
     const Json j = Json::parse(old, nullptr, false);
+    if (!j.is_object() || j.value("format", "") != kManifestFormat)
+      throw OutputError("sweep: " + p.string() + " is not a sweep manifest (format " + kManifestFormat +
+                        "); pgbench will not overwrite a file it did not write: move it");
     const std::string old_hash = j.is_object() ? j.value("sweep_hash", "") : "";
     if (old_hash != m.hash && observer)
       observer->warning("sweep: " + p.string() + " held sweep " + (old_hash.empty() ? "(unreadable)" : old_hash) +
@@ -93,25 +97,43 @@ std::optional<SweepManifest> other_sweep_in(const fs::path& dir, const SweepMani
   }
 }
 
-std::size_t remove_sweep_files(const fs::path& dir, const SweepManifest& old, const SweepManifest& m) {
+std::size_t remove_sweep_files(const fs::path& dir, const SweepManifest& old, const SweepManifest& m,
+                               std::vector<std::string>* left) {
   std::set<std::string> keep;
   for (const auto& e : m.experiments) keep.insert(e.name);
   std::size_t removed = 0;
   std::error_code ec;
-  const auto remove = [&](const fs::path& p) {
-    if (fs::is_directory(p, ec)) {
-      const std::uintmax_t n = fs::remove_all(p, ec);
-      if (!ec) removed += static_cast<std::size_t>(n);
-    } else if (fs::remove(p, ec)) {
+  FolderFiles folder(dir);
+  for (const auto& rel : folder.listed()) {
+    if (folder.remove_if_ours(rel))
       ++removed;
+    else if (fs::exists(dir / rel, ec) && left)
+      left->push_back(rel + " (changed since pgbench wrote it)");
+  }
+  for (const auto& e : old.experiments) {
+    if (keep.count(e.name)) continue;
+    const fs::path jobs = dir / "jobs" / e.name;
+    if (!fs::is_directory(jobs, ec)) continue;
+    for (fs::directory_iterator it(jobs, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string name = it->path().filename().string();
+      std::string text;
+      bool job = false;
+      if (it->is_regular_file() && name.size() > 5 && name.compare(name.size() - 5, 5, ".json") == 0 &&
+          name.find_first_not_of("0123456789") == name.size() - 5) {
+        try {
+          text = read_input_file(it->path().string());
+          job = is_job_file_text(text);
+        } catch (const std::exception&) {
+        }
+      }
+      std::error_code e2;
+      if (job && fs::remove(it->path(), e2))
+        ++removed;
+      else if (left)
+        left->push_back((fs::path("jobs") / e.name / name).string());
     }
-  };
-  for (const auto& e : old.experiments)
-    if (!keep.count(e.name)) {
-      remove(dir / (e.name + ".json"));
-      remove(dir / "jobs" / e.name);
-    }
-  for (const char* f : {"index.json", "summary.md", "summary.csv", "curves.csv"}) remove(dir / f);
+    fs::remove(jobs, ec);  // only when empty
+  }
   return removed;
 }
 
@@ -149,8 +171,8 @@ SweepManifest read_sweep_manifest(const fs::path& dir) {
 }
 
 // A job file that is a finished run of `job`, or nullopt with the reason.
-std::optional<JobRecord> valid_job(const fs::path& path, const SweepJob& job, std::string& why) {
-  auto rec = read_job_file(path, why);
+std::optional<JobRecord> valid_job(const fs::path& path, const SweepJob& job, const Config& cfg, std::string& why) {
+  auto rec = read_job_for(path, cfg, why);
   if (!rec) return std::nullopt;
   if (rec->config_hash != job.hash) {
     why = "config hash " + rec->config_hash + ", expected " + job.hash + " (another config)";
@@ -194,15 +216,25 @@ std::vector<SweepJob> pending_jobs(const std::vector<SweepExperiment>& experimen
   for (const auto& job : selected) {
     std::string why;
     const fs::path p = job_file_path(dir, experiments[job.experiment].name, job.repeat);
-    if (const auto rec = valid_job(p, job, why)) {
+    if (const auto rec = valid_job(p, job, experiments[job.experiment].config, why)) {
       if (rec->git_commit != build::kGitCommit) {
         ++other_builds;
         other_commit = rec->git_commit;
       }
       continue;
     }
-    if (fs::exists(p) && observer)
-      observer->warning("sweep: job " + job.id + ": " + p.string() + " is not taken (" + why + "); running it again");
+    if (fs::exists(p)) {
+      std::string text;
+      try {
+        text = read_input_file(p.string());
+      } catch (const std::exception&) {
+      }
+      if (!is_job_file_text(text))
+        throw OutputError("sweep: job " + job.id + ": " + p.string() +
+                          " is not a pgbench job file; pgbench will not overwrite a file it did not write: move it");
+      if (observer)
+        observer->warning("sweep: job " + job.id + ": " + p.string() + " is not taken (" + why + "); running it again");
+    }
     out.push_back(job);
   }
   if (other_builds && observer)

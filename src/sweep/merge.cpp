@@ -22,7 +22,7 @@ std::vector<TrainOutput> gather_sweep(const SweepManifest& m, const std::vector<
     for (const auto& d : dirs) {
       std::string why;
       const fs::path p = job_file_path(d, m.experiments[job.experiment].name, job.repeat);
-      auto rec = valid_job(p, job, why);
+      auto rec = valid_job(p, job, m.experiments[job.experiment].config, why);
       if (!rec) {
         if (fs::exists(p)) reasons.push_back(p.string() + ": " + why);
         continue;

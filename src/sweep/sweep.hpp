@@ -83,11 +83,14 @@ void write_sweep_manifest(const std::filesystem::path& dir, const SweepManifest&
 // hash); nullopt when the folder holds none, or `m` itself. A manifest that cannot be read is
 // another sweep with an empty hash and name.
 std::optional<SweepManifest> other_sweep_in(const std::filesystem::path& dir, const SweepManifest& m);
-// Removes the files of the sweep `old` from `dir` that the sweep `m` does not write itself: the
-// result files and job folders of old's experiments that m has not, and old's index.json,
-// summary.md, summary.csv and curves.csv (m writes its own). Job files of experiments both
-// share stay: a job is taken only when its config hash matches. Returns the files removed.
-std::size_t remove_sweep_files(const std::filesystem::path& dir, const SweepManifest& old, const SweepManifest& m);
+// Removes the files of the sweep `old` from `dir` that are pgbench's (io/folder.hpp): every file
+// the folder's manifest lists unchanged (old's results, index, summaries, report and figures),
+// and the job files (recognised by their header) of old's experiments that `m` has not, with
+// their job folders when nothing else is left in them. Job files of experiments both share
+// stay: a job is taken only when its config hash matches. Anything else stays, and is named in
+// `left` (changed files, other files in old's job folders). Returns the files removed.
+std::size_t remove_sweep_files(const std::filesystem::path& dir, const SweepManifest& old, const SweepManifest& m,
+                               std::vector<std::string>* left = nullptr);
 // Reads DIR/jobs/sweep.json: InputError when it is missing, ConfigError when it is corrupt.
 SweepManifest read_sweep_manifest(const std::filesystem::path& dir);
 
@@ -114,9 +117,10 @@ std::vector<TrainOutput> run_sweep_in_memory(const std::vector<SweepExperiment>&
 std::vector<std::vector<std::size_t>> group_jobs(const std::vector<SweepJob>& jobs, int threads,
                                                  std::size_t group_size = kRepeatsPerGroup);
 
-// A job file that is a finished run of `job` (format, config hash and id match), or nullopt
-// with the reason in `why`.
-std::optional<JobRecord> valid_job(const std::filesystem::path& path, const SweepJob& job, std::string& why);
+// A job file that is a finished run of `job` (format, config hash and id match, and the run fits
+// `cfg`, the job's config: sizes, evaluation points, seed), or nullopt with the reason in `why`.
+std::optional<JobRecord> valid_job(const std::filesystem::path& path, const SweepJob& job, const Config& cfg,
+                                   std::string& why);
 
 // Gathers every job of `m` from the folders' job files. Throws ConfigError listing the
 // missing and duplicate jobs (found valid in more than one folder) when there are any.
@@ -125,10 +129,13 @@ std::optional<JobRecord> valid_job(const std::filesystem::path& path, const Swee
 std::vector<TrainOutput> gather_sweep(const SweepManifest& m, const std::vector<std::filesystem::path>& dirs,
                                       double* job_seconds = nullptr, int threads = 1, Observer* observer = nullptr);
 
+// The files write_sweep_outputs writes, relative to the folder.
+std::vector<std::string> sweep_output_names(const SweepManifest& m);
 // Writes the per-experiment result files, index.json, summary.csv, curves.csv and summary.md
-// into `dir`.
+// into `dir`, all or none, and lists them in its manifest (io/folder.hpp). OutputError, before
+// anything is written, when one of them exists and is not pgbench's. `command` names the caller.
 void write_sweep_outputs(const std::filesystem::path& dir, const SweepManifest& m, const std::vector<TrainOutput>& out,
-                         const RunContext& ctx);
+                         const RunContext& ctx, const std::string& command = "sweep");
 
 // The swept keys of a sweep: every config key (dotted, "plant.noise_level") whose resolved value
 // differs between its experiments, in config order (estimator.method and updater.name aside:

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 
+#include "io/folder.hpp"
 #include "io/output.hpp"
 #include "io/results.hpp"
 #include "registry/registry.hpp"
@@ -17,17 +18,25 @@ namespace {
 std::string updater_text(const Config& c) { return is_gradient_method(c) ? c.updater.name : ""; }
 }  // namespace
 
+std::vector<std::string> sweep_output_names(const SweepManifest& m) {
+  std::vector<std::string> names;
+  for (const auto& e : m.experiments) names.push_back(e.name + ".json");
+  for (const char* f : {"summary.csv", "curves.csv", "summary.md", "index.json"}) names.emplace_back(f);
+  return names;
+}
+
 void write_sweep_outputs(const fs::path& dir, const SweepManifest& m, const std::vector<TrainOutput>& out,
-                         const RunContext& ctx) {
-  check_writable((dir / "index.json").string());
-  for (const auto& e : m.experiments) check_writable((dir / (e.name + ".json")).string());
+                         const RunContext& ctx, const std::string& command) {
+  FolderFiles folder(dir);
+  folder.check_writable(sweep_output_names(m), command);
+  std::vector<std::pair<std::string, std::string>> files;
   Json index;
   index["context"] = context_json(ctx);
   index["sweep"] = m.sweep;
   Json list = Json::array();
   for (std::size_t i = 0; i < m.experiments.size(); ++i) {
     const std::string file = m.experiments[i].name + ".json";
-    write_output((dir / file).string(), dump_json(train_result_json(m.experiments[i].config, out[i], ctx)));
+    files.emplace_back(file, dump_json(train_result_json(m.experiments[i].config, out[i], ctx)));
     Json e;
     e["name"] = m.experiments[i].name;
     if (!m.experiments[i].description.empty()) e["description"] = m.experiments[i].description;
@@ -39,10 +48,11 @@ void write_sweep_outputs(const fs::path& dir, const SweepManifest& m, const std:
   }
   index["experiments"] = list;
   const SweptKeys swept = swept_keys(m.experiments);
-  write_output((dir / "summary.csv").string(), sweep_summary_csv(m.experiments, out, &swept));
-  write_output((dir / "curves.csv").string(), sweep_curves_csv(m.experiments, out, &swept));
-  write_output((dir / "summary.md").string(), sweep_summary_markdown(m.experiments, out));
-  write_output((dir / "index.json").string(), dump_json(index));
+  files.emplace_back("summary.csv", sweep_summary_csv(m.experiments, out, &swept));
+  files.emplace_back("curves.csv", sweep_curves_csv(m.experiments, out, &swept));
+  files.emplace_back("summary.md", sweep_summary_markdown(m.experiments, out));
+  files.emplace_back("index.json", dump_json(index));
+  folder.write(files, command);
 }
 
 namespace {

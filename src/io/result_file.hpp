@@ -1,0 +1,63 @@
+#pragma once
+// The one reader of train result files (a train -o file, a sweep's <experiment>.json): every
+// field checked against the schema (io/results.hpp writes it) and against the dimensions of the
+// config the file echoes. The echo must be the whole resolved config: a result is evaluated,
+// compared and reported with the config it was learned with, or refused, never with defaults
+// filling a gap. Errors are ConfigError naming the file and the JSON pointer (exit 65).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "experiment/learn.hpp"
+#include "io/checked_json.hpp"
+#include "policy/linear_policy.hpp"
+#include "registry/config.hpp"
+#include "stats/stats.hpp"
+
+namespace pgbench {
+
+// The format of result files; files written before the field existed (no "format") have the
+// same schema and are read as this version. Any other value is refused.
+inline constexpr const char* kResultFormat = "pgbench-result/1";
+
+struct ResultRun {
+  RunResult run;  // repeat, seed, parameters (NaN for a non-finite one), offset, status, curve
+  // a plant with a closed form: present when the file has them (NaN for null)
+  std::optional<double> final_exact_cost, optimality_gap;
+};
+
+struct ResultSummary {
+  CurveSummary curve;
+  // the levels of episodes_to, as the file names them ("-120"), with their episodes
+  std::vector<std::pair<std::string, std::optional<int>>> episodes_to;
+  std::optional<double> optimum_cost;  // with the gap's mean and IQM over `gap_runs` runs
+  std::optional<double> gap_mean, gap_iqm;
+  int gap_runs = 0;
+};
+
+struct ResultFile {
+  std::string source;
+  Json doc;       // the whole file, checked: for exact comparisons and reports of its context
+  Config config;  // the config it echoes, resolved and validated
+  ParamLayout layout;
+  std::vector<ResultRun> runs;  // runs[k].run.repeat == k
+  std::vector<CurvePoint> curve;
+  ResultSummary summary;
+};
+
+// Reads and checks a result file (InputError when it cannot be read, ConfigError when it is
+// not a valid result).
+ResultFile read_result_file(const std::string& path);
+// The same for a document already parsed (`source` names it in messages).
+ResultFile parse_result(Json doc, const std::string& source);
+
+// Loads an echoed config: strictly, then resolved and validated, and it must be the whole
+// resolved config (every key present, each equal to what it resolves to). `at` names the echo.
+Config config_from_echo(const JsonIn& at, Use use = Use::kLearning);
+
+// A run against the config it ran: its repeat in [0, repeats), its seed the repeat's, the
+// parameters the layout's size, an offset exactly when the method has one (action_dim values),
+// the evaluation points the protocol's, and a consistent status. `at` names the run.
+void check_run(const RunResult& r, const Config& cfg, const ParamLayout& layout, const JsonIn& at);
+
+}  // namespace pgbench

@@ -1,0 +1,89 @@
+#include "io/sweep_index.hpp"
+
+#include <limits>
+#include <set>
+
+#include "config/load.hpp"
+#include "core/error.hpp"
+#include "core/input.hpp"
+#include "io/jobfile.hpp"
+
+namespace pgbench {
+namespace fs = std::filesystem;
+
+void check_context(const JsonIn& at) {
+  at.object(
+      {"pgbench_version", "git_commit", "compiler", "build_type", "date", "host", "threads", "argv", "wall_time_s"});
+  for (const char* k : {"pgbench_version", "git_commit", "compiler", "build_type", "date", "host"}) at.at(k).string();
+  at.at("threads").int_in(0, 1 << 20);
+  at.at("argv").strings();
+  if (at.at("wall_time_s").number() < 0) at.at("wall_time_s").fail("expected a non-negative number");
+}
+
+const std::vector<std::string>& reserved_experiment_names() {
+  static const std::vector<std::string> names{"index", "summary", "curves", "jobs", "figures", "report", "beyond"};
+  return names;
+}
+
+std::string experiment_name_problem(const std::string& name) {
+  if (name.empty()) return "an empty name";
+  if (name.size() > 200) return "longer than 200 bytes";
+  if (name.find_first_of(std::string("/\\\0", 3)) != std::string::npos) return "a name with '/', '\\' or NUL is a path";
+  if (name.front() == '.') return "a name starting with '.' is hidden (and the folder's own files start so)";
+  if (is_temporary_name(name)) return "the name of a temporary file";
+  std::string lower;
+  for (char ch : name) lower += static_cast<char>(ch >= 'A' && ch <= 'Z' ? ch - 'A' + 'a' : ch);
+  for (const auto& r : reserved_experiment_names())
+    if (lower == r) return "\"" + r + "\" is reserved for the sweep folder's own files";
+  return "";
+}
+
+bool looks_like_index(const Json& doc) { return doc.is_object() && doc.contains("experiments"); }
+
+SweepIndex parse_sweep_index(Json doc, const std::string& source) {
+  SweepIndex ix;
+  ix.source = source;
+  ix.doc = std::move(doc);
+  const JsonIn root(ix.doc, ix.source);
+  if (ix.doc.is_object() && ix.doc.contains("runs")) root.fail("a train result, not a sweep's index.json");
+  root.object({"context", "sweep", "experiments"});
+  check_context(root.at("context"));
+  ix.sweep = root.at("sweep").string();
+  const JsonIn list = root.at("experiments");
+  const std::size_t n = list.array();
+  if (n == 0) list.fail("a sweep has at least one experiment");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < n; ++i) {
+    const JsonIn e = list[i];
+    e.object({"name", "description", "file", "method", "updater", "summary"});
+    SweepIndexEntry x;
+    x.name = e.at("name").string();
+    if (const std::string why = experiment_name_problem(x.name); !why.empty()) e.at("name").fail(why);
+    if (!names.insert(x.name).second) e.at("name").fail("experiment " + x.name + " is listed twice");
+    if (const auto d = e.find("description")) x.description = d->string();
+    x.file = e.at("file").string();
+    // the experiment's own file in this folder: no path, and never a file the folder uses itself
+    if (x.file != x.name + ".json")
+      e.at("file").fail("expected \"" + x.name + ".json\" (each experiment's result file is named after it)");
+    if (x.file == "index.json") e.at("file").fail("the index itself");
+    x.method = e.at("method").string();
+    x.updater = e.at("updater").string();
+    const JsonIn s = e.at("summary");
+    s.object({"initial", "best", "best_episode", "episodes_to"});
+    s.at("initial").number_or_null();
+    s.at("best").number_or_null();
+    s.at("best_episode").int_in(0, std::numeric_limits<int>::max());
+    s.at("episodes_to").object({"-120", "-80"});
+    ix.experiments.push_back(std::move(x));
+  }
+  return ix;
+}
+
+SweepIndex read_sweep_index(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw InputError("cannot read " + dir.string() + ": not a folder of sweep results");
+  const std::string p = (dir / "index.json").string();
+  return parse_sweep_index(parse_json_text(read_input_file(p), p), p);
+}
+
+}  // namespace pgbench

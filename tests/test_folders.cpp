@@ -1,0 +1,158 @@
+// io/folder: an output folder shared with the user's own files. pgbench overwrites or removes
+// only what its manifest lists unchanged (and job files by their header), reserves the names it
+// uses itself, and lets one writer at a time in (flock; exit 75 for a second one).
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "io/folder.hpp"
+#include "test_support.hpp"
+
+using namespace pgbench;
+namespace fs = std::filesystem;
+using pgbench::testing::fresh_temp_dir;
+using pgbench::testing::read_text;
+
+namespace {
+std::string exe() { return std::string(PGBENCH_EXE); }
+struct Ran {
+  int code = -1;
+  std::string err;
+};
+Ran run(const std::string& cmd, const fs::path& dir) {
+  const fs::path log = dir / "stderr.log";
+  const int status = std::system((cmd + " >/dev/null 2>" + log.string()).c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(log)};
+}
+void write(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+}
+std::string sweep(const fs::path& out, const std::string& methods) {
+  return exe() + " sweep --preset " + std::string(PGBENCH_PRESETS_DIR) +
+         "/quick.json --seeds 2 --episodes 100 --set estimator.method=" + methods + " -o " + out.string();
+}
+}  // namespace
+
+TEST_CASE("folders: a sweep refuses to overwrite files it did not write, before any work", "[folders]") {
+  const fs::path d = fresh_temp_dir("pgbench-folders-own");
+  const fs::path out = d / "out";
+  for (const char* f : {"method=vpg.json", "index.json", "summary.csv", "curves.csv"}) {
+    fs::remove_all(out);
+    write(out / f, "the user's own data\n");
+    const Ran r = run(sweep(out, "vpg,fd"), d);
+    INFO(r.err);
+    CHECK(r.code == 73);
+    CHECK_THAT(r.err, Catch::Contains(f) && Catch::Contains("did not write"));
+    CHECK(read_text(out / f) == "the user's own data\n");
+    CHECK_FALSE(fs::exists(out / "jobs" / "method=fd"));  // refused before the work
+  }
+  // a file in a job's place that is not a job file
+  fs::remove_all(out);
+  write(out / "jobs" / "method=vpg" / "0.json", "{\"mine\": 1}");
+  CHECK(run(sweep(out, "vpg,fd"), d).code == 73);
+  CHECK(read_text(out / "jobs" / "method=vpg" / "0.json") == "{\"mine\": 1}");
+  // its own files it overwrites: the same sweep again, and a result it wrote
+  fs::remove_all(out);
+  REQUIRE(run(sweep(out, "vpg,fd"), d).code == 0);
+  CHECK(fs::exists(out / kFolderManifestName));
+  REQUIRE(run(sweep(out, "vpg,fd"), d).code == 0);
+  // ...but not once the user changed it
+  write(out / "summary.csv", "edited\n");
+  CHECK(run(sweep(out, "vpg,fd"), d).code == 73);
+  CHECK(read_text(out / "summary.csv") == "edited\n");
+  fs::remove_all(d);
+}
+
+TEST_CASE("folders: --force removes only the old sweep's unchanged files and names what it left", "[folders]") {
+  const fs::path d = fresh_temp_dir("pgbench-folders-force");
+  const fs::path out = d / "out";
+  REQUIRE(run(sweep(out, "vpg,fd,cmaes"), d).code == 0);
+  REQUIRE(run(exe() + " report " + out.string() + " --no-gnuplot", d).code == 0);
+  REQUIRE(fs::exists(out / "report.md"));
+  REQUIRE(fs::exists(out / "figures"));
+  write(out / "jobs" / "method=cmaes" / "notes.txt", "my notes\n");
+  fs::copy_file(out / "jobs" / "method=cmaes" / "0.json", out / "jobs" / "method=cmaes" / "0.json.bak");
+  write(out / "method=fd.json", "my own data now\n");  // replaced by the user
+  write(out / "mine.txt", "a user's file\n");
+  const Ran r = run(sweep(out, "vpg,enac") + " --force", d);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(read_text(out / "jobs" / "method=cmaes" / "notes.txt") == "my notes\n");
+  CHECK(fs::exists(out / "jobs" / "method=cmaes" / "0.json.bak"));
+  CHECK_FALSE(fs::exists(out / "jobs" / "method=cmaes" / "0.json"));
+  CHECK_FALSE(fs::exists(out / "jobs" / "method=fd"));
+  CHECK(read_text(out / "method=fd.json") == "my own data now\n");
+  CHECK_FALSE(fs::exists(out / "method=cmaes.json"));
+  CHECK_FALSE(fs::exists(out / "report.md"));  // the old sweep's report and figures go too
+  CHECK(read_text(out / "mine.txt") == "a user's file\n");
+  CHECK(fs::exists(out / "method=enac.json"));
+  CHECK_THAT(r.err, Catch::Contains("notes.txt") && Catch::Contains("0.json.bak") && Catch::Contains("method=fd.json"));
+  fs::remove_all(d);
+}
+
+TEST_CASE("folders: experiment names the folder uses itself are refused", "[folders]") {
+  const fs::path d = fresh_temp_dir("pgbench-folders-names");
+  for (const char* name : {"index", "Index", "summary", "curves", "jobs", "figures", "report", "beyond", ".hidden"}) {
+    write(d / "s.json", std::string("{\"experiments\": [{\"name\": \"") + name + "\", \"set\": {}}]}");
+    const Ran r = run(exe() + " sweep " + (d / "s.json").string() + " --preset " + std::string(PGBENCH_PRESETS_DIR) +
+                          "/quick.json --seeds 1 --episodes 100 -o " + (d / "out").string(),
+                      d);
+    INFO(name << ": " << r.err);
+    CHECK(r.code == 65);
+    CHECK_THAT(r.err, Catch::Contains(name));
+    CHECK_FALSE(fs::exists(d / "out" / "index.json"));
+  }
+  fs::remove_all(d);
+}
+
+TEST_CASE("folders: one writer per folder; a second is refused with exit 75, naming the holder", "[folders]") {
+  const fs::path d = fresh_temp_dir("pgbench-folders-lock");
+  const fs::path out = d / "out";
+  fs::create_directories(out);
+  const int fd = ::open((out / kFolderLockName).c_str(), O_RDWR | O_CREAT, 0644);
+  REQUIRE(fd >= 0);
+  REQUIRE(::write(fd, "pgbench sweep, pid 4242", 23) == 23);
+  // held exclusively (a whole sweep): every writer is refused at once
+  REQUIRE(::flock(fd, LOCK_EX | LOCK_NB) == 0);
+  for (const std::string& cmd : {sweep(out, "vpg,fd"), sweep(out, "vpg,fd") + " --shard 0/2"}) {
+    const Ran r = run(cmd, d);
+    INFO(r.err);
+    CHECK(r.code == 75);
+    CHECK_THAT(r.err, Catch::Contains("pid 4242") && Catch::Contains(out.string()));
+  }
+  CHECK_FALSE(fs::exists(out / "jobs"));
+  // held shared (a shard): other shards run, the whole sweep and merge wait
+  ::flock(fd, LOCK_UN);
+  REQUIRE(::flock(fd, LOCK_SH | LOCK_NB) == 0);
+  CHECK(run(sweep(out, "vpg,fd") + " --shard 0/2", d).code == 0);
+  CHECK(run(sweep(out, "vpg,fd") + " --shard 1/2", d).code == 0);
+  CHECK(run(sweep(out, "vpg,fd"), d).code == 75);
+  CHECK(run(exe() + " merge " + out.string(), d).code == 75);
+  CHECK(run(exe() + " report " + out.string() + " --no-gnuplot", d).code == 75);
+  ::flock(fd, LOCK_UN);
+  ::close(fd);
+  CHECK(run(exe() + " merge " + out.string(), d).code == 0);
+  CHECK(fs::exists(out / "index.json"));
+  fs::remove_all(d);
+}
+
+TEST_CASE("folders: the manifest reader refuses paths outside the folder and bad hashes", "[folders]") {
+  const fs::path d = fresh_temp_dir("pgbench-folders-manifest");
+  write(d / kFolderManifestName, R"({"format": "pgbench-files/1", "files": {"../x": "0123456789abcdef"}})");
+  CHECK_THROWS_AS(FolderFiles(d), ConfigError);
+  write(d / kFolderManifestName, R"({"format": "pgbench-files/1", "files": {"a.json": "zz"}})");
+  CHECK_THROWS_WITH(FolderFiles(d), Catch::Contains("/files/a.json"));
+  write(d / kFolderManifestName, R"({"format": "pgbench-files/2", "files": {}})");
+  CHECK_THROWS_AS(FolderFiles(d), ConfigError);
+  CHECK(is_job_file_text("{\n  \"format\": \"pgbench-job/1\",\n  \"id\""));
+  CHECK_FALSE(is_job_file_text("{\"mine\": 1}"));
+  fs::remove_all(d);
+}

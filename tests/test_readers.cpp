@@ -1,0 +1,240 @@
+// io readers: every file pgbench reads back (results, job files, a sweep's index, optimum
+// results, the paper's numbers) is checked field by field against its schema and the dimensions
+// of the config it echoes; a tampered file is refused with exit 65, naming the file and the JSON
+// pointer, never read past its end, padded, defaulted or turned into an internal error.
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "config/load.hpp"
+#include "core/error.hpp"
+#include "io/jobfile.hpp"
+#include "io/result_file.hpp"
+#include "io/sweep_index.hpp"
+#include "test_support.hpp"
+
+using namespace pgbench;
+namespace fs = std::filesystem;
+using pgbench::testing::fresh_temp_dir;
+using pgbench::testing::read_text;
+
+namespace {
+std::string exe() { return std::string(PGBENCH_EXE); }
+std::string presets() { return std::string(PGBENCH_PRESETS_DIR); }
+
+// exit code and stderr of a shell command
+struct Ran {
+  int code = -1;
+  std::string err;
+};
+Ran run(const std::string& cmd, const fs::path& dir) {
+  const fs::path log = dir / "stderr.log";
+  const int status = std::system((cmd + " >/dev/null 2>" + log.string()).c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(log)};
+}
+
+Json load(const fs::path& p) { return Json::parse(read_text(p)); }
+void save(const fs::path& p, const Json& j) { std::ofstream(p) << j.dump(1); }
+
+// a refusal as the issue asks: exit 65, the file and the pointer named, no library text
+void check_refused(const Ran& r, const std::string& file, const std::string& pointer) {
+  INFO(r.err);
+  CHECK(r.code == 65);
+  CHECK_THAT(r.err, Catch::Contains(file) && Catch::Contains(pointer));
+  CHECK_THAT(r.err, !Catch::Contains("json.exception") && !Catch::Contains("internal error"));
+}
+}  // namespace
+
+TEST_CASE("readers: --from refuses a tampered final_offset instead of reading past it or padding it", "[readers]") {
+  const fs::path d = fresh_temp_dir("pgbench-readers-offset");
+  REQUIRE(run(exe() + " -q train --preset " + presets() +
+                  "/lqr/dean.json --method ars-v2 --seeds 2 --episodes 400 -o " + (d / "ars.json").string(),
+              d)
+              .code == 0);
+  const Json good = load(d / "ars.json");
+  REQUIRE(good.at("format") == kResultFormat);
+  REQUIRE(good.at("runs").at(0).at("final_offset").size() == 3);
+  CHECK(run(exe() + " evaluate --from " + (d / "ars.json").string() + " --episodes 3", d).code == 0);
+  for (const Json& offset : {Json{1, 2, 3, 4, 5}, Json(std::vector<double>(100, 1.0)), Json{1}, Json::array()}) {
+    Json j = good;
+    j["runs"][0]["final_offset"] = offset;
+    save(d / "x.json", j);
+    for (const char* cmd : {"evaluate --episodes 3", "simulate"})
+      check_refused(run(exe() + " " + cmd + " --from " + (d / "x.json").string(), d), "x.json", "/runs/0/final_offset");
+  }
+  Json j = good;
+  j["runs"][0].erase("final_offset");  // ARS V2's controller is affine: no offset is another controller
+  save(d / "x.json", j);
+  check_refused(run(exe() + " evaluate --from " + (d / "x.json").string(), d), "x.json", "/runs/0/final_offset");
+  fs::remove_all(d);
+}
+
+TEST_CASE("readers: --from evaluates with the config a result was learned with, or refuses it", "[readers]") {
+  const fs::path d = fresh_temp_dir("pgbench-readers-from");
+  REQUIRE(run(exe() + " -q train --preset " + presets() + "/quick.json --episodes 100 -o " + (d / "r.json").string(), d)
+              .code == 0);
+  const Json good = load(d / "r.json");
+  const auto refused = [&](const Json& j, const std::string& pointer) {
+    save(d / "x.json", j);
+    check_refused(run(exe() + " evaluate --from " + (d / "x.json").string(), d), "x.json", pointer);
+  };
+  Json j = good;
+  j["config"].erase("protocol");  // would be tested on 500 steps instead of the run's own
+  refused(j, "/config/protocol/");
+  j = good;
+  j["config"]["protocol"]["test_steps"] = 200;  // an edited echo: the summary was not made with it
+  j["config"]["plant"]["bogus"] = 1;
+  refused(j, "/config");
+  j = good;
+  j["runs"][0].erase("final");
+  refused(j, "/runs/0/final");
+  j = good;
+  j["runs"][1]["final"]["gains"] = {1.0, 2.0};
+  refused(j, "/runs/1/final/gains");
+  j = good;
+  j["format"] = "pgbench-result/9";
+  refused(j, "/format");
+  j = good;
+  j["runs"][0]["curve"]["cost"].push_back(-100.0);
+  refused(j, "/runs/0/curve/cost");
+  j = good;
+  j["runs"][0]["seed"] = 7;
+  refused(j, "/runs/0");
+  j = good;
+  j["summary"]["best"] = "good";
+  refused(j, "/summary/best");
+  // the same file without the format field (written before it existed) still reads
+  j = good;
+  j.erase("format");
+  save(d / "old.json", j);
+  CHECK(run(exe() + " evaluate --from " + (d / "old.json").string(), d).code == 0);
+  fs::remove_all(d);
+}
+
+TEST_CASE("readers: every golden result file and index reads back through the checked readers", "[readers]") {
+  const fs::path g = fs::path(PGBENCH_TESTS_DIR) / "golden" / "ci-sweep";
+  const SweepIndex ix = read_sweep_index(g);
+  REQUIRE(!ix.experiments.empty());
+  for (const auto& e : ix.experiments) {
+    const ResultFile f = read_result_file((g / e.file).string());
+    CHECK(f.runs.size() == static_cast<std::size_t>(f.config.protocol.repeats));
+    for (const auto& r : f.runs) {
+      CHECK(static_cast<std::size_t>(r.run.final_params.size()) == f.layout.size());
+      CHECK(r.run.eval_costs.size() == f.curve.size());
+    }
+  }
+}
+
+TEST_CASE("readers: report and compare refuse bad result files and indexes with 65 and the pointer", "[readers]") {
+  const fs::path d = fresh_temp_dir("pgbench-readers-report");
+  const fs::path s = d / "s";
+  REQUIRE(run(exe() + " -q sweep --preset " + presets() +
+                  "/quick.json --seeds 2 --episodes 100 --set estimator.method=vpg,fd -o " + s.string(),
+              d)
+              .code == 0);
+  const std::string exp = "method=vpg.json";
+  const Json good = load(s / exp);
+  const Json index = load(s / "index.json");
+  const auto refused = [&](const std::string& file, const Json& j, const std::string& pointer) {
+    const fs::path t = d / "t";
+    fs::remove_all(t);
+    fs::create_directories(t);
+    for (const auto& f : fs::directory_iterator(s))
+      if (f.is_regular_file() && f.path().filename().string()[0] != '.')
+        fs::copy_file(f.path(), t / f.path().filename());
+    save(t / file, j);
+    check_refused(run(exe() + " report " + t.string() + " --no-gnuplot -o " + (d / "r.md").string(), d), file, pointer);
+    const Ran c = run(exe() + " compare " + t.string() + " " + s.string(), d);
+    INFO(c.err);
+    CHECK(c.code == 2);  // compare: every input problem is 2
+    CHECK_THAT(c.err, Catch::Contains(pointer) && !Catch::Contains("json.exception"));
+  };
+  Json j = good;
+  j["summary"]["best"] = nullptr;
+  refused(exp, j, "/summary/best");
+  j["summary"]["best"] = "x";
+  refused(exp, j, "/summary/best");
+  j = good;
+  j.erase("summary");
+  refused(exp, j, "/summary");
+  j = good;
+  j["curve"].push_back(j["curve"].back());
+  refused(exp, j, "/curve");
+  Json ix = index;
+  ix["experiments"][0]["file"] = "index.json";  // the index pointing at itself
+  refused("index.json", ix, "/experiments/0/file");
+  ix = index;
+  ix["experiments"][0]["file"] = "../s/method=vpg.json";
+  refused("index.json", ix, "/experiments/0/file");
+  ix = index;
+  ix["experiments"][1]["name"] = ix["experiments"][0]["name"];
+  refused("index.json", ix, "/experiments/1/name");
+  ix = index;
+  ix["context"].erase("date");
+  refused("index.json", ix, "/context/date");
+  fs::remove_all(d);
+}
+
+TEST_CASE("readers: report --paper and --optimum refuse files of another kind with 65, not 66 or 70", "[readers]") {
+  const fs::path d = fresh_temp_dir("pgbench-readers-paper");
+  const fs::path s = d / "s";
+  REQUIRE(run(exe() + " -q sweep --preset " + presets() + "/quick.json --seeds 2 --episodes 100 -o " + s.string(), d)
+              .code == 0);
+  save(d / "g.json", Json{{"x", 1}});
+  check_refused(run(exe() + " report " + s.string() + " --no-gnuplot --paper " + (d / "g.json").string(), d), "g.json",
+                "/x");
+  Json paper = Json::parse(read_text(fs::path(PGBENCH_SOURCE_DIR) / "docs" / "paper-numbers.json"));
+  paper["tables"][0]["rows"][0]["paper"]["best"] = "high";
+  save(d / "g.json", paper);
+  check_refused(run(exe() + " report " + s.string() + " --no-gnuplot --paper " + (d / "g.json").string(), d), "g.json",
+                "/tables/0/rows/0/paper/best");
+  // a train result given as an optimum
+  fs::copy_file(s / "run.json", d / "opt.json");
+  check_refused(run(exe() + " report " + s.string() + " --no-gnuplot --optimum " + (d / "opt.json").string(), d),
+                "opt.json", "not a result of pgbench optimum");
+  fs::remove_all(d);
+}
+
+TEST_CASE("readers: a job file whose run does not fit its config is never merged or resumed from", "[readers][jobs]") {
+  const fs::path d = fresh_temp_dir("pgbench-readers-jobs");
+  const std::string base = exe() + " -q sweep --preset " + presets() + "/lqr/dean.json --seeds 2 --episodes 400 -o ";
+  REQUIRE(run(base + (d / "ref").string(), d).code == 0);
+  REQUIRE(run(base + (d / "s0").string() + " --shard 0/2", d).code == 0);
+  REQUIRE(run(base + (d / "s1").string() + " --shard 1/2", d).code == 0);
+  const fs::path job = d / "s1" / "jobs" / "run" / "1.json";
+  REQUIRE(fs::exists(job));
+  const Json good = load(job);
+  for (const char* key : {"final", "initial"}) {
+    Json j = good;
+    j["run"][key] = {1.0, 2.0};  // the LQR has 9 gains
+    save(job, j);
+    const Ran m =
+        run(exe() + " merge " + (d / "s0").string() + " " + (d / "s1").string() + " -o " + (d / "m").string(), d);
+    INFO(m.err);
+    CHECK(m.code == 65);
+    CHECK_THAT(m.err, Catch::Contains("missing   1 run/1") &&
+                          Catch::Contains(std::string("does not fit its config: /run/") + key));
+    CHECK_FALSE(fs::exists(d / "m"));  // a refused merge leaves no folder behind
+  }
+  Json j = good;
+  j["run"]["eval_episodes"] = {0, 200, 400, 600, 800};
+  j["run"]["eval_costs"] = {-1.0, -1.0, -1.0, -1.0, -1.0};
+  save(job, j);
+  CHECK(
+      run(exe() + " merge " + (d / "s0").string() + " " + (d / "s1").string() + " -o " + (d / "m").string(), d).code ==
+      65);
+  // resuming runs the job again, and the results are the clean run's
+  j = good;
+  j["run"]["final"] = {1.0, 2.0};
+  save(d / "ref" / "jobs" / "run" / "1.json", j);
+  const Ran again = run(
+      exe() + " sweep --preset " + presets() + "/lqr/dean.json --seeds 2 --episodes 400 -o " + (d / "ref").string(), d);
+  INFO(again.err);
+  CHECK(again.code == 0);
+  CHECK_THAT(again.err, Catch::Contains("job run/1") && Catch::Contains("does not fit its config"));
+  CHECK(load(d / "ref" / "jobs" / "run" / "1.json")["run"] == good["run"]);
+  fs::remove_all(d);
+}
