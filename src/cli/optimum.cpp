@@ -4,9 +4,11 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <cmath>
 #include <memory>
 
 #include "cli/common.hpp"
+#include "core/error.hpp"
 #include "io/context.hpp"
 #include "io/output.hpp"
 #include "registry/registry.hpp"
@@ -37,6 +39,9 @@ void run_optimum(const OptimumOptions& o, const CLI::App& sub) {
   Json j;
   j["config"] = to_json(cfg);
   if (const auto e = exact_optimum(*plant, cfg.protocol.test_steps)) {
+    if (!std::isfinite(e->cost) || !std::isfinite(e->dare_cost) || !e->gains.allFinite())
+      throw ConfigError("/plant: the exact optimum is not finite (J* = " + format_double(-e->cost) +
+                        "): the LQR's matrices overflow double precision; scale the problem down");
     j["exact"] = true;
     j["horizon"] = cfg.protocol.test_steps;
     j["optimum"] = {{"gains", to_vector(e->gains)},

@@ -249,8 +249,13 @@ Json parse_json_text(const std::string& text, const std::string& source) {
     throw ConfigError(source + ":" + std::to_string(line) + ":" + std::to_string(col) +
                       ": malformed JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
   } catch (const Json::exception& e) {
-    // e.g. out_of_range.406: a number too large to represent (1e999)
-    throw ConfigError(source + ": malformed JSON: " + e.what());
+    // e.g. out_of_range.406: a number too large to represent (1e999); the library's own tag
+    // ("[json.exception.out_of_range.406] ") is not for users
+    std::string what = e.what();
+    if (const auto tag = what.find("] "); what.rfind("[json.exception.", 0) == 0 && tag != std::string::npos)
+      what = what.substr(tag + 2);
+    if (e.id == 406) what += " (a number beyond the range of a double)";
+    throw ConfigError(source + ": malformed JSON: " + what);
   }
 }
 
@@ -281,6 +286,11 @@ void apply_set(const std::string& assignment, ConfigBase& cfg, std::vector<std::
   try {
     v = Json::parse(value);
   } catch (const Json::parse_error&) {
+    // an array or object that does not parse is a typo, not a string (nor a sweep axis)
+    const auto first = value.find_first_not_of(' ');
+    if (first != std::string::npos && (value[first] == '[' || value[first] == '{'))
+      throw ConfigError(source + ": " + ptr + ": " + value +
+                        " is not valid JSON (numbers must be finite: NaN and Infinity are not JSON)");
     v = value;  // a bare word is a string
   } catch (const Json::exception&) {
     throw ConfigError(source + ": " + ptr + ": expected a finite number");

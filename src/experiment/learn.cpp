@@ -116,8 +116,15 @@ std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int
       for (auto& x : group) x.r.stopped = true;
       break;
     }
-    // every update whose episodes end at or before this evaluation point
+    // every update whose episodes end at or before this evaluation point; a stop request is
+    // honoured between updates too, so that one long interval does not delay it (a stopped run
+    // is never a result, so where it stops changes no number)
+    bool stopping = false;
     for (;;) {
+      if (stop && stop->load(std::memory_order_relaxed)) {
+        stopping = true;
+        break;
+      }
       active.clear();
       specs.clear();
       first.clear();
@@ -146,6 +153,10 @@ std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int
           x.r.diverged_at_episode = x.used;
         }
       }
+    }
+    if (stopping) {
+      for (auto& x : group) x.r.stopped = true;
+      break;
     }
     // the test of every repeat whose controller changed, in one rollout
     active.clear();

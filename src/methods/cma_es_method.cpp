@@ -72,6 +72,12 @@ std::unique_ptr<Method> make_cma_es_method(const CoreConfig& core, const CmaEsMe
   return std::make_unique<CmaEsMethod>(c, cma_es_population(core, c), layout);
 }
 
+double cma_es_state_bytes(const CoreConfig& core, const CmaEsMethodConfig& c, const ParamLayout& layout) {
+  const double n = static_cast<double>(layout.gains());
+  const double lambda = static_cast<double>(cma_es_population(core, c));
+  return 8.0 * (3.0 * lambda * n + 5.0 * n * n);
+}
+
 void validate_cma_es(const CoreConfig& core, const CmaEsMethodConfig& c) {
   if (cma_es_population(core, c) < 2)
     throw ConfigError(std::string(c.population > 0 ? "/estimator/cmaes/population" : "/protocol/episodes_per_update") +

@@ -34,6 +34,10 @@ inline void describe(CmaEsMethodConfig& c, ConfigVisitor& v) {
 int cma_es_population(const CoreConfig& core, const CmaEsMethodConfig& c);
 std::unique_ptr<Method> make_cma_es_method(const CoreConfig& core, const CmaEsMethodConfig& c,
                                            const ParamLayout& layout);
+// The bytes CMA-ES holds at once for n gains and population lambda: lambda candidates with their
+// steps (3 lambda n doubles) and the covariance, its eigenvectors and the decomposition's
+// workspace (about 5 n^2 doubles).
+double cma_es_state_bytes(const CoreConfig& core, const CmaEsMethodConfig& c, const ParamLayout& layout);
 // Checks: lambda >= 2 (ConfigError naming the field).
 void validate_cma_es(const CoreConfig& core, const CmaEsMethodConfig& c);
 

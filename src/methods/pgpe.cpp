@@ -11,6 +11,7 @@
 #include <algorithm>
 
 #include "core/error.hpp"
+#include "core/json.hpp"
 #include "methods/direct_search.hpp"
 
 namespace pgbench {
@@ -108,7 +109,10 @@ std::unique_ptr<Method> make_pgpe_method(const CoreConfig& core, const PgpeConfi
   return std::make_unique<PgpeMethod>(c, core.protocol.episodes_per_update, layout);
 }
 
-void validate_pgpe(const CoreConfig& core) {
+void validate_pgpe(const CoreConfig& core, const PgpeConfig& c) {
+  if (c.sigma_min > c.sigma0)
+    throw ConfigError("/estimator/pgpe/sigma_min: " + format_double(c.sigma_min) + " is above sigma0 (" +
+                      format_double(c.sigma0) + "): the floor of every sigma must not exceed its start");
   if (core.protocol.episodes_per_update % 2 != 0)
     throw ConfigError(
         "/protocol/episodes_per_update: PGPE runs symmetric pairs (mu + eps, mu - eps), so it needs an "

@@ -79,6 +79,8 @@ class Pgpe {
 // The method: 2 pairs = protocol.episodes_per_update episodes of the deterministic policy.
 std::unique_ptr<Method> make_pgpe_method(const CoreConfig& core, const PgpeConfig& c, const ParamLayout& layout);
 // Checks: an even protocol.episodes_per_update (ConfigError naming the field).
-void validate_pgpe(const CoreConfig& core);
+// episodes per update even (symmetric pairs); sigma_min at most sigma0 (a floor above the start
+// would raise every sigma at the first update)
+void validate_pgpe(const CoreConfig& core, const PgpeConfig& c);
 
 }  // namespace pgbench

@@ -45,6 +45,11 @@ std::string check_definite(const char* name, const MatrixXd& M, bool definite) {
     return s.str();
   }
   const double lmin = Eigen::SelfAdjointEigenSolver<MatrixXd>(sym(M), Eigen::EigenvaluesOnly).eigenvalues()(0);
+  if (!std::isfinite(lmin) || !std::isfinite(scale)) {
+    s << name << ": its eigenvalues overflow double precision (largest |entry| " << scale
+      << "); scale the problem down";
+    return s.str();
+  }
   if (definite && !(lmin > tol))
     s << name << ": not positive definite (smallest eigenvalue " << lmin << ")";
   else if (!definite && !(lmin >= -tol))

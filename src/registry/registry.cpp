@@ -124,22 +124,26 @@ constexpr std::array kMethods{
         "pgpe", "PGPE (Sehnke et al. 2010): parameter-space exploration, symmetric sampling", "pgpe",
         "PGPE, parameter-exploring policy gradients", [] { return Section::of<PgpeConfig>(); },
         [](const Config& c, const ParamLayout& l) { return make_pgpe_method(c, c.section<PgpeConfig>("pgpe"), l); },
-        per_update_episodes, per_update_key, [](const Config& c) { validate_pgpe(c); }},
+        per_update_episodes, per_update_key, [](const Config& c) { validate_pgpe(c, c.section<PgpeConfig>("pgpe")); },
+        nullptr},
     MethodEntry{"ars-v1", "ARS V1 (Mania et al. 2018): random search over the gains, all directions", "ars", kArsDoc,
-                ars_defaults, make_ars_row<kV1>, per_update_episodes, per_update_key, validate_ars_row},
+                ars_defaults, make_ars_row<kV1>, per_update_episodes, per_update_key, validate_ars_row, nullptr},
     MethodEntry{"ars-v1t", "ARS V1-t: the top b directions only", "ars", kArsDoc, ars_defaults, make_ars_row<kV1t>,
-                per_update_episodes, per_update_key, validate_ars_row},
+                per_update_episodes, per_update_key, validate_ars_row, nullptr},
     MethodEntry{"ars-v2", "ARS V2: on states normalised by their running mean and std", "ars", kArsDoc, ars_defaults,
-                make_ars_row<kV2>, per_update_episodes, per_update_key, validate_ars_row},
+                make_ars_row<kV2>, per_update_episodes, per_update_key, validate_ars_row, nullptr},
     MethodEntry{"ars-v2t", "ARS V2-t: normalised states, the top b directions", "ars", kArsDoc, ars_defaults,
-                make_ars_row<kV2t>, per_update_episodes, per_update_key, validate_ars_row},
+                make_ars_row<kV2t>, per_update_episodes, per_update_key, validate_ars_row, nullptr},
     MethodEntry{"cmaes", "CMA-ES (Hansen's tutorial, 2016): full covariance, one episode per candidate", "cmaes",
                 "CMA-ES, covariance matrix adaptation", [] { return Section::of<CmaEsMethodConfig>(); },
                 [](const Config& c, const ParamLayout& l) {
                   return make_cma_es_method(c, c.section<CmaEsMethodConfig>("cmaes"), l);
                 },
                 cma_episodes, cma_episodes_key,
-                [](const Config& c) { validate_cma_es(c, c.section<CmaEsMethodConfig>("cmaes")); }},
+                [](const Config& c) { validate_cma_es(c, c.section<CmaEsMethodConfig>("cmaes")); },
+                [](const Config& c, const ParamLayout& l) {
+                  return cma_es_state_bytes(c, c.section<CmaEsMethodConfig>("cmaes"), l);
+                }},
 };
 
 // the updaters that need the policy's scores (natural)
@@ -317,6 +321,13 @@ void validate(Config& cfg, Use use) {
   check_if("stab_high", cfg.init.stab_high, plain.stab_high, kind == "random_stabilising");
   if (search) {  // the updater does not apply
     if (search->validate) search->validate(cfg);
+    if (search->state_bytes)
+      if (const double bytes = search->state_bytes(cfg, layout); bytes > kMaxMethodBytes)
+        throw ConfigError("/estimator/method: " + cfg.estimator.method + " would hold " +
+                          std::to_string(static_cast<long long>(bytes / (1 << 20))) + " MiB of state for " +
+                          std::to_string(layout.size()) + " parameters, more than the " +
+                          std::to_string(static_cast<long long>(kMaxMethodBytes / (1 << 20))) +
+                          " MiB allowed (a smaller population or fewer gains)");
   } else {
     if (estimator_row->validate) estimator_row->validate(cfg, layout);
     if (updater_row.validate) updater_row.validate(cfg);

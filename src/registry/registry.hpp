@@ -71,7 +71,14 @@ struct MethodEntry {
   int (*episodes)(const Config&, const ParamLayout&);
   std::string (*episodes_key)(const Config&, const ParamLayout&);
   void (*validate)(const Config&);  // nullptr: none
+  // the bytes its state holds at once beyond the rollout's batch (the covariance and candidates of
+  // CMA-ES): validate() refuses a config whose estimate exceeds kMaxMethodBytes before it runs.
+  // nullptr: small (a few vectors of the gains' size)
+  double (*state_bytes)(const Config&, const ParamLayout&);
 };
+
+// The largest method state validate() lets a run allocate (MethodEntry::state_bytes).
+inline constexpr double kMaxMethodBytes = 2.0 * (1u << 30);
 
 std::span<const PlantEntry> plant_table();
 std::span<const MethodEntry> method_table();

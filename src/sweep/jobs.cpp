@@ -6,9 +6,12 @@
 
 #include "core/error.hpp"
 #include "core/input.hpp"
+#include "io/checked_json.hpp"
 #include "io/folder.hpp"
 #include "io/jobfile.hpp"
 #include "io/output.hpp"
+#include "io/result_file.hpp"
+#include "io/sweep_index.hpp"
 #include "pgbench/build_info.hpp"
 #include "registry/registry.hpp"
 #include "sweep/sweep.hpp"
@@ -144,25 +147,29 @@ SweepManifest read_sweep_manifest(const fs::path& dir) {
     throw InputError(dir.string() + " is not a sweep's output folder (no " + p.string() + "; run pgbench sweep -o " +
                      dir.string() + " first)");
   const Json j = parse_json_text(read_input_file(p.string()), p.string());
+  const std::string source = p.string();
+  const JsonIn root(j, source);
   SweepManifest m;
-  try {
-    if (j.value("format", "") != kManifestFormat) throw ConfigError("format is not " + std::string(kManifestFormat));
-    m.hash = j.at("sweep_hash").get<std::string>();
-    m.sweep = j.at("sweep").get<std::string>();
-    for (const auto& x : j.at("experiments")) {
-      SweepExperiment e;
-      e.name = x.at("name").get<std::string>();
-      e.description = x.value("description", "");
-      apply_json(x.at("config"), e.config, p.string());
-      resolve(e.config);
-      validate(e.config);
-      m.experiments.push_back(e);
-    }
-  } catch (const Json::exception& e) {
-    throw ConfigError(p.string() + ": malformed sweep manifest: " + e.what());
-  } catch (const ConfigError& e) {
-    throw ConfigError(p.string() + ": malformed sweep manifest: " + e.what());
+  root.object({"format", "sweep_hash", "sweep", "jobs", "experiments"});
+  if (root.at("format").string() != kManifestFormat)
+    root.at("format").fail("not a sweep manifest of this version (" + std::string(kManifestFormat) + ")");
+  m.hash = root.at("sweep_hash").string();
+  m.sweep = root.at("sweep").string();
+  const JsonIn list = root.at("experiments");
+  std::size_t jobs = 0;
+  for (std::size_t i = 0, n = list.array(); i < n; ++i) {
+    const JsonIn x = list[i];
+    x.object({"name", "description", "config"});
+    SweepExperiment e;
+    e.name = x.at("name").string();
+    if (const std::string why = experiment_name_problem(e.name); !why.empty()) x.at("name").fail(why);
+    if (const auto d = x.find("description")) e.description = d->string();
+    e.config = config_from_echo(x.at("config"));
+    jobs += static_cast<std::size_t>(e.config.protocol.repeats);
+    m.experiments.push_back(e);
   }
+  if (root.at("jobs").uint64() != jobs)
+    root.at("jobs").fail("is not the experiments' " + std::to_string(jobs) + " jobs");
   check_experiment_names(m.experiments);
   if (sweep_definition_hash(m.experiments) != m.hash)
     throw ConfigError(p.string() + ": the experiments do not match sweep_hash " + m.hash +
