@@ -144,6 +144,33 @@ TEST_CASE("folders: one writer per folder; a second is refused with exit 75, nam
   fs::remove_all(d);
 }
 
+TEST_CASE("folders: two sweeps started at the same moment into one folder: one runs, the other gets 75", "[folders]") {
+  const fs::path d = fresh_temp_dir("pgbench-folders-race");
+  const fs::path out = d / "out";
+  for (int round = 0; round < 4; ++round) {
+    fs::remove_all(out);
+    const std::string a =
+        sweep(out, "vpg,fd") + " >/dev/null 2>" + (d / "a.log").string() + "; echo $? >" + (d / "a.rc").string();
+    const std::string b =
+        sweep(out, "vpg,enac") + " >/dev/null 2>" + (d / "b.log").string() + "; echo $? >" + (d / "b.rc").string();
+    REQUIRE(std::system(("(" + a + ") & (" + b + ") & wait").c_str()) == 0);
+    const std::string ra = read_text(d / "a.rc"), rb = read_text(d / "b.rc");
+    INFO("round " << round << ": " << ra << rb << read_text(d / "a.log") << read_text(d / "b.log"));
+    // one ran to the end; the other was refused at once (75), or, when it came after the
+    // first had finished, as another sweep in the folder (73)
+    const bool a_won = ra == "0\n";
+    REQUIRE((a_won || rb == "0\n"));
+    const std::string loser = a_won ? rb : ra;
+    CHECK((loser == "75\n" || loser == "73\n"));
+    // the folder holds one sweep's results, whole: its index names files that are there
+    const std::string index = read_text(out / "index.json");
+    CHECK_THAT(index, Catch::Contains(a_won ? "method=fd.json" : "method=enac.json"));
+    CHECK_FALSE(fs::exists(out / (a_won ? "method=enac.json" : "method=fd.json")));
+    CHECK(fs::exists(out / "method=vpg.json"));
+  }
+  fs::remove_all(d);
+}
+
 TEST_CASE("folders: the manifest reader refuses paths outside the folder and bad hashes", "[folders]") {
   const fs::path d = fresh_temp_dir("pgbench-folders-manifest");
   write(d / kFolderManifestName, R"({"format": "pgbench-files/1", "files": {"../x": "0123456789abcdef"}})");

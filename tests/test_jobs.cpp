@@ -340,6 +340,25 @@ TEST_CASE("jobs: a second SIGINT quits at once, and train on SIGTERM exits 130 a
   fs::remove_all(d);
 }
 
+TEST_CASE("jobs: one SIGTERM stops a run inside a long evaluation interval, at the next update", "[jobs][signals]") {
+  const fs::path d = temp_dir("interval");
+  // one evaluation interval of 2e7 episodes (minutes of work): the stop must not wait for its end
+  const fs::path result = d / "t.json";
+  const pid_t t = spawn({"train", "--episodes", "20000000", "--set", "protocol.eval_every=20000000", "--seeds", "1",
+                         "--threads", "1", "-o", result.string()},
+                        d / "t.log");
+  REQUIRE(
+      wait_until([&] { return read_text(d / "t.log").find("train:") != std::string::npos; }, std::chrono::seconds(30)));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  kill(t, SIGTERM);
+  const int status = wait_for(t, std::chrono::seconds(20));
+  REQUIRE(status != -1);  // not killed by wait_for's deadline
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 130);
+  CHECK_FALSE(fs::exists(result));
+  fs::remove_all(d);
+}
+
 TEST_CASE("jobs: --list, --shard, --job, Slurm array variables and merge give the unsharded results", "[jobs][merge]") {
   const fs::path d = temp_dir("shards");
   const std::string sweep = std::string(PGBENCH_PRESETS_DIR) + "/ci-sweep.json";

@@ -55,7 +55,7 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
                cfg.protocol.episodes, threads, threads == 1 ? "" : "s");
   Progress progress("train", static_cast<std::size_t>(cfg.protocol.repeats),
                     static_cast<std::int64_t>(cfg.protocol.repeats) * cfg.protocol.episodes);
-  // SIGINT/SIGTERM: stop at the next evaluation point and write nothing (a partial result
+  // SIGINT/SIGTERM: stop at the next update or evaluation point and write nothing (a partial result
   // would look like a finished one); a second signal quits at once
   const TrainOutput out = train(cfg, threads, &progress, install_stop_handlers());
   progress.finish();

@@ -42,13 +42,14 @@ struct RunResult {
 
 // Runs repeat `repeat`. If `episodes_done` is given it is advanced as training episodes finish
 // (for progress displays only; it does not influence the run). If `stop` is given and becomes
-// true, the run ends at the next evaluation point with `stopped` set.
+// true, the run ends at the next update or evaluation point with `stopped` set.
 RunResult run_learning(const Config& cfg, int repeat, std::atomic<std::int64_t>* episodes_done = nullptr,
                        const std::atomic<bool>* stop = nullptr);
 
 // Runs the given repeats of one config together, their episodes in shared rollouts (which keeps
 // the plant's vector lanes full); returns one result per repeat, in order, each bit for bit
-// the result run_learning gives it alone. `stop` ends every repeat at the next evaluation point.
+// the result run_learning gives it alone. `stop` ends every repeat at the next update or
+// evaluation point.
 std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int> repeats,
                                           std::atomic<std::int64_t>* episodes_done = nullptr,
                                           const std::atomic<bool>* stop = nullptr);

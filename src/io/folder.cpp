@@ -137,10 +137,21 @@ void FolderFiles::write(const std::vector<std::pair<std::string, std::string>>& 
     std::error_code ec;
     fs::create_directories((dir_ / rel).parent_path(), ec);
   }
-  // listed before they are written, so that a run killed in between finds them listed
+  // listed before they are written, so that a run killed in between finds them listed; if the
+  // write fails (no file is replaced then), the manifest goes back to what it was
+  const auto before = files_;
   for (const auto& [rel, text] : files) files_[rel] = content_hash(text);
   save();
-  write_outputs(outputs);
+  try {
+    write_outputs(outputs);
+  } catch (...) {
+    files_ = before;
+    try {
+      save();
+    } catch (const std::exception&) {
+    }
+    throw;
+  }
 }
 
 void FolderFiles::record(const std::vector<std::string>& rels) {

@@ -311,6 +311,12 @@ void validate(Config& cfg, Use use) {
   // defaults (a plant of another shape ignores default vectors it does not read)
   const InitConfig plain = plant_row.init();
   const auto check_if = [&](const char* key, const std::vector<double>& v, const std::vector<double>& def, bool read) {
+    // a vector the kind reads but the user never set: the plant has no default of its shape
+    if (read && v == def && v.size() != layout.gains())
+      throw ConfigError(std::string("/init/") + key + ": init.kind=" + cfg.init.kind + " reads /init/" + key +
+                        ", and plant " + cfg.plant.name + " has no default for it: set it (" +
+                        std::to_string(layout.gains()) + " numbers, " + std::to_string(layout.action_dim) +
+                        " action x " + std::to_string(layout.state_dim) + " states)");
     if (read || v != def) check_size(key, v);
   };
   const std::string& kind = cfg.init.kind;

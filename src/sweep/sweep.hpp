@@ -101,7 +101,7 @@ std::vector<SweepJob> pending_jobs(const std::vector<SweepExperiment>& experimen
                                    Observer* observer = nullptr);
 
 // Runs `jobs` on the pool and writes each job file atomically as soon as its job finishes.
-// When `*stop` becomes true, running jobs end at their next evaluation point and are dropped;
+// When `*stop` becomes true, running jobs end at their next update or evaluation point and are dropped;
 // finished ones are kept. Returns how many jobs finished.
 std::size_t run_sweep_jobs(const std::vector<SweepExperiment>& experiments, const std::vector<SweepJob>& jobs,
                            const std::filesystem::path& dir, const std::string& sweep_hash, const RunContext& ctx,
