@@ -909,6 +909,16 @@ TEST_CASE("cli: evaluate --from and simulate --from take a learned controller fr
   CHECK(run(dir, {"evaluate", "--from", "x.json"}).err.find("not a train result") != std::string::npos);
 }
 
+TEST_CASE("cli: compare --help's examples give the new result first, as its positionals are", "[cli]") {
+  TempDir d;
+  const Result r = run(d, {"compare", "--help"});
+  CHECK(r.code == 0);
+  // the reference first would let a regression pass (issue 28)
+  CHECK(r.out.find("pgbench compare results/ci tests/golden/ci-sweep") != std::string::npos);
+  CHECK(r.out.find("compare tests/golden/ci-sweep results/ci") == std::string::npos);
+  CHECK(r.out.find("compare old.json new.json") == std::string::npos);
+}
+
 TEST_CASE("cli: completion bash completes subcommands, their flags and the registry's names", "[cli]") {
   TempDir d;
   const Result r = run_ok(d, {"completion", "bash"});

@@ -22,15 +22,8 @@ using pgbench::testing::read_text;
 
 namespace {
 std::string exe() { return std::string(PGBENCH_EXE); }
-struct Ran {
-  int code = -1;
-  std::string err;
-};
-Ran run(const std::string& cmd, const fs::path& dir) {
-  const fs::path log = dir / "stderr.log";
-  const int status = std::system((cmd + " >/dev/null 2>" + log.string()).c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(log)};
-}
+using Ran = pgbench::testing::ShellRun;
+Ran run(const std::string& cmd, const fs::path& dir) { return pgbench::testing::run_shell(cmd, dir); }
 void write(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());
   std::ofstream(p) << text;

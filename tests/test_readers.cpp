@@ -25,16 +25,8 @@ namespace {
 std::string exe() { return std::string(PGBENCH_EXE); }
 std::string presets() { return std::string(PGBENCH_PRESETS_DIR); }
 
-// exit code and stderr of a shell command
-struct Ran {
-  int code = -1;
-  std::string err;
-};
-Ran run(const std::string& cmd, const fs::path& dir) {
-  const fs::path log = dir / "stderr.log";
-  const int status = std::system((cmd + " >/dev/null 2>" + log.string()).c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(log)};
-}
+using Ran = pgbench::testing::ShellRun;
+Ran run(const std::string& cmd, const fs::path& dir) { return pgbench::testing::run_shell(cmd, dir); }
 
 Json load(const fs::path& p) { return Json::parse(read_text(p)); }
 void save(const fs::path& p, const Json& j) { std::ofstream(p) << j.dump(1); }

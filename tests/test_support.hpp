@@ -1,7 +1,9 @@
 #pragma once
 // Small helpers shared by the test files.
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -23,6 +25,17 @@ inline std::filesystem::path fresh_temp_dir(const std::string& prefix) {
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;
+}
+
+// The exit code and stderr of a shell command (stdout discarded; stderr kept in DIR/stderr.log).
+struct ShellRun {
+  int code = -1;  // -1: it did not exit normally
+  std::string err;
+};
+inline ShellRun run_shell(const std::string& cmd, const std::filesystem::path& dir) {
+  const auto log = dir / "stderr.log";
+  const int status = std::system((cmd + " >/dev/null 2>" + log.string()).c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(log)};
 }
 
 }  // namespace pgbench::testing

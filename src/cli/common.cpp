@@ -48,8 +48,8 @@ constexpr std::array kCommands{
             "pgbench report results/paper -o docs/reproduction.md --figures docs/figures\n"
             "pgbench report results/beyond --beyond --tuning results/beyond-tuning"},
     Command{"compare", "compare result files for regressions: exact numbers or tests across repeats", setup_compare,
-            "pgbench compare tests/golden/ci-sweep results/ci --mode exact\n"
-            "pgbench compare old.json new.json --mode stat"},
+            "pgbench compare results/ci tests/golden/ci-sweep --mode exact   # NEW first, then the REFERENCE\n"
+            "pgbench compare new.json old.json --mode stat"},
     Command{"validate", "check a preset (and --set overrides) without running it", setup_validate,
             "pgbench validate presets/quick.json --set plant.noise_level=0.05"},
     Command{"config", "print the resolved configuration, or the reference of every key", setup_config,

@@ -1,6 +1,8 @@
 #include "io/output.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -29,7 +31,14 @@ void check_writable(const std::string& path) {
   // a device or pipe is written as it is; a regular file through a temporary beside it: make
   // (and remove) one now, so that a file system that refuses it (/proc, a name too long, no
   // space for an inode) fails before the work, not after
-  if (std::filesystem::exists(p, ec) && !std::filesystem::is_regular_file(p, ec)) return;
+  if (std::filesystem::exists(p, ec) && !std::filesystem::is_regular_file(p, ec)) {
+    // a device is written as it is, so whether it takes the data shows only then; Linux's full
+    // device (1, 7), the usual stand-in for a full disk, refuses every write: say so now
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && S_ISCHR(st.st_mode) && major(st.st_rdev) == 1 && minor(st.st_rdev) == 7)
+      throw OutputError("cannot write " + path + ": No space left on device (the full device refuses every write)");
+    return;
+  }
   const std::string probe = path + ".tmp." + std::to_string(::getpid()) + ".999999";
   const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) throw OutputError("cannot write " + path + ": " + std::strerror(errno));
