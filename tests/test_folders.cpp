@@ -106,7 +106,7 @@ TEST_CASE("folders: experiment names the folder uses itself are refused", "[fold
   fs::remove_all(d);
 }
 
-TEST_CASE("folders: one writer per folder; a second is refused with exit 75, naming the holder", "[folders]") {
+TEST_CASE("folders: one writer per folder: a second is refused with exit 75, naming the holder", "[folders]") {
   const fs::path d = fresh_temp_dir("pgbench-folders-lock");
   const fs::path out = d / "out";
   fs::create_directories(out);
