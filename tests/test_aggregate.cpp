@@ -3,11 +3,13 @@
 // computed by hand in the comments.
 #include <catch2/catch.hpp>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
 #include "core/rng.hpp"
 #include "stats/aggregate.hpp"
+#include "stats/stats.hpp"
 
 using Catch::Detail::Approx;
 using pgbench::Interval;
@@ -50,6 +52,22 @@ TEST_CASE("aggregate: IQM is robust to outliers", "[aggregate]") {
   CHECK(pgbench::interquartile_mean(x) == 4.5);
   // an outlier at the bottom as well, n = 6, cut 1 each end: {2, 3, 4, 5}, mean 3.5
   CHECK(pgbench::interquartile_mean(std::vector<double>{-1e9, 2, 3, 4, 5, 1e9}) == 3.5);
+}
+
+TEST_CASE("aggregate: an infinite value (a diverged run's gap) is the worst, never NaN", "[aggregate]") {
+  const double inf = std::numeric_limits<double>::infinity();
+  // n = 4, cut 1 each end: one diverged run of four leaves the IQM finite, (2 + 3) / 2
+  CHECK(pgbench::interquartile_mean(std::vector<double>{inf, 1, 2, 3}) == 2.5);
+  // two of four reach the middle: the IQM is infinite
+  CHECK(pgbench::interquartile_mean(std::vector<double>{inf, 1, inf, 3}) == inf);
+  // percentile intervals of values with infinities: an exact order statistic and equal
+  // neighbours need no interpolation (inf - inf would be NaN)
+  const pgbench::Interval a = pgbench::percentile_interval({1, 2, inf, inf, inf}, 0.5);  // quantiles 0.25, 0.75
+  CHECK(a.lo == 2.0);
+  CHECK(a.hi == inf);
+  const pgbench::Interval b = pgbench::percentile_interval({1, 2, 3, inf}, 0.9);  // 0.05: 1.15; 0.95: between 3 and inf
+  CHECK(b.lo == Approx(1.15));
+  CHECK(b.hi == inf);
 }
 
 TEST_CASE("aggregate: pooled IQM is the IQM of the flattened runs", "[aggregate]") {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/json.hpp"
 #include "core/rng.hpp"
 #include "experiment/evaluate.hpp"
 #include "experiment/learn.hpp"
@@ -165,4 +166,50 @@ TEST_CASE("lqr: a training result gives every run's exact cost and its gap to th
   const Json c = train_result_json(cp, train(cp, 1), RunContext{});
   CHECK_FALSE(c.at("summary").contains("optimality_gap"));
   CHECK_FALSE(c.at("runs").at(0).contains("final_exact_cost"));
+}
+
+TEST_CASE("lqr: a test cost beyond 1e6 times the initial one is a diverged run, counted with an infinite gap",
+          "[lqr]") {
+  const Lqr plant(LqrConfig{});
+  CHECK_FALSE(plant.return_diverged(-1.0e8, -108.0));
+  CHECK(plant.return_diverged(-1.09e8, -108.0));
+  CHECK(plant.return_diverged(NAN, -108.0));
+  CHECK(plant.return_diverged(-INFINITY, -108.0));
+  CHECK_FALSE(plant.return_diverged(-5.0, 0.0));  // a zero initial cost bounds nothing
+  // the poles' returns are bounded: only a non-finite one diverges
+  Config cp;
+  resolve(cp);
+  CHECK_FALSE(make_plant(cp)->return_diverged(-1e300, -200.0));
+  CHECK(make_plant(cp)->return_diverged(NAN, -200.0));
+
+  // issue 24's case: VPG-Rprop on the Dean et al. LQR under seed 1000 goes from -108 to -5.5e15
+  // with gains below 2 (an unstable closed loop) and was reported `ok` with a null gap
+  Config cfg = load_config(std::string(PGBENCH_SOURCE_DIR) + "/presets/lqr/dean.json",
+                           {"estimator.method=vpg", "updater.name=rprop", "protocol.seed=1000", "protocol.repeats=1"});
+  resolve(cfg);
+  validate(cfg);
+  const TrainOutput out = train(cfg, 1);
+  const RunResult& r = out.runs.front();
+  REQUIRE(r.diverged);
+  CHECK(r.final_params.allFinite());
+  CHECK(r.diverged_at_episode > 0);
+  CHECK(r.episodes_used == r.diverged_at_episode);  // learning stopped at the evaluation that saw it
+  std::size_t at = 0;
+  while (r.eval_episodes[at] < r.diverged_at_episode) {
+    CHECK(std::abs(r.eval_costs[at]) <= 1e6 * std::abs(r.eval_costs.front()));  // not before
+    ++at;
+  }
+  CHECK(std::abs(r.eval_costs[at]) > 1e6 * std::abs(r.eval_costs.front()));
+  for (std::size_t i = at; i < r.eval_costs.size(); ++i) CHECK(r.eval_costs[i] == r.eval_costs[at]);  // kept
+  const Json j = Json::parse(dump_json(train_result_json(cfg, out, RunContext{})));  // as written
+  const Json& run = j.at("runs").at(0);
+  CHECK(run.at("status") == "diverged");
+  CHECK(run.at("diverged_at_episode") == r.diverged_at_episode);
+  CHECK(run.at("optimality_gap").is_null());  // +inf: never left out
+  CHECK(run.at("final_exact_cost").is_number());
+  const Json& gap = j.at("summary").at("optimality_gap");
+  CHECK(gap.at("runs") == 1);
+  CHECK(gap.at("infinite") == 1);
+  CHECK(gap.at("mean").is_null());
+  CHECK(gap.at("iqm").is_null());
 }

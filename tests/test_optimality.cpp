@@ -9,6 +9,7 @@
 #include "io/context.hpp"
 #include "registry/registry.hpp"
 #include "report/optimality.hpp"
+#include "stats/aggregate.hpp"
 #include "test_support.hpp"
 
 using namespace pgbench;
@@ -82,14 +83,16 @@ TEST_CASE("optimality: gaps against an optimum file are (J_best - J_final) / |J_
 TEST_CASE("optimality: a plant with a closed form carries its exact gaps in the results", "[optimality]") {
   Experiment x = experiment(task_config(1), {-12.0, -13.0});
   x.file.runs[0].optimality_gap = 0.25;
-  x.file.runs[1].optimality_gap = NAN;  // a run whose gains ran off (null in the file)
+  x.file.runs[1].optimality_gap = NAN;  // a diverged run (null in the file): the worst gap, never left out
   const auto g = repeat_gaps(x, {});
   REQUIRE(g);
   CHECK(g->source == "exact J(K)");
   CHECK(g->per_repeat[0] == 0.25);
-  CHECK(std::isnan(g->per_repeat[1]));
+  CHECK(g->per_repeat[1] == INFINITY);
+  CHECK(interquartile_mean(g->per_repeat) == INFINITY);
   CHECK(gap_text(0.0534) == "0.053");
   CHECK(gap_text(NAN) == "-");
+  CHECK(gap_text(INFINITY) == "inf");
   CHECK(gap_text(2.6e63) == "2.6e+63");
 }
 

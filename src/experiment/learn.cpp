@@ -193,6 +193,13 @@ std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int
         x.r.eval_costs.back() = x.last_cost;
       }
     }
+    // a test cost beyond the plant's bound (an LQR's closed loop gone unstable) ends learning
+    // as non-finite parameters do: the run is diverged at this point, its controller kept
+    for (auto& x : group)
+      if (!x.r.diverged && plant->return_diverged(x.r.eval_costs.back(), x.r.eval_costs.front())) {
+        x.r.diverged = true;
+        x.r.diverged_at_episode = x.used;
+      }
   }
   std::vector<RunResult> out;
   out.reserve(group.size());

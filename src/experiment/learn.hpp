@@ -31,7 +31,8 @@ struct RunResult {
   Vec initial_params;  // gains (and sigma when learned), as ParamLayout
   Vec final_params;
   Vec final_offset;       // u_0 of a method whose controller is affine (ARS V2); empty: none
-  bool diverged = false;  // parameters became non-finite; learning stopped there
+  bool diverged = false;  // parameters became non-finite, or a test cost passed the plant's
+                          // bound (Plant::return_diverged); learning stopped there
   int diverged_at_episode = -1;
   int updates = 0;
   int episodes_used = 0;  // training episodes consumed

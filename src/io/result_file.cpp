@@ -206,10 +206,11 @@ ResultFile parse_result(Json doc, const std::string& source) {
   if (const auto v = to.find("-80")) f.summary.curve.to_80 = opt_int(*v, 0, p.episodes);
   f.summary.optimum_cost = opt_number(s.find("optimum_cost"));
   if (const auto g = s.find("optimality_gap")) {
-    g->object({"mean", "iqm", "runs"});
+    g->object({"mean", "iqm", "runs", "infinite"});
     f.summary.gap_mean = opt_number(g->find("mean"));
     f.summary.gap_iqm = opt_number(g->find("iqm"));
     f.summary.gap_runs = g->at("runs").int_in(0, p.repeats);
+    if (const auto v = g->find("infinite")) f.summary.gap_infinite = v->int_in(0, f.summary.gap_runs);
   }
   return f;
 }

@@ -30,9 +30,10 @@ struct ResultSummary {
   CurveSummary curve;
   // the levels of episodes_to, as the file names them ("-120"), with their episodes
   std::vector<std::pair<std::string, std::optional<int>>> episodes_to;
-  std::optional<double> optimum_cost;  // with the gap's mean and IQM over `gap_runs` runs
-  std::optional<double> gap_mean, gap_iqm;
+  std::optional<double> optimum_cost;       // with the gap's mean and IQM over `gap_runs` runs
+  std::optional<double> gap_mean, gap_iqm;  // nullopt: infinite (diverged runs count as +inf)
   int gap_runs = 0;
+  int gap_infinite = 0;  // runs whose gap is +inf (diverged); absent before it was written: 0
 };
 
 struct ResultFile {

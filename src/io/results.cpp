@@ -1,5 +1,9 @@
 #include "io/results.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include "config/load.hpp"
 #include "experiment/optimum.hpp"
 #include "io/result_file.hpp"
@@ -69,12 +73,17 @@ Json train_result_json(const Config& cfg, const TrainOutput& out, const RunConte
     e["updates"] = r.updates;
     e["episodes_used"] = r.episodes_used;
     e["curve"] = {{"episode", r.eval_episodes}, {"cost", r.eval_costs}};
-    if (optimum && r.final_offset.size() == 0 && r.final_params.allFinite()) {
-      const Vec gains = layout.gains_of(r.final_params);
-      const double exact = *plant->exact_return(gains.data(), cfg.protocol.test_steps);
-      e["final_exact_cost"] = exact;
-      e["optimality_gap"] = (optimum->cost - exact) / std::abs(optimum->cost);
-      gaps.push_back((optimum->cost - exact) / std::abs(optimum->cost));
+    if (optimum && r.final_offset.size() == 0) {
+      // a diverged run's gap is the worst there is, +inf (written null), never left out
+      double gap = std::numeric_limits<double>::infinity();
+      if (r.final_params.allFinite()) {
+        const Vec gains = layout.gains_of(r.final_params);
+        const double exact = *plant->exact_return(gains.data(), cfg.protocol.test_steps);
+        e["final_exact_cost"] = exact;
+        if (!r.diverged && std::isfinite(exact)) gap = (optimum->cost - exact) / std::abs(optimum->cost);
+      }
+      e["optimality_gap"] = gap;
+      gaps.push_back(gap);
     }
     runs.push_back(e);
   }
@@ -83,9 +92,12 @@ Json train_result_json(const Config& cfg, const TrainOutput& out, const RunConte
   j["summary"] = summary_json(out.summary);
   if (optimum) {
     j["summary"]["optimum_cost"] = optimum->cost;
+    // over every run, a diverged one as +inf: an aggregate it reaches is infinite (null)
+    const auto infinite = std::count_if(gaps.begin(), gaps.end(), [](double g) { return !std::isfinite(g); });
     j["summary"]["optimality_gap"] = {{"mean", gaps.empty() ? Json(nullptr) : Json(mean(gaps))},
                                       {"iqm", gaps.empty() ? Json(nullptr) : Json(interquartile_mean(gaps))},
-                                      {"runs", gaps.size()}};
+                                      {"runs", gaps.size()},
+                                      {"infinite", infinite}};
   }
   return j;
 }

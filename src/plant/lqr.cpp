@@ -125,6 +125,13 @@ void Lqr::interval(const double* x, const double* f, double* next) const {
 
 double Lqr::worst_return(int) const { return -c_.divergence_penalty; }
 
+bool Lqr::return_diverged(double test_return, double initial_return) const {
+  if (!std::isfinite(test_return)) return true;
+  // an initial controller of zero cost (a zero start, no noise) bounds nothing
+  return std::isfinite(initial_return) && initial_return != 0.0 &&
+         std::abs(test_return) > kDivergedCostRatio * std::abs(initial_return);
+}
+
 LqrProblem Lqr::problem(int steps) const {
   const int n = c_.states;
   return {a_, b_, q_, r_, lqr_matrix(c_.W, n, n), lqr_matrix(c_.S0, n, n), mu0_, steps};

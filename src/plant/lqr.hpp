@@ -22,6 +22,10 @@ class Lqr final : public Plant {
                          const StepOutput& out) const override;
   void interval(const double* x, const double* f, double* next) const override;
   double worst_return(int steps) const override;
+  // An LQR's cost is unbounded: a test cost more than kDivergedCostRatio times the initial
+  // controller's (or a non-finite one) is a diverged run, an unstable closed loop.
+  bool return_diverged(double test_return, double initial_return) const override;
+  static constexpr double kDivergedCostRatio = 1e6;
   // -J(K), exact (plant/lqr_math.hpp); the action limit is ignored (J assumes unbounded inputs)
   std::optional<double> exact_return(const double* gains, int steps) const override;
   const LqrConfig& config() const { return c_; }

@@ -3,6 +3,7 @@
 // A plant declares its dimensions, names and units at run time (PlantSpec), draws its start
 // states and judges its own rewards; policies, returns over time and threading live outside.
 // Every plant puts its equilibrium (the state the controllers regulate to) at the origin.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -120,6 +121,14 @@ class Plant {
   virtual void smooth_interval(const double* x, const double* f, double* next) const { interval(x, f, next); }
   // The return of an episode that ends at its first step: what a non-finite controller scores.
   virtual double worst_return(int steps) const = 0;
+  // Whether a learning run whose mean test return is `test_return` has diverged, given the
+  // return `initial_return` of its initial controller on the same test: a diverged run stops
+  // learning there and is reported so. A non-finite return always is; a plant whose returns are
+  // bounded (the poles: worst_return) declares no other bound.
+  virtual bool return_diverged(double test_return, double initial_return) const {
+    (void)initial_return;
+    return !std::isfinite(test_return);
+  }
   // The exact expected return of an episode of `steps` steps under the noise-free linear policy
   // u = K x (gains row-major, action_dim x state_dim), when the plant knows it in closed form
   // (the LQR's -J(K)); nullopt otherwise.

@@ -83,13 +83,6 @@ std::string significant(double x, int digits) {
   std::snprintf(b, sizeof b, "%.*g", digits, x);
   return b;
 }
-// the finite values of v (a gap is NaN where a run diverged)
-std::vector<double> finite(const std::vector<double>& v) {
-  std::vector<double> out;
-  for (double x : v)
-    if (std::isfinite(x)) out.push_back(x);
-  return out;
-}
 
 // The settings that differ between configs of one method (the tuned key), as JSON pointers in
 // their sorted order.
@@ -333,7 +326,7 @@ class Beyond {
     md << "\n";
   }
   static std::string gap_iqm(const Row& r) {
-    const auto g = finite(r.gaps->per_repeat);
+    const auto& g = r.gaps->per_repeat;
     return g.empty() ? "-" : gap_text(interquartile_mean(g));
   }
 
@@ -363,17 +356,20 @@ class Beyond {
          << (o.exact ? "(exact)" : "by `pgbench optimum` on each repeat's own test set (" + o.budget + ")") << ", mean "
          << f2(mean(c)) << " over " << c.size() << " repeats. ";
     }
-    md << "A negative gap is a learned controller better than the search found. Gaps of diverged runs are left "
-          "out.\n\n"
-       << "| method | task | IQM gap | 95% CI | mean gap | median | best repeat | worst repeat | source |\n"
-       << "|---|---|---:|---:|---:|---:|---:|---:|---|\n";
+    md << "A negative gap is a learned controller better than the search found. A diverged run counts with the "
+          "worst gap there is: inf where the gap is exact J(K) (an aggregate it reaches is inf), that of the worst "
+          "test cost otherwise; the last column says how many runs diverged.\n\n"
+       << "| method | task | IQM gap | 95% CI | mean gap | median | best repeat | worst repeat | source | "
+          "diverged |\n"
+       << "|---|---|---:|---:|---:|---:|---:|---:|---|---:|\n";
     for (const double t : tasks_)
       for (const auto& m : methods_) {
         const Row* r = find(m, t);
         if (!r || !r->gaps) continue;
-        std::vector<double> g = finite(r->gaps->per_repeat);
+        std::vector<double> g = r->gaps->per_repeat;
         if (g.empty()) {
-          md << "| " << m << " | " << task(t) << " | - | | | | | | " << r->gaps->source << " |\n";
+          md << "| " << m << " | " << task(t) << " | - | | | | | | " << r->gaps->source << " | " << r->x->diverged
+             << "/" << r->x->repeats << " |\n";
           continue;
         }
         std::sort(g.begin(), g.end());
@@ -381,7 +377,7 @@ class Beyond {
         md << "| " << m << " | " << task(t) << " | " << gap_text(interquartile_mean(g)) << " | "
            << ci_text(iqm_stratified_bootstrap_ci(TaskScores{g}, 0.95, kResamples, kSeed), gap_text) << " | "
            << gap_text(mean(g)) << " | " << gap_text(med) << " | " << gap_text(g.front()) << " | " << gap_text(g.back())
-           << " | " << r->gaps->source << " |\n";
+           << " | " << r->gaps->source << " | " << r->x->diverged << "/" << r->x->repeats << " |\n";
       }
     md << "\n";
   }

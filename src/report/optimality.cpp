@@ -41,7 +41,11 @@ std::optional<Gaps> repeat_gaps(const Experiment& x, const std::vector<Optimum>&
   const auto& runs = x.file.runs;
   if (!runs.empty() && runs.front().optimality_gap.has_value()) {
     Gaps g{{}, "exact J(K)"};
-    for (const auto& r : runs) g.per_repeat.push_back(r.optimality_gap.value_or(NAN));
+    // null in the file is an infinite gap: a diverged run, or a closed loop whose cost overflows
+    for (const auto& r : runs) {
+      const double v = r.optimality_gap.value_or(NAN);
+      g.per_repeat.push_back(std::isfinite(v) ? v : INFINITY);
+    }
     return g;
   }
   const Json& cfg = x.file.doc.at("config");
@@ -61,7 +65,8 @@ std::optional<Gaps> repeat_gaps(const Experiment& x, const std::vector<Optimum>&
 }
 
 std::string gap_text(double gap) {
-  if (!std::isfinite(gap)) return "-";
+  if (std::isnan(gap)) return "-";
+  if (std::isinf(gap)) return gap > 0 ? "inf" : "-inf";
   char b[32];
   if (std::abs(gap) >= 1000.0)
     std::snprintf(b, sizeof b, "%.2g", gap);

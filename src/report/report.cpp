@@ -250,16 +250,15 @@ class Report {
     }
     md << "\n";
   }
-  // the mean over repeats of the per-repeat optimality gap (diverged runs left out), or "n/a"
-  // when no optimum matches the experiment's plant, initial controllers and test
+  // the mean over repeats of the per-repeat optimality gap (a diverged run's is +inf: the mean is
+  // then inf), or "n/a" when no optimum matches the experiment's plant, initial controllers and test
   std::string gap_cell(const Experiment& x) const {
     const auto g = repeat_gaps(x, optima_);
     if (!g) return "n/a";
+    if (g->per_repeat.empty()) return "-";
     double sum = 0.0;
-    int n = 0;
-    for (double v : g->per_repeat)
-      if (std::isfinite(v)) sum += v, ++n;
-    return n ? gap_text(sum / n) : "-";
+    for (double v : g->per_repeat) sum += v;
+    return gap_text(sum / static_cast<double>(g->per_repeat.size()));
   }
 
   bool gnuplot(const std::string& script_file) const { return o_.render && o_.render(script_file); }

@@ -40,7 +40,11 @@ Interval percentile_interval(std::vector<double> values, double level) {
     std::nth_element(values.begin(), at(i), values.end());
     const double vi = values[i];
     const double vj = j == i ? vi : *std::min_element(at(j), values.end());
-    return vi + (pos - static_cast<double>(i)) * (vj - vi);
+    const double frac = pos - static_cast<double>(i);
+    // equal neighbours or an exact order statistic need no interpolation (which would make NaN
+    // of infinite values: inf - inf; a diverged run's gap is +inf); finite values are unchanged
+    if (vi == vj || frac == 0.0) return vi;
+    return vi + frac * (vj - vi);
   };
   const double a = 0.5 * (1.0 - level);
   return {quantile(a), quantile(1.0 - a)};
