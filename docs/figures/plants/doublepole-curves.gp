@@ -1,19 +1,30 @@
-set terminal svg size 900,520 dynamic font 'sans,12'
+set terminal svg size 900,740 dynamic noenhanced font 'sans,12'
 set output 'docs/figures/plants/doublepole-curves.svg'
-set title "Every method on the noise-free plant"
+set linetype 1 lc rgb '#0072B2' dashtype 1
+set linetype 2 lc rgb '#D55E00' dashtype 1
+set linetype 3 lc rgb '#009E73' dashtype 1
+set linetype 4 lc rgb '#CC79A7' dashtype 1
+set linetype 5 lc rgb '#E69F00' dashtype 1
+set linetype 6 lc rgb '#56B4E9' dashtype 1
+set linetype 7 lc rgb '#000000' dashtype 1
+set linetype 8 lc rgb '#999999' dashtype 1
+set linetype 9 lc rgb '#0072B2' dashtype 2
+set linetype 10 lc rgb '#D55E00' dashtype 2
+set linetype 11 lc rgb '#009E73' dashtype 2
+set title 'Every method on the noise-free plant'
 set xlabel 'training episodes'
 set ylabel 'mean test cost'
-set key bottom right
+set key outside below maxcols 1
 set grid
 set style fill transparent solid 0.2 noborder
-plot 'docs/figures/plants/doublepole-curves.dat' index 0 using 1:3:4 with filledcurves lc 1 notitle, 'docs/figures/plants/doublepole-curves.dat' index 0 using 1:2 with lines lw 2 lc 1 title 'fd-rprop', \
-     'docs/figures/plants/doublepole-curves.dat' index 1 using 1:3:4 with filledcurves lc 2 notitle, 'docs/figures/plants/doublepole-curves.dat' index 1 using 1:2 with lines lw 2 lc 2 title 'vpg-rprop', \
-     'docs/figures/plants/doublepole-curves.dat' index 2 using 1:3:4 with filledcurves lc 3 notitle, 'docs/figures/plants/doublepole-curves.dat' index 2 using 1:2 with lines lw 2 lc 3 title 'enac-gd', \
-     'docs/figures/plants/doublepole-curves.dat' index 3 using 1:3:4 with filledcurves lc 4 notitle, 'docs/figures/plants/doublepole-curves.dat' index 3 using 1:2 with lines lw 2 lc 4 title 'reinforce-gd', \
-     'docs/figures/plants/doublepole-curves.dat' index 4 using 1:3:4 with filledcurves lc 5 notitle, 'docs/figures/plants/doublepole-curves.dat' index 4 using 1:2 with lines lw 2 lc 5 title 'vpg-adam', \
-     'docs/figures/plants/doublepole-curves.dat' index 5 using 1:3:4 with filledcurves lc 6 notitle, 'docs/figures/plants/doublepole-curves.dat' index 5 using 1:2 with lines lw 2 lc 6 title 'vpg-natural', \
-     'docs/figures/plants/doublepole-curves.dat' index 6 using 1:3:4 with filledcurves lc 7 notitle, 'docs/figures/plants/doublepole-curves.dat' index 6 using 1:2 with lines lw 2 lc 7 title 'enac-natural', \
-     'docs/figures/plants/doublepole-curves.dat' index 7 using 1:3:4 with filledcurves lc 8 notitle, 'docs/figures/plants/doublepole-curves.dat' index 7 using 1:2 with lines lw 2 lc 8 title 'pgpe', \
-     'docs/figures/plants/doublepole-curves.dat' index 8 using 1:3:4 with filledcurves lc 9 notitle, 'docs/figures/plants/doublepole-curves.dat' index 8 using 1:2 with lines lw 2 lc 9 title 'ars-v1', \
-     'docs/figures/plants/doublepole-curves.dat' index 9 using 1:3:4 with filledcurves lc 10 notitle, 'docs/figures/plants/doublepole-curves.dat' index 9 using 1:2 with lines lw 2 lc 10 title 'ars-v2t', \
-     'docs/figures/plants/doublepole-curves.dat' index 10 using 1:3:4 with filledcurves lc 11 notitle, 'docs/figures/plants/doublepole-curves.dat' index 10 using 1:2 with lines lw 2 lc 11 title 'cmaes'
+plot 'docs/figures/plants/doublepole-curves.dat' index 0 using 1:3:4 with filledcurves lt 1 notitle, 'docs/figures/plants/doublepole-curves.dat' index 0 using 1:2 with lines lw 2 lt 1 title 'fd-rprop', \
+     'docs/figures/plants/doublepole-curves.dat' index 1 using 1:3:4 with filledcurves lt 2 notitle, 'docs/figures/plants/doublepole-curves.dat' index 1 using 1:2 with lines lw 2 lt 2 title 'vpg-rprop', \
+     'docs/figures/plants/doublepole-curves.dat' index 2 using 1:3:4 with filledcurves lt 3 notitle, 'docs/figures/plants/doublepole-curves.dat' index 2 using 1:2 with lines lw 2 lt 3 title 'enac-gd', \
+     'docs/figures/plants/doublepole-curves.dat' index 3 using 1:3:4 with filledcurves lt 4 notitle, 'docs/figures/plants/doublepole-curves.dat' index 3 using 1:2 with lines lw 2 lt 4 title 'reinforce-gd', \
+     'docs/figures/plants/doublepole-curves.dat' index 4 using 1:3:4 with filledcurves lt 5 notitle, 'docs/figures/plants/doublepole-curves.dat' index 4 using 1:2 with lines lw 2 lt 5 title 'vpg-adam', \
+     'docs/figures/plants/doublepole-curves.dat' index 5 using 1:3:4 with filledcurves lt 6 notitle, 'docs/figures/plants/doublepole-curves.dat' index 5 using 1:2 with lines lw 2 lt 6 title 'vpg-natural', \
+     'docs/figures/plants/doublepole-curves.dat' index 6 using 1:3:4 with filledcurves lt 7 notitle, 'docs/figures/plants/doublepole-curves.dat' index 6 using 1:2 with lines lw 2 lt 7 title 'enac-natural', \
+     'docs/figures/plants/doublepole-curves.dat' index 7 using 1:3:4 with filledcurves lt 8 notitle, 'docs/figures/plants/doublepole-curves.dat' index 7 using 1:2 with lines lw 2 lt 8 title 'pgpe', \
+     'docs/figures/plants/doublepole-curves.dat' index 8 using 1:3:4 with filledcurves lt 9 notitle, 'docs/figures/plants/doublepole-curves.dat' index 8 using 1:2 with lines lw 2 lt 9 title 'ars-v1', \
+     'docs/figures/plants/doublepole-curves.dat' index 9 using 1:3:4 with filledcurves lt 10 notitle, 'docs/figures/plants/doublepole-curves.dat' index 9 using 1:2 with lines lw 2 lt 10 title 'ars-v2t', \
+     'docs/figures/plants/doublepole-curves.dat' index 10 using 1:3:4 with filledcurves lt 11 notitle, 'docs/figures/plants/doublepole-curves.dat' index 10 using 1:2 with lines lw 2 lt 11 title 'cmaes'
