@@ -16,7 +16,7 @@
 #include <utility>
 #include <vector>
 
-#include "config/config.hpp"
+#include "config/core_config.hpp"
 #include "config/load.hpp"
 #include "experiment/evaluate.hpp"
 #include "experiment/learn.hpp"

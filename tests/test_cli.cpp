@@ -766,7 +766,12 @@ TEST_CASE("cli: every registered component trains from the command line", "[cli]
       train(pgbench::plant_table().front().name, e.name, u.name);
     }
   // the direct-search methods, with their defaults
-  for (const auto& m : pgbench::method_table()) train(pgbench::plant_table().front().name, m.name, "");
+  for (const auto& m : pgbench::method_table()) {
+    train(pgbench::plant_table().front().name, m.name, "");
+    // a direct-search method takes no update rule: refused in one line, not ignored
+    const auto r = run_rejected(dir, {"train", "--method", m.name, "--update", "rprop", "-o", "r.json"}, 2);
+    CHECK(contains(r.err, std::string(m.name) + " is a direct-search method and takes no update rule"));
+  }
 }
 
 // --- rejected command lines ------------------------------------------------------------------

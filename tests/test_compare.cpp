@@ -42,7 +42,9 @@ Json result_doc(const std::vector<std::vector<double>>& costs) {
   return j;
 }
 
-ResultSet single(const Json& doc) { return ResultSet{false, "x.json", {ResultDoc{"run", "x.json", doc}}}; }
+ResultSet single(const Json& doc) {
+  return ResultSet{false, "x.json", {ResultDoc{"run", "x.json", doc, doc.at("config")}}};
+}
 
 // n repeats whose curves rise from -240 to a final cost drawn around `final_mean`.
 Json learned(int n, double final_mean, std::uint64_t seed) {
@@ -110,8 +112,9 @@ TEST_CASE("compare: configs that differ are refused unless each key is allowed",
 
 TEST_CASE("compare: a sweep and a single run, or sweeps of different experiments, are refused", "[compare]") {
   const Json a = result_doc({{-240, -120}});
-  const ResultSet sweep{true, "s", {ResultDoc{"e1", "e1.json", a}, ResultDoc{"e2", "e2.json", a}}};
-  const ResultSet other{true, "t", {ResultDoc{"e1", "e1.json", a}}};
+  const ResultSet sweep{
+      true, "s", {ResultDoc{"e1", "e1.json", a, a.at("config")}, ResultDoc{"e2", "e2.json", a, a.at("config")}}};
+  const ResultSet other{true, "t", {ResultDoc{"e1", "e1.json", a, a.at("config")}}};
   CompareOptions o;
   CHECK_THROWS_AS(pgbench::compare_results(single(a), sweep, o), pgbench::UsageError);
   try {

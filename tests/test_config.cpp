@@ -526,7 +526,7 @@ TEST_CASE("config: a config copies its components' sections by value", "[config]
   CHECK(b.section<pgbench::FdConfig>("fd").delta_max == 0.25);
   a = b;
   CHECK(a.plant_params<pgbench::CartPoleConfig>().mass_cart == 3.0);
-  // every registered component's section is in the echo, in table order
+  // every registered component's section is in the whole tree, in table order
   const Json j = pgbench::to_json(Config{});
   for (const auto& e : pgbench::estimator_table())
     if (e.section) CHECK(j.at("estimator").contains(e.section));
@@ -534,4 +534,39 @@ TEST_CASE("config: a config copies its components' sections by value", "[config]
     if (e.section) CHECK(j.at("updater").contains(e.section));
   // asking for a section under another type is a bug, not a config error
   CHECK_THROWS_AS(a.section<pgbench::VpgConfig>("fd"), std::logic_error);
+}
+
+TEST_CASE("config: a result echoes what ran: the chosen components' sections only", "[config]") {
+  // the default, VPG with Rprop on the cart-pole: the vpg and rprop sections, no other
+  const Json vpg = pgbench::echo_json(Config{});
+  CHECK(vpg.at("estimator").at("method") == "vpg");
+  CHECK(vpg.at("estimator").contains("scale"));
+  CHECK(vpg.at("estimator").contains("vpg"));
+  for (const char* other : {"fd", "enac", "pgpe", "ars", "cmaes"}) CHECK_FALSE(vpg.at("estimator").contains(other));
+  CHECK(vpg.at("updater").contains("rprop"));
+  for (const char* other : {"adam", "natural"}) CHECK_FALSE(vpg.at("updater").contains(other));
+  CHECK(vpg.at("plant").at("name") == "cartpole");
+  CHECK_FALSE(vpg.at("plant").contains("A"));  // an LQR key
+  // apart from the sections left out, it is the whole tree
+  const Json full = pgbench::to_json(Config{});
+  for (const char* k : {"plant", "policy", "init", "protocol"}) CHECK(vpg.at(k) == full.at(k));
+  // reinforce shares vpg's section; gd has none
+  Config r = pgbench::load_config("", {"estimator.method=reinforce", "updater.name=gd"});
+  pgbench::resolve(r);
+  const Json rj = pgbench::echo_json(r);
+  CHECK(rj.at("estimator").contains("vpg"));
+  CHECK(rj.at("updater").size() == 2);  // name and lr
+  // a direct-search method: its own section, no gradient settings and no /updater
+  Config c = pgbench::load_config("", {"estimator.method=cmaes", "plant.name=lqr"});
+  pgbench::resolve(c);
+  const Json cj = pgbench::echo_json(c);
+  CHECK(cj.at("estimator").size() == 2);  // method and cmaes
+  CHECK(cj.at("estimator").contains("cmaes"));
+  CHECK_FALSE(cj.contains("updater"));
+  CHECK(cj.at("plant").contains("A"));
+  // the echo loads back to the same config
+  Config back;
+  pgbench::apply_json(cj, back, "echo");
+  pgbench::resolve(back);
+  CHECK(pgbench::echo_json(back) == cj);
 }

@@ -201,7 +201,7 @@ TEST_CASE("lqr: a test cost beyond 1e6 times the initial one is a diverged run, 
   }
   CHECK(std::abs(r.eval_costs[at]) > 1e6 * std::abs(r.eval_costs.front()));
   for (std::size_t i = at; i < r.eval_costs.size(); ++i) CHECK(r.eval_costs[i] == r.eval_costs[at]);  // kept
-  const Json j = Json::parse(dump_json(train_result_json(cfg, out, RunContext{})));  // as written
+  const Json j = Json::parse(dump_json(train_result_json(cfg, out, RunContext{})));                   // as written
   const Json& run = j.at("runs").at(0);
   CHECK(run.at("status") == "diverged");
   CHECK(run.at("diverged_at_episode") == r.diverged_at_episode);

@@ -14,6 +14,7 @@
 #include "io/jobfile.hpp"
 #include "io/result_file.hpp"
 #include "io/sweep_index.hpp"
+#include "registry/registry.hpp"
 #include "test_support.hpp"
 
 using namespace pgbench;
@@ -103,6 +104,36 @@ TEST_CASE("readers: --from evaluates with the config a result was learned with, 
   j.erase("format");
   save(d / "old.json", j);
   CHECK(run(exe() + " evaluate --from " + (d / "old.json").string(), d).code == 0);
+  fs::remove_all(d);
+}
+
+TEST_CASE("readers: a result's echo holds what ran, or (version 1) every section, and nothing between", "[readers]") {
+  const fs::path d = fresh_temp_dir("pgbench-readers-echo");
+  REQUIRE(run(exe() + " -q train --preset " + presets() + "/quick.json --episodes 100 -o " + (d / "r.json").string(), d)
+              .code == 0);
+  const Json good = load(d / "r.json");
+  Config cfg;
+  apply_json(good.at("config"), cfg, "r.json");
+  resolve(cfg);
+  REQUIRE(good.at("config") == echo_json(cfg));
+  CHECK_FALSE(good.at("config").at("estimator").contains("cmaes"));
+  // version 1 echoed the whole tree: still read
+  Json j = good;
+  j["format"] = "pgbench-result/1";
+  j["config"] = to_json(cfg);
+  save(d / "v1.json", j);
+  CHECK(run(exe() + " evaluate --from " + (d / "v1.json").string() + " --episodes 3", d).code == 0);
+  // a section of a component that did not run, beside what ran: neither
+  j = good;
+  j["config"]["estimator"]["cmaes"] = to_json(cfg).at("estimator").at("cmaes");
+  save(d / "x.json", j);
+  check_refused(run(exe() + " evaluate --from " + (d / "x.json").string(), d), "x.json", "/config/estimator/cmaes");
+  // the whole tree less one section of a component that did not run: neither
+  j = good;
+  j["config"] = to_json(cfg);
+  j["config"]["updater"].erase("adam");
+  save(d / "x.json", j);
+  check_refused(run(exe() + " evaluate --from " + (d / "x.json").string(), d), "x.json", "/config/");
   fs::remove_all(d);
 }
 

@@ -91,7 +91,7 @@ void run_estimate(const EstimateOptions& o, const CLI::App& sub) {
                                     : Eigen::MatrixXd::Zero(params.size(), params.size());
   Json j;
   j["context"] = context_json(make_context(1));
-  j["config"] = to_json(cfg);
+  j["config"] = echo_json(cfg);
   j["params"] = params_json(params, layout);
   j["repeats"] = o.repeats;
   Json m = Json::array(), c = Json::array(), se = Json::array();
@@ -110,7 +110,7 @@ void run_estimate(const EstimateOptions& o, const CLI::App& sub) {
   std::vector<std::pair<std::string, std::string>> outputs{{o.output, dump_json(j)}};
   if (!o.dump.empty()) {
     Json d;
-    d["config"] = to_json(cfg);
+    d["config"] = echo_json(cfg);
     d["params"] = params_json(params, layout);
     d["estimates"] = dump;
     outputs.emplace_back(o.dump, dump_json(d));

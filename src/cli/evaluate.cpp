@@ -86,7 +86,7 @@ void run_evaluate(const EvaluateOptions& o, const CLI::App& sub) {
     RunContext ctx = make_context(1);
     ctx.wall_time_s = secs;
     j["context"] = context_json(ctx);
-    j["config"] = to_json(cfg);
+    j["config"] = echo_json(cfg);
     j["gains"] = std::vector<double>(gains.begin(), gains.end());
     if (offset.size() > 0) j["offset"] = std::vector<double>(offset.begin(), offset.end());
     j["mean_cost"] = r.mean_cost;

@@ -37,7 +37,7 @@ void setup_config(CLI::App& sub) {
       std::cout << config_reference_markdown();
       return;
     }
-    std::cout << dump_json(to_json(build_config(*o, {})));
+    std::cout << dump_json(echo_json(build_config(*o, {})));
   });
 }
 

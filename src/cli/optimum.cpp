@@ -37,7 +37,7 @@ void run_optimum(const OptimumOptions& o, const CLI::App& sub) {
   const auto t0 = std::chrono::steady_clock::now();
   RunContext ctx = make_context(threads);
   Json j;
-  j["config"] = to_json(cfg);
+  j["config"] = echo_json(cfg);
   if (const auto e = exact_optimum(*plant, cfg.protocol.test_steps)) {
     if (!std::isfinite(e->cost) || !std::isfinite(e->dare_cost) || !e->gains.allFinite())
       throw ConfigError("/plant: the exact optimum is not finite (J* = " + format_double(-e->cost) +

@@ -68,7 +68,7 @@ void run_simulate(const SimulateOptions& o, const CLI::App& sub) {
     RunContext ctx = make_context(1);
     ctx.wall_time_s = secs;
     j["context"] = context_json(ctx);
-    j["config"] = to_json(cfg);
+    j["config"] = echo_json(cfg);
     j["gains"] = std::vector<double>(gains.begin(), gains.end());
     j["total_cost"] = tr.ret;
     j["length"] = tr.length;

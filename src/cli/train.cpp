@@ -40,12 +40,13 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
     if (sub.count("--noise")) set_key(c, "/plant/noise_level", o.noise, "--noise");
     if (o.no_clip) set_key(c, "/plant/clip_force", false, "--no-clip");
   });
-  if (is_gradient_method(cfg) && sub.count("--lr") && cfg.updater.name != "gd")
+  if (is_gradient_method(cfg) && sub.count("--lr") && !find_updater(cfg.updater.name).uses_lr)
     spdlog::warn("train: --lr is the learning rate of gd and does not apply to {}; its settings are /updater/{}",
                  cfg.updater.name, cfg.updater.name);
   if (!is_gradient_method(cfg) && (sub.count("--update") || sub.count("--lr")))
-    spdlog::warn("train: --update and --lr do not apply to the direct-search method {}; its settings are /estimator/{}",
-                 cfg.estimator.method, find_search_method(cfg.estimator.method)->section);
+    throw UsageError("train: " + cfg.estimator.method + " is a direct-search method and takes no update rule (" +
+                     (sub.count("--update") ? "--update" : "--lr") + "); its settings are /estimator/" +
+                     find_search_method(cfg.estimator.method)->section);
   check_writable(o.output);
   if (!o.csv.empty()) check_writable(o.csv);
   const int threads = o.threads > 0 ? o.threads : hardware_threads();

@@ -10,6 +10,7 @@
 #include "config/load.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "io/result_file.hpp"
 #include "io/sweep_index.hpp"
 
 namespace pgbench {
@@ -258,12 +259,15 @@ ResultSet load_results(const std::string& path) {
       ResultDoc d;
       d.name = e.name;
       d.source = (dir / e.file).string();
-      d.doc = read_result_file(d.source).doc;
+      ResultFile f = read_result_file(d.source);
+      d.config = echo_json(f.config);
+      d.doc = std::move(f.doc);
       s.experiments.push_back(std::move(d));
     }
     return s;
   }
-  s.experiments.push_back({"run", file.string(), parse_result(std::move(j), file.string()).doc});
+  ResultFile f = parse_result(std::move(j), file.string());
+  s.experiments.push_back({"run", file.string(), std::move(f.doc), echo_json(f.config)});
   return s;
 }
 
@@ -295,7 +299,7 @@ CompareReport compare_results(const ResultSet& news, const ResultSet& refs, cons
                                     [&](const auto& x) { return x.name == e.name; });
     ExperimentComparison c;
     c.name = e.name;
-    c.config = config_differences(e.doc.at("config"), ref.doc.at("config"), o.allow_diff);
+    c.config = config_differences(e.config, ref.config, o.allow_diff);
     for (const auto& d : c.config)
       if (!d.allowed && refused.size() < 2000)
         refused += std::string(refused.empty() ? "" : "; ") + e.name + " " + d.pointer + " (new " +

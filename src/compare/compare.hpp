@@ -17,6 +17,7 @@ struct ResultDoc {
   std::string name;    // experiment name (a single run: "run")
   std::string source;  // the file it came from
   Json doc;
+  Json config;  // the echo of what ran (echo_json of the checked config), whatever the file's version
 };
 
 struct ResultSet {

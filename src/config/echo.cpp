@@ -1,4 +1,4 @@
-// The config as JSON: what every result file echoes.
+// The config as JSON: the whole tree, or what a result file echoes (the chosen components only).
 #include "config/load.hpp"
 #include "config/visitors.hpp"
 #include "core/error.hpp"
@@ -10,7 +10,8 @@ using namespace config_detail;
 // --- to JSON -------------------------------------------------------------------------------
 class ToJson final : public ConfigVisitor {
  public:
-  explicit ToJson(Json* root) : stack_{root} {}
+  ToJson(Json* root, bool chosen_only) : stack_{root}, chosen_only_(chosen_only) {}
+  bool chosen_only() const override { return chosen_only_; }
   void field(const char* k, double& x, const char*, const char*, const Range&) override { top()[k] = x; }
   void field(const char* k, int& x, const char*, const char*, const Range&) override { top()[k] = x; }
   void field(const char* k, std::uint64_t& x, const char*, const char*, const Range&) override { top()[k] = x; }
@@ -36,15 +37,19 @@ class ToJson final : public ConfigVisitor {
  private:
   Json& top() { return *stack_.back(); }
   std::vector<Json*> stack_;
+  bool chosen_only_;
 };
 
-}  // namespace
-
-Json to_json(const ConfigBase& cfg) {
+Json describe_to_json(const ConfigBase& cfg, bool chosen_only) {
   Json j = Json::object();
-  ToJson v{&j};
+  ToJson v{&j, chosen_only};
   const_cast<ConfigBase&>(cfg).describe(v);  // describe() only reads through ToJson
   return j;
 }
+
+}  // namespace
+
+Json to_json(const ConfigBase& cfg) { return describe_to_json(cfg, false); }
+Json echo_json(const ConfigBase& cfg) { return describe_to_json(cfg, true); }
 
 }  // namespace pgbench

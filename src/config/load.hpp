@@ -8,14 +8,18 @@
 #include <string>
 #include <vector>
 
-#include "config/config.hpp"
+#include "config/core_config.hpp"
 #include "core/json.hpp"
 #include "core/text.hpp"
 
 namespace pgbench {
 
-// The config as JSON, in describe() order.
+// The config as JSON, in describe() order: every key, every registered component's section.
 Json to_json(const ConfigBase& cfg);
+// What a result echoes: the config as JSON with only the chosen components' sections (the
+// plant's, the method's and, for a gradient method, its updater's), so that adding a component
+// changes no existing result.
+Json echo_json(const ConfigBase& cfg);
 
 // Applies the keys present in `j` onto `cfg`; `source` prefixes error messages. Deprecation
 // warnings are appended to `warnings` when given.

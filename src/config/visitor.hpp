@@ -43,6 +43,9 @@ class ConfigVisitor {
   // a nested object; false: skip its fields (e.g. absent from the JSON being read)
   virtual bool enter(const char* key, const char* doc) = 0;
   virtual void leave() = 0;
+  // true: visit only the settings of the chosen components (the echo of what ran), not every
+  // registered component's section (loading, validation and the reference visit them all)
+  virtual bool chosen_only() const { return false; }
 };
 
 // Visits `s` as the nested object `key`.

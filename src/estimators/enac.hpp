@@ -3,7 +3,7 @@
 // and its factory.
 #include <memory>
 
-#include "config/config.hpp"
+#include "config/core_config.hpp"
 #include "estimators/estimator.hpp"
 #include "policy/linear_policy.hpp"
 

@@ -4,7 +4,7 @@
 // time-dependent VPG. It reads /estimator/vpg/baseline (the section it shares with vpg).
 #include <memory>
 
-#include "config/config.hpp"
+#include "config/core_config.hpp"
 #include "estimators/estimator.hpp"
 #include "estimators/vpg.hpp"
 #include "policy/linear_policy.hpp"

@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "config/config.hpp"
+#include "config/core_config.hpp"
 #include "estimators/estimator.hpp"
 #include "policy/linear_policy.hpp"
 

@@ -48,7 +48,7 @@ std::string hex64(std::uint64_t h) {
 }
 
 std::string job_config_hash(const Config& cfg, int repeat) {
-  return hex64(fnv1a64(std::string(kJobFormat) + "\n" + to_json(cfg).dump() + "\nrepeat " + std::to_string(repeat)));
+  return hex64(fnv1a64(std::string(kJobFormat) + "\n" + echo_json(cfg).dump() + "\nrepeat " + std::to_string(repeat)));
 }
 
 Json run_to_json(const RunResult& r) {

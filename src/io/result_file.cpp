@@ -55,20 +55,34 @@ Config config_from_echo(const JsonIn& at, Use use) {
   } catch (const ConfigError& e) {
     at.fail(e.what());
   }
-  // the whole resolved config: what the file leaves out would be filled with today's defaults
-  const Json full = to_json(cfg);
+  // the whole resolved config of what ran (echo_json), or, in a file of an earlier version, the
+  // whole tree with every component's section (to_json): what the file leaves out would be
+  // filled with today's defaults, and a part of the tree is neither
   std::map<std::string, const Json*> echoed;
   for (const auto& [path, v] : json_leaves(at.json(), "/")) echoed[path] = v;
-  for (const auto& [path, v] : json_leaves(full, "/")) {
+  const auto check = [&](const std::string& path, const Json& v) {
     const auto it = echoed.find(path);
     if (it == echoed.end())
       throw ConfigError(at.where() + path +
                         ": missing (a result echoes its whole resolved config; a gap would be filled with "
                         "defaults it was not run with)");
-    if (*it->second != *v)
+    if (*it->second != v)
       throw ConfigError(at.where() + path + ": " + compact_json(*it->second) + ", while the config resolves it to " +
-                        compact_json(*v) + " (an edited echo)");
-  }
+                        compact_json(v) + " (an edited echo)");
+  };
+  const Json ran = echo_json(cfg);
+  const auto ran_leaves = json_leaves(ran, "/");
+  for (const auto& [path, v] : ran_leaves) check(path, *v);
+  if (echoed.size() == ran_leaves.size()) return cfg;
+  // more: the whole tree (version 1), every leaf of it and nothing else
+  const Json full = to_json(cfg);
+  const auto full_leaves = json_leaves(full, "/");
+  for (const auto& [path, v] : full_leaves)
+    if (echoed.size() == full_leaves.size())
+      check(path, *v);
+    else if (echoed.count(path) && !ran.contains(Json::json_pointer(path)))
+      throw ConfigError(at.where() + path + ": a setting of a component that did not run (" + method_label(cfg) +
+                        " on " + cfg.plant.name + "); an echo holds what ran, or (version 1) every section");
   return cfg;
 }
 
@@ -127,8 +141,8 @@ ResultFile parse_result(Json doc, const std::string& source) {
     root.fail("a result of pgbench optimum, not a train result");
   if (!f.doc.contains("runs") && !f.doc.contains("config"))
     root.fail("not a train result (a pgbench result file has config, runs, curve and summary)");
-  if (const auto fmt = root.find("format"); fmt && fmt->string() != kResultFormat)
-    fmt->fail("format " + compact_json(fmt->json()) + " is not " + kResultFormat +
+  if (const auto fmt = root.find("format"); fmt && fmt->string() != kResultFormat && fmt->string() != kResultFormatV1)
+    fmt->fail("format " + compact_json(fmt->json()) + " is not " + kResultFormat + " or " + kResultFormatV1 +
               " (a file of another pgbench version)");
   root.object({"format", "context", "config", "runs", "curve", "summary"});
   root.at("context").object(

@@ -16,9 +16,11 @@
 
 namespace pgbench {
 
-// The format of result files; files written before the field existed (no "format") have the
-// same schema and are read as this version. Any other value is refused.
-inline constexpr const char* kResultFormat = "pgbench-result/1";
+// The format of result files. Version 2 echoes only the chosen components' sections; version 1
+// (and files written before the field existed, with no "format") echoed every section, and is
+// read too. Any other value is refused.
+inline constexpr const char* kResultFormat = "pgbench-result/2";
+inline constexpr const char* kResultFormatV1 = "pgbench-result/1";
 
 struct ResultRun {
   RunResult run;  // repeat, seed, parameters (NaN for a non-finite one), offset, status, curve

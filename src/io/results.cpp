@@ -51,7 +51,7 @@ Json train_result_json(const Config& cfg, const TrainOutput& out, const RunConte
   Json j;
   j["format"] = kResultFormat;
   j["context"] = context_json(ctx);
-  j["config"] = to_json(cfg);
+  j["config"] = echo_json(cfg);
   const auto plant = make_plant(cfg);
   const ParamLayout layout = param_layout(cfg, *plant);
   // a plant with a closed form (the LQR): every final controller's exact cost and its gap to the

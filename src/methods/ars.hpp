@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "config/config.hpp"
+#include "config/core_config.hpp"
 #include "methods/method.hpp"
 #include "policy/linear_policy.hpp"
 

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "config/config.hpp"
+#include "config/core_config.hpp"
 #include "methods/method.hpp"
 #include "policy/linear_policy.hpp"
 

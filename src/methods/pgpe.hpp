@@ -7,7 +7,7 @@
 #include <span>
 #include <vector>
 
-#include "config/config.hpp"
+#include "config/core_config.hpp"
 #include "core/rng.hpp"
 #include "methods/method.hpp"
 #include "policy/linear_policy.hpp"

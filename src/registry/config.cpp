@@ -72,26 +72,39 @@ void Config::describe(ConfigVisitor& v) {
     v.leave();
   }
   pgbench::section(v, "policy", policy, "the linear policy u = K x + eps");
+  // the echo of what ran (chosen_only) leaves out the sections of components not chosen, and a
+  // direct-search method's gradient settings (scale, /updater)
+  const bool all = !v.chosen_only();
+  const MethodEntry* search = find_search_method(estimator.method);
+  const auto chosen = [&](const std::string& section) {
+    if (search) return search->section && section == search->section;
+    for (const auto& e : estimator_table())
+      if (e.name == estimator.method && e.section && section == e.section) return true;
+    for (const auto& u : updater_table())
+      if (u.name == updater.name && u.section && section == u.section) return true;
+    return false;
+  };
   if (v.enter("estimator", "the method: a gradient estimator (with /updater) or a direct-search method")) {
     v.component("method", estimator.method, "estimator",
                 "gradient estimator (combined with /updater) or direct-search method (PGPE, ARS, CMA-ES: /updater does "
                 "not apply) from the registry (`pgbench list`)");
-    v.choice("scale", estimator.scale, {"episode_mean", "sum", "step_mean"},
-             "scaling of VPG's gradient: mean over episodes of per-episode sums over steps (the paper's 1/s), plain "
-             "sum over episodes, or additionally divided by the episode length N");
+    if (all || !search)
+      v.choice("scale", estimator.scale, {"episode_mean", "sum", "step_mean"},
+               "scaling of VPG's gradient: mean over episodes of per-episode sums over steps (the paper's 1/s), plain "
+               "sum over episodes, or additionally divided by the episode length N");
     for (auto& s : estimator_sections)
-      if (v.enter(s.name.c_str(), s.doc.c_str())) {
+      if ((all || chosen(s.name)) && v.enter(s.name.c_str(), s.doc.c_str())) {
         s.value.describe(v);
         v.leave();
       }
     v.leave();
   }
-  if (v.enter("updater", "parameter update rule")) {
+  if ((all || !search) && v.enter("updater", "parameter update rule")) {
     v.component("name", updater.name, "updater", "update rule from the registry (`pgbench list`)");
     v.field("lr", updater.lr, "gain units per gradient unit",
             "learning rate alpha of gd; null: the estimator's rate (fd 0.001, vpg 0.2, enac 0.01)", Range::positive());
     for (auto& s : updater_sections)
-      if (v.enter(s.name.c_str(), s.doc.c_str())) {
+      if ((all || chosen(s.name)) && v.enter(s.name.c_str(), s.doc.c_str())) {
         s.value.describe(v);
         v.leave();
       }

@@ -1,5 +1,5 @@
 #pragma once
-// The whole config: the core sections (config/config.hpp) and every registered component's own
+// The whole config: the core sections (config/core_config.hpp) and every registered component's own
 // section, as the registry's rows declare them. The JSON tree is
 //   plant      {name, the named plant's keys}          the plant's section follows plant.name
 //   policy     {...}
@@ -7,12 +7,13 @@
 //   updater    {name, lr, <name> {...} per updater with settings}
 //   init       {...}
 //   protocol   {...}
-// and every result file echoes it fully resolved.
+// and every result file echoes it fully resolved, with only the chosen components' sections
+// (echo_json in config/load.hpp).
 #include <span>
 #include <string>
 #include <vector>
 
-#include "config/config.hpp"
+#include "config/core_config.hpp"
 #include "config/load.hpp"
 
 namespace pgbench {

@@ -44,28 +44,36 @@ InitConfig double_pole_init() {
 }
 
 constexpr std::array kPlants{
-    PlantEntry{"cartpole", "cart-pole of Appendix VI, RK4; noisy when plant.noise_level > 0",
-               [] { return Section::of<CartPoleConfig>(); }, [] { return InitConfig{}; },
-               [](const Config& c) -> std::unique_ptr<Plant> {
+    PlantEntry{.name = "cartpole",
+               .description = "cart-pole of Appendix VI, RK4; noisy when plant.noise_level > 0",
+               .defaults = [] { return Section::of<CartPoleConfig>(); },
+               .init = [] { return InitConfig{}; },
+               .make = [](const Config& c) -> std::unique_ptr<Plant> {
                  return std::make_unique<CartPole>(c.plant_params<CartPoleConfig>());
                },
-               [](const Config& c) { validate_cart_pole(c.plant_params<CartPoleConfig>()); }},
-    PlantEntry{
-        "lqr", "linear-quadratic regulator x' = Ax + Bu + w, reward -(x'Qx + u'Ru); exact J(K) (Dean et al. 2017)",
-        [] { return Section::of<LqrConfig>(); },
-        [] {
-          InitConfig i;
-          i.kind = "zero";
-          return i;
-        },
-        [](const Config& c) -> std::unique_ptr<Plant> { return std::make_unique<Lqr>(c.plant_params<LqrConfig>()); },
-        [](const Config& c) { validate_lqr(c.plant_params<LqrConfig>()); }},
-    PlantEntry{"doublepole", "double pole on a cart (Wieland 1991; Gomez et al. 2008's parameters), RK4 at 0.01 s",
-               [] { return Section::of<DoublePoleConfig>(); }, double_pole_init,
-               [](const Config& c) -> std::unique_ptr<Plant> {
+               .validate = [](const Config& c) { validate_cart_pole(c.plant_params<CartPoleConfig>()); }},
+    PlantEntry{.name = "lqr",
+               .description =
+                   "linear-quadratic regulator x' = Ax + Bu + w, reward -(x'Qx + u'Ru); exact J(K) (Dean et al. 2017)",
+               .defaults = [] { return Section::of<LqrConfig>(); },
+               .init =
+                   [] {
+                     InitConfig i;
+                     i.kind = "zero";
+                     return i;
+                   },
+               .make = [](const Config& c) -> std::unique_ptr<Plant> {
+                 return std::make_unique<Lqr>(c.plant_params<LqrConfig>());
+               },
+               .validate = [](const Config& c) { validate_lqr(c.plant_params<LqrConfig>()); }},
+    PlantEntry{.name = "doublepole",
+               .description = "double pole on a cart (Wieland 1991; Gomez et al. 2008's parameters), RK4 at 0.01 s",
+               .defaults = [] { return Section::of<DoublePoleConfig>(); },
+               .init = double_pole_init,
+               .make = [](const Config& c) -> std::unique_ptr<Plant> {
                  return std::make_unique<DoublePole>(c.plant_params<DoublePoleConfig>());
                },
-               [](const Config& c) { validate_double_pole(c.plant_params<DoublePoleConfig>()); }},
+               .validate = [](const Config& c) { validate_double_pole(c.plant_params<DoublePoleConfig>()); }},
 };
 
 // the likelihood-ratio estimators take protocol.episodes_per_update episodes
@@ -76,35 +84,64 @@ std::string per_update_key(const Config& c, const ParamLayout&) {
 
 constexpr std::array kEstimators{
     EstimatorEntry{
-        "fd", "finite differences with a deterministic policy (eq. 3 or the per-parameter pseudocode)", "fd",
-        "finite differences", [] { return Section::of<FdConfig>(); }, 0.001, false,
-        [](const Config& c, const ParamLayout& l) { return make_fd_estimator(c, c.section<FdConfig>("fd"), l); },
-        [](const Config& c, const ParamLayout& l) { return fd_episodes_per_estimate(c, c.section<FdConfig>("fd"), l); },
-        [](const Config& c, const ParamLayout& l) { return fd_episodes_key(c, c.section<FdConfig>("fd"), l); },
-        [](const Config& c, const ParamLayout&) { validate_fd(c, c.section<FdConfig>("fd")); }},
+        .name = "fd",
+        .description = "finite differences with a deterministic policy (eq. 3 or the per-parameter pseudocode)",
+        .section = "fd",
+        .section_doc = "finite differences",
+        .defaults = [] { return Section::of<FdConfig>(); },
+        .default_lr = 0.001,
+        .stochastic = false,
+        .make = [](const Config& c,
+                   const ParamLayout& l) { return make_fd_estimator(c, c.section<FdConfig>("fd"), l); },
+        .episodes = [](const Config& c,
+                       const ParamLayout& l) { return fd_episodes_per_estimate(c, c.section<FdConfig>("fd"), l); },
+        .episodes_key = [](const Config& c,
+                           const ParamLayout& l) { return fd_episodes_key(c, c.section<FdConfig>("fd"), l); },
+        .validate = [](const Config& c, const ParamLayout&) { validate_fd(c, c.section<FdConfig>("fd")); }},
+    EstimatorEntry{.name = "vpg",
+                   .description = "'vanilla' likelihood-ratio gradient with the optimal time-dependent baseline",
+                   .section = "vpg",
+                   .section_doc = "'vanilla' policy gradient",
+                   .defaults = [] { return Section::of<VpgConfig>(); },
+                   .default_lr = 0.2,
+                   .stochastic = true,
+                   .make = [](const Config& c,
+                              const ParamLayout& l) { return make_vpg_estimator(c, c.section<VpgConfig>("vpg"), l); },
+                   .episodes = per_update_episodes,
+                   .episodes_key = per_update_key,
+                   .validate = nullptr},
     EstimatorEntry{
-        "vpg", "'vanilla' likelihood-ratio gradient with the optimal time-dependent baseline", "vpg",
-        "'vanilla' policy gradient", [] { return Section::of<VpgConfig>(); }, 0.2, true,
-        [](const Config& c, const ParamLayout& l) { return make_vpg_estimator(c, c.section<VpgConfig>("vpg"), l); },
-        per_update_episodes, per_update_key, nullptr},
-    EstimatorEntry{"reinforce",
-                   "REINFORCE (Williams 1992): episode returns with the optimal constant baseline per component", "vpg",
-                   "'vanilla' policy gradient", [] { return Section::of<VpgConfig>(); }, 0.2, true,
-                   [](const Config& c, const ParamLayout& l) {
-                     return make_reinforce_estimator(c, c.section<VpgConfig>("vpg"), l);
-                   },
-                   per_update_episodes, per_update_key, nullptr},
+        .name = "reinforce",
+        .description = "REINFORCE (Williams 1992): episode returns with the optimal constant baseline per component",
+        .section = "vpg",
+        .section_doc = "'vanilla' policy gradient",
+        .defaults = [] { return Section::of<VpgConfig>(); },
+        .default_lr = 0.2,
+        .stochastic = true,
+        .make = [](const Config& c,
+                   const ParamLayout& l) { return make_reinforce_estimator(c, c.section<VpgConfig>("vpg"), l); },
+        .episodes = per_update_episodes,
+        .episodes_key = per_update_key,
+        .validate = nullptr},
     EstimatorEntry{
-        "enac", "episodic natural actor-critic: returns regressed on summed scores and a constant", "enac",
-        "episodic natural actor-critic", [] { return Section::of<EnacConfig>(); }, 0.01, true,
-        [](const Config& c, const ParamLayout& l) { return make_enac_estimator(c, c.section<EnacConfig>("enac"), l); },
-        per_update_episodes, per_update_key, nullptr},
+        .name = "enac",
+        .description = "episodic natural actor-critic: returns regressed on summed scores and a constant",
+        .section = "enac",
+        .section_doc = "episodic natural actor-critic",
+        .defaults = [] { return Section::of<EnacConfig>(); },
+        .default_lr = 0.01,
+        .stochastic = true,
+        .make = [](const Config& c,
+                   const ParamLayout& l) { return make_enac_estimator(c, c.section<EnacConfig>("enac"), l); },
+        .episodes = per_update_episodes,
+        .episodes_key = per_update_key,
+        .validate = nullptr},
 };
 
 // PGPE and ARS: protocol.episodes_per_update episodes, as pairs
 constexpr const char* kArsDoc = "augmented random search (Mania, Guy & Recht 2018), shared by its variants";
 Section ars_defaults() { return Section::of<ArsConfig>(); }
-void validate_ars_row(const Config& c) { validate_ars(c, c.section<ArsConfig>("ars")); }
+void validate_ars_row(const Config& c, const ParamLayout&) { validate_ars(c, c.section<ArsConfig>("ars")); }
 template <const char* Variant>
 std::unique_ptr<Method> make_ars_row(const Config& c, const ParamLayout& l) {
   return make_ars_method(c, c.section<ArsConfig>("ars"), l, Variant);
@@ -119,31 +156,54 @@ std::string cma_episodes_key(const Config& c, const ParamLayout& l) {
              : per_update_key(c, l);
 }
 
+// a row of the ARS variants, which share their section
+constexpr MethodEntry ars_row(const char* name, const char* description,
+                              std::unique_ptr<Method> (*make)(const Config&, const ParamLayout&)) {
+  return {.name = name,
+          .description = description,
+          .section = "ars",
+          .section_doc = kArsDoc,
+          .defaults = ars_defaults,
+          .make = make,
+          .episodes = per_update_episodes,
+          .episodes_key = per_update_key,
+          .validate = validate_ars_row,
+          .state_bytes = nullptr};
+}
+
 constexpr std::array kMethods{
     MethodEntry{
-        "pgpe", "PGPE (Sehnke et al. 2010): parameter-space exploration, symmetric sampling", "pgpe",
-        "PGPE, parameter-exploring policy gradients", [] { return Section::of<PgpeConfig>(); },
-        [](const Config& c, const ParamLayout& l) { return make_pgpe_method(c, c.section<PgpeConfig>("pgpe"), l); },
-        per_update_episodes, per_update_key, [](const Config& c) { validate_pgpe(c, c.section<PgpeConfig>("pgpe")); },
-        nullptr},
-    MethodEntry{"ars-v1", "ARS V1 (Mania et al. 2018): random search over the gains, all directions", "ars", kArsDoc,
-                ars_defaults, make_ars_row<kV1>, per_update_episodes, per_update_key, validate_ars_row, nullptr},
-    MethodEntry{"ars-v1t", "ARS V1-t: the top b directions only", "ars", kArsDoc, ars_defaults, make_ars_row<kV1t>,
-                per_update_episodes, per_update_key, validate_ars_row, nullptr},
-    MethodEntry{"ars-v2", "ARS V2: on states normalised by their running mean and std", "ars", kArsDoc, ars_defaults,
-                make_ars_row<kV2>, per_update_episodes, per_update_key, validate_ars_row, nullptr},
-    MethodEntry{"ars-v2t", "ARS V2-t: normalised states, the top b directions", "ars", kArsDoc, ars_defaults,
-                make_ars_row<kV2t>, per_update_episodes, per_update_key, validate_ars_row, nullptr},
-    MethodEntry{"cmaes", "CMA-ES (Hansen's tutorial, 2016): full covariance, one episode per candidate", "cmaes",
-                "CMA-ES, covariance matrix adaptation", [] { return Section::of<CmaEsMethodConfig>(); },
-                [](const Config& c, const ParamLayout& l) {
-                  return make_cma_es_method(c, c.section<CmaEsMethodConfig>("cmaes"), l);
-                },
-                cma_episodes, cma_episodes_key,
-                [](const Config& c) { validate_cma_es(c, c.section<CmaEsMethodConfig>("cmaes")); },
-                [](const Config& c, const ParamLayout& l) {
-                  return cma_es_state_bytes(c, c.section<CmaEsMethodConfig>("cmaes"), l);
-                }},
+        .name = "pgpe",
+        .description = "PGPE (Sehnke et al. 2010): parameter-space exploration, symmetric sampling",
+        .section = "pgpe",
+        .section_doc = "PGPE, parameter-exploring policy gradients",
+        .defaults = [] { return Section::of<PgpeConfig>(); },
+        .make = [](const Config& c,
+                   const ParamLayout& l) { return make_pgpe_method(c, c.section<PgpeConfig>("pgpe"), l); },
+        .episodes = per_update_episodes,
+        .episodes_key = per_update_key,
+        .validate = [](const Config& c, const ParamLayout&) { validate_pgpe(c, c.section<PgpeConfig>("pgpe")); },
+        .state_bytes = nullptr},
+    ars_row("ars-v1", "ARS V1 (Mania et al. 2018): random search over the gains, all directions", make_ars_row<kV1>),
+    ars_row("ars-v1t", "ARS V1-t: the top b directions only", make_ars_row<kV1t>),
+    ars_row("ars-v2", "ARS V2: on states normalised by their running mean and std", make_ars_row<kV2>),
+    ars_row("ars-v2t", "ARS V2-t: normalised states, the top b directions", make_ars_row<kV2t>),
+    MethodEntry{
+        .name = "cmaes",
+        .description = "CMA-ES (Hansen's tutorial, 2016): full covariance, one episode per candidate",
+        .section = "cmaes",
+        .section_doc = "CMA-ES, covariance matrix adaptation",
+        .defaults = [] { return Section::of<CmaEsMethodConfig>(); },
+        .make = [](const Config& c,
+                   const ParamLayout& l) { return make_cma_es_method(c, c.section<CmaEsMethodConfig>("cmaes"), l); },
+        .episodes = cma_episodes,
+        .episodes_key = cma_episodes_key,
+        .validate = [](const Config& c,
+                       const ParamLayout&) { validate_cma_es(c, c.section<CmaEsMethodConfig>("cmaes")); },
+        .state_bytes =
+            [](const Config& c, const ParamLayout& l) {
+              return cma_es_state_bytes(c, c.section<CmaEsMethodConfig>("cmaes"), l);
+            }},
 };
 
 // the updaters that need the policy's scores (natural)
@@ -159,38 +219,53 @@ void validate_needs_scores(const Config& c) {
 constexpr const char* kRpropDoc = "Rprop parameters (Section II-D), shared by its variants";
 Section rprop_defaults() { return Section::of<RpropConfig>(); }
 void validate_rprop_row(const Config& c) { validate_rprop(c.section<RpropConfig>("rprop")); }
+// a row of the Rprop variants, which share their section
+template <const char* Variant>
+constexpr UpdaterEntry rprop_row(const char* description) {
+  return {
+      .name = Variant,
+      .description = description,
+      .section = "rprop",
+      .section_doc = kRpropDoc,
+      .defaults = rprop_defaults,
+      .uses_lr = false,
+      .make = [](const Config& c,
+                 const ParamLayout& l) { return make_rprop_updater(c, c.section<RpropConfig>("rprop"), l, Variant); },
+      .validate = validate_rprop_row};
+}
+constexpr char kRprop[] = "rprop", kIrpropMinus[] = "irprop-", kIrpropPlus[] = "irprop+";
+
 constexpr std::array kUpdaters{
-    UpdaterEntry{"gd", "gradient ascent with constant learning rate updater.lr", nullptr, nullptr, nullptr, true,
-                 [](const Config& c, const ParamLayout& l) { return make_gd_updater(c, l); }, nullptr},
-    UpdaterEntry{"rprop", "Rprop of Section II-D (sign-based steps, no backtracking)", "rprop", kRpropDoc,
-                 rprop_defaults, false,
-                 [](const Config& c, const ParamLayout& l) {
-                   return make_rprop_updater(c, c.section<RpropConfig>("rprop"), l, "rprop");
-                 },
-                 validate_rprop_row},
-    UpdaterEntry{"irprop-", "iRprop- (Igel & Huesken): no step and no adaptation after a sign change", "rprop",
-                 kRpropDoc, rprop_defaults, false,
-                 [](const Config& c, const ParamLayout& l) {
-                   return make_rprop_updater(c, c.section<RpropConfig>("rprop"), l, "irprop-");
-                 },
-                 validate_rprop_row},
-    UpdaterEntry{"irprop+", "iRprop+ (Igel & Huesken): as iRprop-, and undo the last step if J got worse", "rprop",
-                 kRpropDoc, rprop_defaults, false,
-                 [](const Config& c, const ParamLayout& l) {
-                   return make_rprop_updater(c, c.section<RpropConfig>("rprop"), l, "irprop+");
-                 },
-                 validate_rprop_row},
+    UpdaterEntry{.name = "gd",
+                 .description = "gradient ascent with constant learning rate updater.lr",
+                 .section = nullptr,
+                 .section_doc = nullptr,
+                 .defaults = nullptr,
+                 .uses_lr = true,
+                 .make = [](const Config& c, const ParamLayout& l) { return make_gd_updater(c, l); },
+                 .validate = nullptr},
+    rprop_row<kRprop>("Rprop of Section II-D (sign-based steps, no backtracking)"),
+    rprop_row<kIrpropMinus>("iRprop- (Igel & Huesken): no step and no adaptation after a sign change"),
+    rprop_row<kIrpropPlus>("iRprop+ (Igel & Huesken): as iRprop-, and undo the last step if J got worse"),
+    UpdaterEntry{.name = "adam",
+                 .description = "Adam (Kingma & Ba 2015): per-parameter steps from moment estimates",
+                 .section = "adam",
+                 .section_doc = "Adam (Kingma & Ba 2015)",
+                 .defaults = [] { return Section::of<AdamConfig>(); },
+                 .uses_lr = false,
+                 .make = [](const Config& c,
+                            const ParamLayout& l) { return make_adam_updater(c.section<AdamConfig>("adam"), l); },
+                 .validate = nullptr},
     UpdaterEntry{
-        "adam", "Adam (Kingma & Ba 2015): per-parameter steps from moment estimates", "adam", "Adam (Kingma & Ba 2015)",
-        [] { return Section::of<AdamConfig>(); }, false,
-        [](const Config& c, const ParamLayout& l) { return make_adam_updater(c.section<AdamConfig>("adam"), l); },
-        nullptr},
-    UpdaterEntry{"natural", "normalised natural step: fixed length in the Fisher metric (Peters & Schaal 2008)",
-                 "natural", "the normalised natural step size", [] { return Section::of<NaturalConfig>(); }, false,
-                 [](const Config& c, const ParamLayout& l) {
-                   return make_natural_updater(c.section<NaturalConfig>("natural"), l);
-                 },
-                 validate_needs_scores},
+        .name = "natural",
+        .description = "normalised natural step: fixed length in the Fisher metric (Peters & Schaal 2008)",
+        .section = "natural",
+        .section_doc = "the normalised natural step size",
+        .defaults = [] { return Section::of<NaturalConfig>(); },
+        .uses_lr = false,
+        .make = [](const Config& c,
+                   const ParamLayout& l) { return make_natural_updater(c.section<NaturalConfig>("natural"), l); },
+        .validate = validate_needs_scores},
 };
 // ----------------------------------------------------------------------------------------------
 
@@ -326,7 +401,7 @@ void validate(Config& cfg, Use use) {
   check_if("stab_low", cfg.init.stab_low, plain.stab_low, kind == "random_stabilising");
   check_if("stab_high", cfg.init.stab_high, plain.stab_high, kind == "random_stabilising");
   if (search) {  // the updater does not apply
-    if (search->validate) search->validate(cfg);
+    if (search->validate) search->validate(cfg, layout);
     if (search->state_bytes)
       if (const double bytes = search->state_bytes(cfg, layout); bytes > kMaxMethodBytes)
         throw ConfigError("/estimator/method: " + cfg.estimator.method + " would hold " +

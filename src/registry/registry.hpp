@@ -4,13 +4,14 @@
 // defaults that depend on it (gd's learning rate for an estimator), the training episodes of
 // one update, and its own validation. Nothing registers itself; resolve(), validate(), the help
 // texts, `pgbench list`, docs/presets.md and the tests read these tables, so adding a component
-// is a file, a row here, a test and a preset (docs/extending.md).
+// is a file, a row here, a test and a preset (docs/extending.md). Rows name their fields
+// (designated initialisers), in the order the structs below declare them.
 #include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
-#include "config/config.hpp"
+#include "config/core_config.hpp"
 #include "config/load.hpp"
 #include "config/section.hpp"
 #include "estimators/estimator.hpp"
@@ -54,7 +55,7 @@ struct UpdaterEntry {
   const char* section;  // its settings as /updater/<section> (nullptr: none; rows may share one)
   const char* section_doc;
   Section (*defaults)();
-  bool uses_lr;  // whether updater.lr applies
+  bool uses_lr;  // whether updater.lr applies (the sweep's lr column, train's --lr warning)
   std::unique_ptr<Updater> (*make)(const Config&, const ParamLayout&);
   void (*validate)(const Config&);  // nullptr: none
 };
@@ -70,7 +71,7 @@ struct MethodEntry {
   std::unique_ptr<Method> (*make)(const Config&, const ParamLayout&);
   int (*episodes)(const Config&, const ParamLayout&);
   std::string (*episodes_key)(const Config&, const ParamLayout&);
-  void (*validate)(const Config&);  // nullptr: none
+  void (*validate)(const Config&, const ParamLayout&);  // nullptr: none
   // the bytes its state holds at once beyond the rollout's batch (the covariance and candidates of
   // CMA-ES): validate() refuses a config whose estimate exceeds kMaxMethodBytes before it runs.
   // nullptr: small (a few vectors of the gains' size)

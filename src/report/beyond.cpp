@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "config/load.hpp"
 #include "core/error.hpp"
 #include "core/input.hpp"
 #include "io/output.hpp"
@@ -35,7 +36,7 @@ struct Row {
 Row make_row(const Experiment& x, bool tuning) {
   Row r;
   r.x = &x;
-  r.config = x.file.doc.at("config");
+  r.config = echo_json(x.file.config);  // what ran, whatever the file's version
   const std::string& n = x.name;
   if (tuning)
     r.method = n.substr(0, n.rfind('-'));

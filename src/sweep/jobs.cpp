@@ -30,7 +30,7 @@ std::vector<SweepJob> sweep_jobs(const std::vector<SweepExperiment>& experiments
 
 std::string sweep_definition_hash(const std::vector<SweepExperiment>& experiments) {
   std::string text = "pgbench-sweep/1\n";
-  for (const auto& e : experiments) text += e.name + "\n" + to_json(e.config).dump() + "\n";
+  for (const auto& e : experiments) text += e.name + "\n" + echo_json(e.config).dump() + "\n";
   return hex64(fnv1a64(text));
 }
 
@@ -54,7 +54,7 @@ std::string manifest_text(const SweepManifest& m) {
     Json x;
     x["name"] = e.name;
     if (!e.description.empty()) x["description"] = e.description;
-    x["config"] = to_json(e.config);
+    x["config"] = echo_json(e.config);
     list.push_back(x);
   }
   j["jobs"] = jobs;

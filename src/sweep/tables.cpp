@@ -75,7 +75,7 @@ std::string csv_field(const std::string& s) {
   return q + "\"";
 }
 std::string lr_text(const Config& c) {
-  return is_gradient_method(c) && c.updater.name == "gd" ? format_double(c.updater.lr.value_or(0.0)) : "";
+  return is_gradient_method(c) && find_updater(c.updater.name).uses_lr ? format_double(c.updater.lr.value_or(0.0)) : "";
 }
 }  // namespace
 

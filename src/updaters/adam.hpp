@@ -3,7 +3,7 @@
 // ascent on the estimated gradient: its settings, the section /updater/adam, and its factory.
 #include <memory>
 
-#include "config/config.hpp"
+#include "config/core_config.hpp"
 #include "policy/linear_policy.hpp"
 #include "updaters/updater.hpp"
 

@@ -2,7 +2,7 @@
 // Gradient ascent with a constant learning rate (eq. 2): theta <- theta + updater.lr g.
 #include <memory>
 
-#include "config/config.hpp"
+#include "config/core_config.hpp"
 #include "policy/linear_policy.hpp"
 #include "updaters/updater.hpp"
 

@@ -7,7 +7,7 @@
 // factory.
 #include <memory>
 
-#include "config/config.hpp"
+#include "config/core_config.hpp"
 #include "policy/linear_policy.hpp"
 #include "updaters/updater.hpp"
 
