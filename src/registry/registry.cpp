@@ -11,6 +11,7 @@
 #include "methods/ars.hpp"
 #include "methods/cma_es_method.hpp"
 #include "methods/pgpe.hpp"
+#include "methods/snes.hpp"
 #include "plant/cart_pole.hpp"
 #include "plant/double_pole.hpp"
 #include "plant/lqr.hpp"
@@ -204,6 +205,23 @@ constexpr std::array kMethods{
             [](const Config& c, const ParamLayout& l) {
               return cma_es_state_bytes(c, c.section<CmaEsMethodConfig>("cmaes"), l);
             }},
+    MethodEntry{
+        .name = "snes",
+        .description = "SNES (Wierstra et al. 2014): separable natural evolution strategies, one episode per candidate",
+        .section = "snes",
+        .section_doc = "SNES, separable natural evolution strategies",
+        .defaults = [] { return Section::of<SnesConfig>(); },
+        .make = [](const Config& c,
+                   const ParamLayout& l) { return make_snes_method(c, c.section<SnesConfig>("snes"), l); },
+        .episodes = [](const Config& c,
+                       const ParamLayout& l) { return snes_population(c, c.section<SnesConfig>("snes"), l.gains()); },
+        .episodes_key =
+            [](const Config& c, const ParamLayout& l) {
+              return "/estimator/snes/population (lambda = " +
+                     std::to_string(snes_population(c, c.section<SnesConfig>("snes"), l.gains())) + ")";
+            },
+        .validate = [](const Config& c, const ParamLayout& l) { validate_snes(c, c.section<SnesConfig>("snes"), l); },
+        .state_bytes = nullptr},
 };
 
 // the updaters that need the policy's scores (natural)
