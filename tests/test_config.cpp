@@ -1,12 +1,12 @@
 // Tests of config/load: strict JSON loading, --set overrides, validation, resolution and the
 // generated reference of the Config tree.
 #include <catch2/catch.hpp>
-#include <set>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <set>
 #include <string>
 #include <vector>
 
