@@ -6,6 +6,9 @@
 #   no-print   outside src/cli/ and src/main.cpp the library never logs, prints or shells out.
 #   state-dim  no hard-coded state dimension (4) or cart-pole state field names outside a
 #              plant's own files (every file in src/plant/ except plant.hpp and plant.cpp).
+#   plant-number  no cart-pole level (-120, -80) outside src/plant/ and the front end (src/cli/,
+#              src/main.cpp): a plant declares its levels (Plant::levels) and everything else
+#              reads them from it.
 #
 # Each violation is printed as `file:line: rule: detail`; the last line is either
 # `check-architecture: N violations (...)` (exit 1) or `check-architecture: ok (L layers, F files
@@ -105,6 +108,12 @@ STATE_DIM=(
   "batch member .pos|([.]|->)pos([[]|[.]data[(]|[.]size[(])"
   "batch member .vel|([.]|->)vel([[]|[.]data[(]|[.]size[(])"
   'CSV header angle,angular_velocity,position,velocity|angle,angular_velocity,position,velocity'
+)
+
+# Rule plant-number: the cart-pole's levels, as numbers (not within a longer number or word).
+PLANT_NUMBER=(
+  'level -120|(^|[^[:alnum:]_.])-120([.]0*)?([^[:alnum:]_.]|$)'
+  'level -80|(^|[^[:alnum:]_.])-80([.]0*)?([^[:alnum:]_.]|$)'
 )
 
 # =============================================================================================
@@ -223,9 +232,18 @@ check_state_dim() {
     match state-dim "hard-coded cart-pole state outside the plant's own files" "${files[@]}"
 }
 
+check_plant_number() {
+  local f files=()
+  for f in "${FILES[@]}"; do
+    [[ -f "$f" && "$f" != src/plant/* && "$f" != src/cli/* && "$f" != src/main.cpp ]] && files+=("$f")
+  done
+  CA_PATTERNS=$(printf '%s\n' "${PLANT_NUMBER[@]}") CA_EXEMPT="" \
+    match plant-number "a plant's number outside src/plant/; ask the plant (Plant::levels)" "${files[@]}"
+}
+
 # =============================================================================================
 total=0 summary=""
-for rule in layer no-print state-dim; do
+for rule in layer no-print state-dim plant-number; do
   out=$("check_${rule//-/_}" | sorted)
   n=0
   if [[ -n "$out" ]]; then

@@ -42,8 +42,11 @@ Json result_doc(const std::vector<std::vector<double>>& costs) {
   return j;
 }
 
+// the cart-pole's levels, which these documents' curves cross
+std::vector<pgbench::Level> levels() { return {pgbench::absolute_level(-120.0), pgbench::absolute_level(-80.0)}; }
+
 ResultSet single(const Json& doc) {
-  return ResultSet{false, "x.json", {ResultDoc{"run", "x.json", doc, doc.at("config")}}};
+  return ResultSet{false, "x.json", {ResultDoc{"run", "x.json", doc, doc.at("config"), levels()}}};
 }
 
 // n repeats whose curves rise from -240 to a final cost drawn around `final_mean`.
@@ -112,9 +115,11 @@ TEST_CASE("compare: configs that differ are refused unless each key is allowed",
 
 TEST_CASE("compare: a sweep and a single run, or sweeps of different experiments, are refused", "[compare]") {
   const Json a = result_doc({{-240, -120}});
-  const ResultSet sweep{
-      true, "s", {ResultDoc{"e1", "e1.json", a, a.at("config")}, ResultDoc{"e2", "e2.json", a, a.at("config")}}};
-  const ResultSet other{true, "t", {ResultDoc{"e1", "e1.json", a, a.at("config")}}};
+  const ResultSet sweep{true,
+                        "s",
+                        {ResultDoc{"e1", "e1.json", a, a.at("config"), levels()},
+                         ResultDoc{"e2", "e2.json", a, a.at("config"), levels()}}};
+  const ResultSet other{true, "t", {ResultDoc{"e1", "e1.json", a, a.at("config"), levels()}}};
   CompareOptions o;
   CHECK_THROWS_AS(pgbench::compare_results(single(a), sweep, o), pgbench::UsageError);
   try {

@@ -18,6 +18,7 @@
 #include "registry/registry.hpp"
 #include "rollout/episode_source.hpp"
 #include "stats/stats.hpp"
+#include "sweep/sweep.hpp"
 
 using namespace pgbench;
 
@@ -166,6 +167,49 @@ TEST_CASE("lqr: a training result gives every run's exact cost and its gap to th
   const Json c = train_result_json(cp, train(cp, 1), RunContext{});
   CHECK_FALSE(c.at("summary").contains("optimality_gap"));
   CHECK_FALSE(c.at("runs").at(0).contains("final_exact_cost"));
+}
+
+TEST_CASE("lqr: its levels are relative to the exact optimum, and no LQR output names the cart-pole's", "[lqr]") {
+  Config cfg = load_config(std::string(PGBENCH_SOURCE_DIR) + "/presets/lqr/dean.json",
+                           {"protocol.episodes=400", "protocol.repeats=2"});
+  resolve(cfg);
+  validate(cfg);
+  const auto plant = make_plant(cfg);
+  const auto levels = plant->levels(cfg.protocol.test_steps);
+  REQUIRE(levels.size() == 2);
+  // J* = 11.5744 on the Dean et al. LQR over 100 steps, by an independent numpy implementation
+  // (issue 26); the levels are 10% and 1% above it
+  CHECK(levels[0].name == "gap_0.1");
+  CHECK(levels[0].value == Approx(-1.1 * 11.5744).epsilon(1e-5));
+  CHECK(levels[1].name == "gap_0.01");
+  CHECK(levels[1].value == Approx(-1.01 * 11.5744).epsilon(1e-5));
+  const TrainOutput out = train(cfg, 2);
+  REQUIRE(out.summary.reached.size() == 2);
+  for (std::size_t k = 0; k < 2; ++k) {
+    CHECK(out.summary.reached[k].name == levels[k].name);
+    CHECK(out.summary.reached[k].episode == first_reaching(out.curve, levels[k].value));
+  }
+  const std::string result = dump_json(train_result_json(cfg, out, RunContext{}));
+  const std::vector<SweepExperiment> ex{{"dean", cfg, ""}};
+  const std::string csv = sweep_summary_csv(ex, {out});
+  const std::string md = sweep_summary_markdown(ex, {out});
+  for (const std::string* text : {&result, &csv, &md}) {
+    CHECK(text->find("-120") == std::string::npos);
+    CHECK(text->find("-80") == std::string::npos);
+  }
+  CHECK(result.find("\"gap_0.1\"") != std::string::npos);
+  CHECK(csv.find(",episodes_to_gap_0.1,episodes_to_gap_0.01,") != std::string::npos);
+  CHECK(md.find("| gap_0.1 | gap_0.01 |") != std::string::npos);
+  // protocol.levels replaces them for one run, named by their values
+  cfg.protocol.levels = {-20.0, -13.0};
+  validate(cfg);
+  const CurveSummary own = aggregate_runs(cfg, out.runs).summary;
+  REQUIRE(own.reached.size() == 2);
+  CHECK(own.reached[0].name == "-20");
+  CHECK(own.reached[1].name == "-13");
+  CHECK(own.reached[1].episode == first_reaching(out.curve, -13.0));
+  cfg.protocol.levels = {-20.0, -20.0};
+  CHECK_THROWS_AS(validate(cfg), ConfigError);
 }
 
 TEST_CASE("lqr: a test cost beyond 1e6 times the initial one is a diverged run, counted with an infinite gap",

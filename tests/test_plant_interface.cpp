@@ -54,6 +54,7 @@ class LinearPlant final : public Plant {
     for (int k = 0; k < 3; ++k) next[k] = y[k];
   }
   double worst_return(int steps) const override { return -1e6 * steps; }
+  std::vector<Level> levels(int) const override { return {absolute_level(-5.0)}; }
   const Eigen::Matrix3d& a() const { return a_; }
   const Eigen::Matrix<double, 3, 2>& b() const { return b_; }
 

@@ -107,7 +107,8 @@ TEST_CASE("readers: --from evaluates with the config a result was learned with, 
   fs::remove_all(d);
 }
 
-TEST_CASE("readers: a result's echo holds what ran, or (version 1) every section, and nothing between", "[readers]") {
+TEST_CASE("readers: a result's echo holds what ran, or (version 1) what ran beside other sections of its time",
+          "[readers]") {
   const fs::path d = fresh_temp_dir("pgbench-readers-echo");
   REQUIRE(run(exe() + " -q train --preset " + presets() + "/quick.json --episodes 100 -o " + (d / "r.json").string(), d)
               .code == 0);
@@ -128,12 +129,52 @@ TEST_CASE("readers: a result's echo holds what ran, or (version 1) every section
   j["config"]["estimator"]["cmaes"] = to_json(cfg).at("estimator").at("cmaes");
   save(d / "x.json", j);
   check_refused(run(exe() + " evaluate --from " + (d / "x.json").string(), d), "x.json", "/config/estimator/cmaes");
-  // the whole tree less one section of a component that did not run: neither
+  // this version's format with every section: refused
   j = good;
   j["config"] = to_json(cfg);
-  j["config"]["updater"].erase("adam");
   save(d / "x.json", j);
   check_refused(run(exe() + " evaluate --from " + (d / "x.json").string(), d), "x.json", "/config/");
+  // version 1 written before a component existed (its section absent): read
+  j = good;
+  j["format"] = "pgbench-result/1";
+  j["config"] = to_json(cfg);
+  j["config"]["updater"].erase("adam");
+  save(d / "v1-older.json", j);
+  CHECK(run(exe() + " evaluate --from " + (d / "v1-older.json").string() + " --episodes 3", d).code == 0);
+  // version 1 with a setting of what ran missing: refused
+  j["config"]["updater"]["rprop"].erase("eta_plus");
+  save(d / "x.json", j);
+  check_refused(run(exe() + " evaluate --from " + (d / "x.json").string(), d), "x.json", "/config/updater/rprop");
+  fs::remove_all(d);
+}
+
+TEST_CASE("readers: a summary's levels are the plant's, an absolute level's text, or refused", "[readers]") {
+  const fs::path d = fresh_temp_dir("pgbench-readers-levels");
+  REQUIRE(run(exe() + " -q train --preset " + presets() + "/lqr/dean.json --episodes 200 --seeds 2 -o " +
+                  (d / "r.json").string(),
+              d)
+              .code == 0);
+  const Json good = load(d / "r.json");
+  CHECK(good.at("summary").at("episodes_to").contains("gap_0.1"));
+  const ResultFile f = read_result_file((d / "r.json").string());
+  REQUIRE(f.summary.curve.reached.size() == 2);
+  CHECK(f.summary.curve.reached[0].name == "gap_0.1");
+  CHECK(f.summary.curve.reached[0].value == Approx(-1.1 * 11.5744).epsilon(1e-5));
+  // an LQR file of an earlier version gave the cart-pole's levels: absolute levels, read
+  Json j = good;
+  j["summary"]["episodes_to"] = Json{{"-120", 0}, {"-80", nullptr}};
+  save(d / "old.json", j);
+  const ResultFile old = read_result_file((d / "old.json").string());
+  REQUIRE(old.summary.curve.reached.size() == 2);
+  CHECK(old.summary.curve.reached[1].value == -80.0);
+  // a name that is neither the plant's nor a number, or not a name at all
+  j["summary"]["episodes_to"] = Json{{"gap_0.5", nullptr}};
+  save(d / "x.json", j);
+  check_refused(run(exe() + " evaluate --from " + (d / "x.json").string(), d), "x.json",
+                "/summary/episodes_to/gap_0.5");
+  j["summary"]["episodes_to"] = Json{{"a,b", nullptr}};
+  save(d / "x.json", j);
+  check_refused(run(exe() + " evaluate --from " + (d / "x.json").string(), d), "x.json", "/summary/episodes_to/");
   fs::remove_all(d);
 }
 

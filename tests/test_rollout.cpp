@@ -353,6 +353,7 @@ class Unfused final : public pgbench::Plant {
   }
   void interval(const double* x, const double* f, double* next) const override { p_.interval(x, f, next); }
   double worst_return(int steps) const override { return p_.worst_return(steps); }
+  std::vector<pgbench::Level> levels(int steps) const override { return p_.levels(steps); }
 
  private:
   const CartPole& p_;

@@ -35,6 +35,9 @@ double width(const Interval& i) { return i.hi - i.lo; }
 
 // --- mean, stddev ----------------------------------------------------------------------------
 
+// the cart-pole's levels, as a plant declares them
+const std::vector<pgbench::Level> kLevels{pgbench::absolute_level(-120.0), pgbench::absolute_level(-80.0)};
+
 TEST_CASE("stats: mean and sample standard deviation of known data", "[stats]") {
   // sum 40, mean 5; squared deviations 9+1+1+1+0+0+4+16 = 32; sample variance 32/7
   const std::vector<double> x{2, 4, 4, 4, 5, 5, 7, 9};
@@ -170,43 +173,43 @@ TEST_CASE("stats: curve_statistics on a hand-made set of runs", "[stats]") {
   CHECK(again[0].ci95.lo == curve[0].ci95.lo);
   CHECK(again[1].ci95.hi == curve[1].ci95.hi);
 
-  const auto s = pgbench::summarize(curve);
+  const auto s = pgbench::summarize(curve, kLevels);
   CHECK(s.initial == -300.0);
   CHECK(s.best == -80.0);
   CHECK(s.best_episode == 150);
-  REQUIRE(s.to_120.has_value());
-  CHECK(*s.to_120 == 100);  // the mean is exactly -120 at episode 100: reaching counts
-  REQUIRE(s.to_80.has_value());
-  CHECK(*s.to_80 == 150);  // exactly -80 at episode 150
+  REQUIRE(s.reached[0].episode.has_value());
+  CHECK(*s.reached[0].episode == 100);  // the mean is exactly -120 at episode 100: reaching counts
+  REQUIRE(s.reached[1].episode.has_value());
+  CHECK(*s.reached[1].episode == 150);  // exactly -80 at episode 150
 }
 
 TEST_CASE("stats: summarize takes the best point, not the last", "[stats]") {
   const std::vector<CurvePoint> curve{point(0, -300.0), point(50, -70.0), point(100, -110.0), point(150, -250.0)};
-  const auto s = pgbench::summarize(curve);
+  const auto s = pgbench::summarize(curve, kLevels);
   CHECK(s.initial == -300.0);
   CHECK(s.best == -70.0);
   CHECK(s.best_episode == 50);
   // both levels are first reached at episode 50, although the curve falls back below them
-  REQUIRE(s.to_120.has_value());
-  CHECK(*s.to_120 == 50);
-  REQUIRE(s.to_80.has_value());
-  CHECK(*s.to_80 == 50);
+  REQUIRE(s.reached[0].episode.has_value());
+  CHECK(*s.reached[0].episode == 50);
+  REQUIRE(s.reached[1].episode.has_value());
+  CHECK(*s.reached[1].episode == 50);
 }
 
 TEST_CASE("stats: levels never reached are nullopt", "[stats]") {
   const std::vector<CurvePoint> low{point(0, -400.0), point(50, -300.0), point(100, -120.0001)};
-  const auto s = pgbench::summarize(low);
+  const auto s = pgbench::summarize(low, kLevels);
   CHECK(s.initial == -400.0);
   CHECK(s.best == -120.0001);
   CHECK(s.best_episode == 100);
-  CHECK_FALSE(s.to_120.has_value());
-  CHECK_FALSE(s.to_80.has_value());
+  CHECK_FALSE(s.reached[0].episode.has_value());
+  CHECK_FALSE(s.reached[1].episode.has_value());
 
   const std::vector<CurvePoint> mid{point(0, -400.0), point(50, -119.5), point(100, -80.5)};
-  const auto m = pgbench::summarize(mid);
-  REQUIRE(m.to_120.has_value());
-  CHECK(*m.to_120 == 50);
-  CHECK_FALSE(m.to_80.has_value());
+  const auto m = pgbench::summarize(mid, kLevels);
+  REQUIRE(m.reached[0].episode.has_value());
+  CHECK(*m.reached[0].episode == 50);
+  CHECK_FALSE(m.reached[1].episode.has_value());
 }
 
 TEST_CASE("stats: first_reaching returns the first episode at or above the level", "[stats]") {
@@ -217,4 +220,28 @@ TEST_CASE("stats: first_reaching returns the first episode at or above the level
   CHECK(pgbench::first_reaching(curve, -100.0) == std::optional<int>(30));
   CHECK_FALSE(pgbench::first_reaching(curve, -99.999).has_value());
   CHECK_FALSE(pgbench::first_reaching({}, -120.0).has_value());
+}
+
+TEST_CASE("stats: levels keep their names and order, and a name is a number's text or a plain word", "[stats]") {
+  const std::vector<CurvePoint> curve{point(0, -30.0), point(10, -12.0), point(20, -11.6)};
+  // the LQR's levels are relative to J* (here 11.5): -1.1 J* = -12.65 and -1.01 J* = -11.615
+  const std::vector<pgbench::Level> lqr{{"gap_0.1", -12.65}, {"gap_0.01", -11.615}};
+  const auto s = pgbench::summarize(curve, lqr);
+  REQUIRE(s.reached.size() == 2);
+  CHECK(s.reached[0].name == "gap_0.1");
+  CHECK(s.reached[0].episode == std::optional<int>(10));
+  CHECK(s.reached[1].name == "gap_0.01");
+  CHECK(s.reached[1].episode == std::optional<int>(20));
+  CHECK(pgbench::summarize(curve, {}).reached.empty());
+  CHECK(pgbench::absolute_level(-120.0).name == "-120");
+  CHECK(pgbench::absolute_level(-3.1).name == "-3.1");
+  CHECK(pgbench::level_value("-120") == std::optional<double>(-120.0));
+  CHECK_FALSE(pgbench::level_value("gap_0.1").has_value());
+  CHECK_FALSE(pgbench::level_value("inf").has_value());
+  CHECK(pgbench::level_header("-120") == "> -120");
+  CHECK(pgbench::level_header("gap_0.1") == "gap_0.1");
+  CHECK(pgbench::level_name_problem("gap_0.01").empty());
+  CHECK_FALSE(pgbench::level_name_problem("").empty());
+  CHECK_FALSE(pgbench::level_name_problem("a,b").empty());
+  CHECK_FALSE(pgbench::level_name_problem(std::string(33, 'a')).empty());
 }

@@ -26,18 +26,10 @@ void check_options(const CompareOptions& o) {
   if (!(o.min_effect >= 0.0) || !std::isfinite(o.min_effect)) throw UsageError("--min-effect: must be finite and >= 0");
   if (o.resamples < 100 || o.resamples > 10000000) throw UsageError("--resamples: must lie in [100, 10000000]");
   for (const auto& m : o.metrics) {
-    if (m == "best" || m == "final") continue;
-    bool ok = m.rfind("to_", 0) == 0 && m.size() > 3;
-    if (ok) {
-      try {
-        std::size_t used = 0;
-        const double level = std::stod(m.substr(3), &used);
-        ok = used == m.size() - 3 && std::isfinite(level);
-      } catch (const std::exception&) {
-        ok = false;
-      }
-    }
-    if (!ok) throw UsageError("--metric: unknown metric \"" + m + "\" (best, final or to_LEVEL such as to_-120)");
+    if (m == "best" || m == "final" || m == "levels") continue;
+    // to_NAME: NAME a level's name or a test return; whether the plant has it is checked per experiment
+    if (m.rfind("to_", 0) == 0 && pgbench::level_name_problem(m.substr(3)).empty()) continue;
+    throw UsageError("--metric: unknown metric \"" + m + "\" (best, final, levels or to_NAME such as to_-120)");
   }
 }
 
@@ -93,7 +85,8 @@ void setup_compare(CLI::App& sub) {
   sub.add_option("--min-effect", c->o.min_effect,
                  "stat: smallest worsening of the mean (metric units) that counts as a regression")
       ->capture_default_str();
-  sub.add_option("--metric", c->o.metrics, "stat: metrics to test (repeatable): best, final, to_LEVEL")
+  sub.add_option("--metric", c->o.metrics,
+                 "stat: metrics to test (repeatable): best, final, levels (the plant's), to_NAME")
       ->take_all()
       ->expected(1);
   sub.add_option("--allow-diff", c->o.allow_diff,

@@ -119,8 +119,8 @@ void setup_report(CLI::App& sub) {
   sub.add_option("--tuning", *tuning, "with --beyond: the tuning sweep's output folder, shown with the rule's pick");
   sub.add_option("--title", *title, "with --beyond: the page's title (default: the cart-pole's)");
   sub.add_option("--level", *levels,
-                 "a test cost whose first crossing the tables give (repeatable; default -120 and -80 on the "
-                 "cart-pole; without --beyond, for the sweep's own experiments)");
+                 "a test return whose first crossing the tables give (repeatable; default: the plant's own levels, "
+                 "-120 and -80 on the cart-pole; without --beyond, for the sweep's own experiments)");
   sub.add_option("--figure-prefix", *prefix,
                  "with --beyond: figure file names PREFIX-profile.svg, ... (default beyond)");
   sub.add_option("--optimum", *optima,

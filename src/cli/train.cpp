@@ -69,9 +69,11 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
   int diverged = 0;
   for (const auto& r : out.runs) diverged += r.diverged ? 1 : 0;
   const auto& s = out.summary;
-  spdlog::info("train: initial {:.1f}, best {:.1f} at episode {}, episodes to -120: {}, to -80: {}{}; {:.1f} s",
-               s.initial, s.best, s.best_episode, level_text(s.to_120), level_text(s.to_80),
-               diverged ? fmt::format(", {} diverged", diverged) : "", ctx.wall_time_s);
+  std::string levels;  // "episodes to -120: 1200, to -80: 3400" (the plant's levels)
+  for (const auto& l : s.reached)
+    levels += (levels.empty() ? ", episodes to " : ", to ") + l.name + ": " + level_text(l.episode);
+  spdlog::info("train: initial {:.1f}, best {:.1f} at episode {}{}{}; {:.1f} s", s.initial, s.best, s.best_episode,
+               levels, diverged ? fmt::format(", {} diverged", diverged) : "", ctx.wall_time_s);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "config/load.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "experiment/train.hpp"
 #include "io/result_file.hpp"
 #include "io/sweep_index.hpp"
 
@@ -133,9 +134,29 @@ void diff_values(const Json& a, const Json& b, const std::string& pointer, const
 
 constexpr double kNoLevel = std::numeric_limits<double>::quiet_NaN();
 
-double metric_level(const std::string& metric) {
-  if (metric.rfind("to_", 0) == 0) return std::stod(metric.substr(3));
-  return kNoLevel;
+// The level of a metric to_NAME: a level of the experiment's summary by name, else an absolute
+// test return ("to_-600"); kNoLevel for best and final.
+double metric_level(const ResultDoc& d, const std::string& metric) {
+  if (metric.rfind("to_", 0) != 0) return kNoLevel;
+  const std::string name = metric.substr(3);
+  for (const auto& l : d.levels)
+    if (l.name == name) return l.value;
+  if (const auto v = level_value(name)) return *v;
+  throw UsageError("--metric " + metric + ": " + name + " is not a level of " + d.name +
+                   " (its levels: " + level_names(d.levels) + ") nor a test return");
+}
+
+// The metrics of one experiment: `metrics` with "levels" replaced by to_NAME for each of its levels.
+std::vector<std::string> experiment_metrics(const std::vector<std::string>& metrics, const ResultDoc& d) {
+  std::vector<std::string> v;
+  for (const auto& m : metrics) {
+    if (m != "levels") {
+      v.push_back(m);
+      continue;
+    }
+    for (const auto& l : d.levels) v.push_back("to_" + l.name);
+  }
+  return v;
 }
 
 struct Curve {
@@ -164,7 +185,7 @@ std::vector<double> metric_values(const ResultDoc& d, const std::string& metric,
   const auto curves = run_curves(d);
   const Json& protocol = d.doc.at("config").at("protocol");
   const double beyond = protocol.at("episodes").get<double>() + protocol.at("eval_every").get<double>();
-  const double level = metric_level(metric);
+  const double level = metric_level(d, metric);
   std::vector<double> v;
   unreached = 0;
   for (const auto& c : curves) {
@@ -239,9 +260,12 @@ std::string table(const std::vector<std::vector<std::string>>& rows) {
 std::vector<std::pair<std::string, std::string>> compare_metrics() {
   return {{"best", "best test cost of each repeat's curve (higher is better)"},
           {"final", "test cost at the last evaluation (higher is better)"},
-          {"to_-120", "first evaluation episode with test cost >= -120 (lower is better)"},
-          {"to_-80", "first evaluation episode with test cost >= -80 (lower is better)"},
-          {"to_LEVEL", "the same for any LEVEL, e.g. to_-600 for the noisy plant"}};
+          {"levels",
+           "to_NAME for each of the plant's levels (the cart-pole: to_-120 and to_-80; the LQR: "
+           "to_gap_0.1 and to_gap_0.01)"},
+          {"to_NAME",
+           "first evaluation episode with test cost at or above the level NAME (lower is better): a "
+           "level of the plant's, or any test return, e.g. to_-600 for the noisy plant"}};
 }
 
 ResultSet load_results(const std::string& path) {
@@ -261,13 +285,14 @@ ResultSet load_results(const std::string& path) {
       d.source = (dir / e.file).string();
       ResultFile f = read_result_file(d.source);
       d.config = echo_json(f.config);
+      d.levels = summary_levels(f.config);
       d.doc = std::move(f.doc);
       s.experiments.push_back(std::move(d));
     }
     return s;
   }
   ResultFile f = parse_result(std::move(j), file.string());
-  s.experiments.push_back({"run", file.string(), std::move(f.doc), echo_json(f.config)});
+  s.experiments.push_back({"run", file.string(), std::move(f.doc), echo_json(f.config), summary_levels(f.config)});
   return s;
 }
 
@@ -307,11 +332,11 @@ CompareReport compare_results(const ResultSet& news, const ResultSet& refs, cons
     if (o.mode == "exact") diff_values(e.doc, ref.doc, "", o, c);
     if (o.mode == "exact" && c.values_differing > 0) r.regression = true;
     if (o.mode == "stat") {
-      for (const auto& m : o.metrics) {
+      for (const auto& m : experiment_metrics(o.metrics, e)) {
         MetricTest t;
         t.experiment = e.name;
         t.metric = m;
-        t.higher_is_better = !std::isfinite(metric_level(m));
+        t.higher_is_better = !std::isfinite(metric_level(e, m));
         t.new_values = metric_values(e, m, t.new_unreached);
         t.ref_values = metric_values(ref, m, t.ref_unreached);
         t.paired = o.paired && same_seeds(e, ref);

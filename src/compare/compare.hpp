@@ -9,6 +9,7 @@
 
 #include "io/output.hpp"
 #include "stats/hypothesis.hpp"
+#include "stats/level.hpp"
 
 namespace pgbench {
 
@@ -17,7 +18,8 @@ struct ResultDoc {
   std::string name;    // experiment name (a single run: "run")
   std::string source;  // the file it came from
   Json doc;
-  Json config;  // the echo of what ran (echo_json of the checked config), whatever the file's version
+  Json config;                // the echo of what ran (echo_json of the checked config), whatever the file's version
+  std::vector<Level> levels;  // its summary's levels (the plant's, or protocol.levels)
 };
 
 struct ResultSet {
@@ -43,7 +45,8 @@ struct CompareOptions {
   std::string correction = "holm";      // stat: holm | none, over all (experiment, metric) tests
   double min_effect = 0.0;              // stat: smallest worsening of the mean that counts (metric units)
   std::vector<std::string> allow_diff;  // config keys (dotted or pointer; a prefix covers a section)
-  std::vector<std::string> metrics{"best", "final", "to_-120", "to_-80"};
+  // "levels": to_NAME for each level of the experiment's summary (the cart-pole: to_-120, to_-80)
+  std::vector<std::string> metrics{"best", "final", "levels"};
   int resamples = 10000;        // bootstrap resamples
   std::uint64_t seed = 1;       // bootstrap stream
   std::size_t max_listed = 10;  // exact: differences listed per experiment

@@ -61,6 +61,8 @@ struct ProtocolConfig {
   int test_steps = 500;          // N of a test episode
   int repeats = 20;              // independent learning runs
   std::uint64_t seed = 1;        // root seed of every random stream
+  // test returns whose first crossing the summaries give; empty: the plant's own (Plant::levels)
+  std::vector<double> levels;
 };
 
 // A key that moved: its old JSON pointer (a leaf or a section) is still read, with a warning.
@@ -129,6 +131,9 @@ inline void describe(ProtocolConfig& c, ConfigVisitor& v) {
   v.field("test_steps", c.test_steps, "steps", "N of a test episode", Range::closed(1, 10000000));
   v.field("repeats", c.repeats, "runs", "independent learning runs (seeds)", Range::closed(1, 100000));
   v.field("seed", c.seed, "1", "root seed; every random stream is derived from it", Range::any());
+  v.vec("levels", c.levels, "return",
+        "mean test returns whose first crossing the summaries give (absent: the plant's own levels, docs/methods.md)",
+        Range::any(), kOptionalList);
 }
 
 }  // namespace pgbench

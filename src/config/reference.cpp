@@ -36,7 +36,11 @@ class DocWriter final : public PathVisitor {
   }
   void vec(const char* k, std::vector<double>&, const char* unit, const char* doc, const Range& r,
            std::size_t size) override {
-    row(k, size > 0 ? std::to_string(size) + " numbers" : "array of numbers, one per gain", unit, doc, range_text(r));
+    row(k,
+        size == kOptionalList ? "array of numbers, optional"
+        : size > 0            ? std::to_string(size) + " numbers"
+                              : "array of numbers, one per gain",
+        unit, doc, range_text(r));
   }
 
  private:
@@ -50,7 +54,9 @@ class DocWriter final : public PathVisitor {
            const std::string& range) {
     if (!shown()) return;
     const std::string ptr = pointer(k);
-    const Json& d = defaults_->at(Json::json_pointer(ptr));
+    // an optional list is absent by default
+    const Json::json_pointer at(ptr);
+    const Json d = defaults_->contains(at) ? defaults_->at(at) : Json();
     std::string cell;  // '|' would end a Markdown table cell
     for (char ch : doc) cell += ch == '|' ? std::string("\\|") : std::string(1, ch);
     *os_ << "| `" << ptr << "` | " << type << " | " << unit << " | `" << compact_json(d) << "` | " << range << " | "

@@ -31,10 +31,10 @@ class Validate final : public PathVisitor {
   }
   void component(const char*, std::string&, const char*, const char*) override {}
   void vec(const char* k, std::vector<double>& x, const char*, const char*, const Range& r, std::size_t size) override {
-    if (size > 0 && x.size() != size)
+    if (size > 0 && size != kOptionalList && x.size() != size)
       throw ConfigError(pointer(k) + ": expected " + std::to_string(size) + " numbers, got " +
                         std::to_string(x.size()));
-    if (x.empty()) throw ConfigError(pointer(k) + ": expected at least one number");
+    if (x.empty() && size != kOptionalList) throw ConfigError(pointer(k) + ": expected at least one number");
     for (std::size_t i = 0; i < x.size(); ++i) check((std::string(k) + "/" + std::to_string(i)).c_str(), x[i], r);
   }
 
@@ -64,6 +64,12 @@ void validate_fields(ConfigBase& cfg) {
     if (cfg.init.stab_low[i] > cfg.init.stab_high[i])
       throw ConfigError("/init/stab_low/" + std::to_string(i) + ": must not exceed /init/stab_high/" +
                         std::to_string(i));
+  const auto& lv = cfg.protocol.levels;
+  for (std::size_t i = 0; i < lv.size(); ++i)
+    for (std::size_t k = 0; k < i; ++k)
+      if (lv[i] == lv[k])
+        throw ConfigError("/protocol/levels/" + std::to_string(i) + ": " + format_number(lv[i]) +
+                          " is listed twice (as /protocol/levels/" + std::to_string(k) + ")");
   if (cfg.policy.sigma < cfg.policy.sigma_min && cfg.policy.learn_sigma)
     throw ConfigError("/policy/sigma: must not be below /policy/sigma_min when learn_sigma is true");
 }

@@ -23,6 +23,9 @@ struct Range {
   static Range open_closed(double a, double b) { return {a, b, true, false}; }
 };
 
+// vec()'s size for an optional list: any length, and left out (none) by default.
+inline constexpr std::size_t kOptionalList = static_cast<std::size_t>(-1);
+
 class ConfigVisitor {
  public:
   virtual ~ConfigVisitor() = default;
@@ -37,7 +40,8 @@ class ConfigVisitor {
   // the name of a registered component of `kind` ("plant", "estimator", "updater"), checked by
   // the registry
   virtual void component(const char* key, std::string& x, const char* kind, const char* doc) = 0;
-  // numbers; size 0: any length (checked against other fields later)
+  // numbers; size 0: any length but none (checked against other fields later); kOptionalList: any
+  // length, none included (written out only when not empty)
   virtual void vec(const char* key, std::vector<double>& x, const char* unit, const char* doc, const Range& r,
                    std::size_t size) = 0;
   // a nested object; false: skip its fields (e.g. absent from the JSON being read)

@@ -2,9 +2,17 @@
 
 #include <cstdio>
 
+#include "registry/registry.hpp"
 #include "runner/thread_pool.hpp"
 
 namespace pgbench {
+
+std::vector<Level> summary_levels(const Config& cfg) {
+  if (cfg.protocol.levels.empty()) return make_plant(cfg)->levels(cfg.protocol.test_steps);
+  std::vector<Level> v;
+  for (const double l : cfg.protocol.levels) v.push_back(absolute_level(l));
+  return v;
+}
 
 TrainOutput aggregate_runs(const Config& cfg, std::vector<RunResult> runs) {
   TrainOutput out;
@@ -13,7 +21,7 @@ TrainOutput aggregate_runs(const Config& cfg, std::vector<RunResult> runs) {
   values.reserve(out.runs.size());
   for (const auto& r : out.runs) values.push_back(r.eval_costs);
   out.curve = curve_statistics(evaluation_points(cfg.protocol), values, cfg.protocol.seed);
-  out.summary = summarize(out.curve);
+  out.summary = summarize(out.curve, summary_levels(cfg));
   return out;
 }
 

@@ -16,6 +16,10 @@ struct TrainOutput {
   CurveSummary summary;
 };
 
+// The levels of a run's summary: protocol.levels when set (absolute levels), else the plant's
+// own (Plant::levels for the protocol's test episodes).
+std::vector<Level> summary_levels(const Config& cfg);
+
 // Aggregates finished runs (used by train and sweep).
 TrainOutput aggregate_runs(const Config& cfg, std::vector<RunResult> runs);
 

@@ -24,7 +24,8 @@ OptimumFile parse_optimum(const Json& doc, const std::string& source) {
   else
     root.object({"context", "config", "exact", "budget", "repeats", "mean_cost"});
   check_context(root.at("context"));
-  o.config = config_from_echo(root.at("config"), Use::kFixedController);
+  // an optimum file has no format version: one of an earlier version echoes every section
+  o.config = config_from_echo(root.at("config"), Use::kFixedController, Echo::kWithForeign);
   o.config_doc = doc.at("config");
   const auto plant = make_plant(o.config);
   const std::size_t gains = param_layout(o.config, *plant).gains();

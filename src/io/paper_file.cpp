@@ -30,7 +30,7 @@ Json parse_paper_numbers(const std::string& text, const std::string& source) {
     // a level is an integral test cost: the rows' keys are its text ("-120")
     for (std::size_t k = 0, m = t.at("levels").array(); k < m; ++k) {
       const double l = t.at("levels")[k].number();
-      if (l != std::round(l) || std::abs(l) > 1e9) t.at("levels")[k].fail("expected a whole test cost, e.g. -120");
+      if (l != std::round(l) || std::abs(l) > 1e9) t.at("levels")[k].fail("expected a whole number (a test cost)");
     }
     const JsonIn rows = t.at("rows");
     for (std::size_t r = 0, m = rows.array(); r < m; ++r) {

@@ -1,11 +1,13 @@
 #include "io/result_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
 #include "config/load.hpp"
 #include "core/error.hpp"
 #include "core/input.hpp"
+#include "experiment/train.hpp"
 #include "methods/method.hpp"
 #include "registry/registry.hpp"
 
@@ -42,7 +44,7 @@ std::optional<double> opt_number(const std::optional<JsonIn>& v) {
 
 }  // namespace
 
-Config config_from_echo(const JsonIn& at, Use use) {
+Config config_from_echo(const JsonIn& at, Use use, Echo kind) {
   at.object({"plant", "policy", "estimator", "updater", "init", "protocol"});
   Config cfg;
   std::vector<std::string> warnings;
@@ -55,34 +57,29 @@ Config config_from_echo(const JsonIn& at, Use use) {
   } catch (const ConfigError& e) {
     at.fail(e.what());
   }
-  // the whole resolved config of what ran (echo_json), or, in a file of an earlier version, the
-  // whole tree with every component's section (to_json): what the file leaves out would be
-  // filled with today's defaults, and a part of the tree is neither
+  // the whole resolved config of what ran (echo_json): what the file leaves out would be filled
+  // with today's defaults
   std::map<std::string, const Json*> echoed;
   for (const auto& [path, v] : json_leaves(at.json(), "/")) echoed[path] = v;
-  const auto check = [&](const std::string& path, const Json& v) {
+  const Json ran = echo_json(cfg);
+  for (const auto& [path, v] : json_leaves(ran, "/")) {
     const auto it = echoed.find(path);
     if (it == echoed.end())
       throw ConfigError(at.where() + path +
                         ": missing (a result echoes its whole resolved config; a gap would be filled with "
                         "defaults it was not run with)");
-    if (*it->second != v)
+    if (*it->second != *v)
       throw ConfigError(at.where() + path + ": " + compact_json(*it->second) + ", while the config resolves it to " +
-                        compact_json(v) + " (an edited echo)");
-  };
-  const Json ran = echo_json(cfg);
-  const auto ran_leaves = json_leaves(ran, "/");
-  for (const auto& [path, v] : ran_leaves) check(path, *v);
-  if (echoed.size() == ran_leaves.size()) return cfg;
-  // more: the whole tree (version 1), every leaf of it and nothing else
-  const Json full = to_json(cfg);
-  const auto full_leaves = json_leaves(full, "/");
-  for (const auto& [path, v] : full_leaves)
-    if (echoed.size() == full_leaves.size())
-      check(path, *v);
-    else if (echoed.count(path) && !ran.contains(Json::json_pointer(path)))
-      throw ConfigError(at.where() + path + ": a setting of a component that did not run (" + method_label(cfg) +
-                        " on " + cfg.plant.name + "); an echo holds what ran, or (version 1) every section");
+                        compact_json(*v) + " (an edited echo)");
+  }
+  // beside it, settings of components that did not run: an earlier version echoed every
+  // section it had (apply_json checked their keys and types; they decide nothing); this
+  // version's echo has none
+  if (kind == Echo::kExact)
+    for (const auto& [path, v] : echoed)
+      if (!ran.contains(Json::json_pointer(path)))
+        throw ConfigError(at.where() + path + ": a setting of a component that did not run (" + method_label(cfg) +
+                          " on " + cfg.plant.name + "); an echo of this version holds what ran and nothing else");
   return cfg;
 }
 
@@ -153,7 +150,10 @@ ResultFile parse_result(Json doc, const std::string& source) {
   if (const auto v = root.at("context").find("wall_time_s")) v->number();
   if (const auto v = root.at("context").find("argv")) v->strings();
 
-  f.config = config_from_echo(root.at("config"));
+  // version 1 (or no format: older still) echoed every section of its time
+  const auto fmt = root.find("format");
+  f.config = config_from_echo(root.at("config"), Use::kLearning,
+                              fmt && fmt->string() == kResultFormat ? Echo::kExact : Echo::kWithForeign);
   const auto plant = make_plant(f.config);
   f.layout = param_layout(f.config, *plant);
   const auto& p = f.config.protocol;
@@ -212,12 +212,25 @@ ResultFile parse_result(Json doc, const std::string& source) {
   f.summary.curve.initial = s.at("initial").number_or_null();
   f.summary.curve.best = s.at("best").number();
   f.summary.curve.best_episode = s.at("best_episode").int_in(0, p.episodes);
+  // the levels are the plant's (or protocol.levels) when the file was written: a name of this
+  // plant's levels, or an absolute level's own text (an LQR file of an earlier version has "-120")
   const JsonIn to = s.at("episodes_to");
-  to.object({"-120", "-80"});
-  for (auto it = to.json().begin(); it != to.json().end(); ++it)
-    f.summary.episodes_to.emplace_back(it.key(), opt_int(to.at(it.key()), 0, p.episodes));
-  if (const auto v = to.find("-120")) f.summary.curve.to_120 = opt_int(*v, 0, p.episodes);
-  if (const auto v = to.find("-80")) f.summary.curve.to_80 = opt_int(*v, 0, p.episodes);
+  if (!to.json().is_object()) to.fail("expected an object of levels, got " + json_kind(to.json()));
+  const std::vector<Level> levels = summary_levels(f.config);
+  for (auto it = to.json().begin(); it != to.json().end(); ++it) {
+    const JsonIn e = to.at(it.key());
+    if (const std::string why = level_name_problem(it.key()); !why.empty()) e.fail(why);
+    LevelReach r{it.key(), 0.0, opt_int(e, 0, p.episodes)};
+    const auto own = std::find_if(levels.begin(), levels.end(), [&](const Level& l) { return l.name == r.name; });
+    if (own != levels.end()) {
+      r.value = own->value;
+    } else if (const auto v = level_value(r.name)) {
+      r.value = *v;
+    } else {
+      e.fail("not a level of this run (its plant's are " + level_names(levels) + ") nor a test return");
+    }
+    f.summary.curve.reached.push_back(r);
+  }
   f.summary.optimum_cost = opt_number(s.find("optimum_cost"));
   if (const auto g = s.find("optimality_gap")) {
     g->object({"mean", "iqm", "runs", "infinite"});

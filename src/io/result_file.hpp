@@ -29,9 +29,7 @@ struct ResultRun {
 };
 
 struct ResultSummary {
-  CurveSummary curve;
-  // the levels of episodes_to, as the file names them ("-120"), with their episodes
-  std::vector<std::pair<std::string, std::optional<int>>> episodes_to;
+  CurveSummary curve;                       // curve.reached: the file's episodes_to, in its order
   std::optional<double> optimum_cost;       // with the gap's mean and IQM over `gap_runs` runs
   std::optional<double> gap_mean, gap_iqm;  // nullopt: infinite (diverged runs count as +inf)
   int gap_runs = 0;
@@ -54,9 +52,12 @@ ResultFile read_result_file(const std::string& path);
 // The same for a document already parsed (`source` names it in messages).
 ResultFile parse_result(Json doc, const std::string& source);
 
-// Loads an echoed config: strictly, then resolved and validated, and it must be the whole
-// resolved config (every key present, each equal to what it resolves to). `at` names the echo.
-Config config_from_echo(const JsonIn& at, Use use = Use::kLearning);
+// What an echo may hold: exactly what ran (this version's echo_json), or that with settings of
+// components that did not run beside it (an earlier version echoed every section it had).
+enum class Echo { kExact, kWithForeign };
+// Loads an echoed config: strictly, then resolved and validated; every key of what ran must be
+// present, each equal to what it resolves to. `at` names the echo.
+Config config_from_echo(const JsonIn& at, Use use = Use::kLearning, Echo kind = Echo::kExact);
 
 // A run against the config it ran: its repeat in [0, repeats), its seed the repeat's, the
 // parameters the layout's size, an offset exactly when the method has one (action_dim values),

@@ -27,8 +27,7 @@ Json summary_json(const CurveSummary& s) {
   j["best"] = s.best;
   j["best_episode"] = s.best_episode;
   Json to = Json::object();
-  to["-120"] = s.to_120 ? Json(*s.to_120) : Json(nullptr);
-  to["-80"] = s.to_80 ? Json(*s.to_80) : Json(nullptr);
+  for (const auto& l : s.reached) to[l.name] = l.episode ? Json(*l.episode) : Json(nullptr);
   j["episodes_to"] = to;
   return j;
 }

@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/input.hpp"
 #include "io/jobfile.hpp"
+#include "stats/level.hpp"
 
 namespace pgbench {
 namespace fs = std::filesystem;
@@ -73,7 +74,14 @@ SweepIndex parse_sweep_index(Json doc, const std::string& source) {
     s.at("initial").number_or_null();
     s.at("best").number_or_null();
     s.at("best_episode").int_in(0, std::numeric_limits<int>::max());
-    s.at("episodes_to").object({"-120", "-80"});
+    // the levels are the plant's: any names, each the episodes to it or null
+    const JsonIn to = s.at("episodes_to");
+    if (!to.json().is_object()) to.fail("expected an object of levels, got " + json_kind(to.json()));
+    for (auto it = to.json().begin(); it != to.json().end(); ++it) {
+      const JsonIn l = to.at(it.key());
+      if (const std::string why = level_name_problem(it.key()); !why.empty()) l.fail(why);
+      if (!l.json().is_null()) l.int_in(0, std::numeric_limits<int>::max());
+    }
     ix.experiments.push_back(std::move(x));
   }
   return ix;

@@ -72,6 +72,8 @@ void CartPole::draw_start(Rng& rng, double* x) const {
   x[3] = 0.0;
 }
 
+std::vector<Level> cart_pole_levels() { return {absolute_level(-120.0), absolute_level(-80.0)}; }
+
 void CartPole::interval(const double* x, const double* f, double* next) const {
   const CartPoleState y = cart_pole_interval(p_, CartPoleState{x[0], x[1], x[2], x[3]}, f[0]);
   std::copy(y.begin(), y.end(), next);

@@ -32,6 +32,9 @@ std::size_t cart_pole_step_linear(const CartPoleConfig& p, const LinearBlock& b,
 // Total mechanical energy [J] (kinetic + potential of the pole's centre of mass, pivot height 0).
 double cart_pole_energy(const CartPoleConfig& p, const CartPoleState& x);
 
+// The paper's levels: the episodes to a mean test cost of -120 and of -80 (its Tables 1 to 3).
+std::vector<Level> cart_pole_levels();
+
 class CartPole final : public Plant {
  public:
   // p.kernel selects the batched kernel (the default) or the scalar reference
@@ -50,6 +53,8 @@ class CartPole final : public Plant {
   }
   void interval(const double* x, const double* f, double* next) const override;
   double worst_return(int steps) const override { return step_reward(Region::kFailed, 0, steps); }
+  // cart_pole_levels(), whatever the test's length
+  std::vector<Level> levels(int) const override { return cart_pole_levels(); }
 
   // The pieces of step_lanes, for tests: the force the plant receives for a commanded u
   // (clipping), a state's region, and the vectorised judge over lanes [0, n).

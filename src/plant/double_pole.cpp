@@ -47,6 +47,8 @@ void DoublePole::integrate(const DoublePoleParams& p, const double* x, double f,
   std::copy(a, a + 6, next);
 }
 
+std::vector<Level> DoublePole::levels(int) const { return {absolute_level(-120.0), absolute_level(-80.0)}; }
+
 void DoublePole::interval(const double* x, const double* f, double* next) const { integrate(p_, x, f[0], next); }
 void DoublePole::smooth_interval(const double* x, const double* f, double* next) const {
   integrate(smooth_, x, f[0], next);

@@ -24,6 +24,9 @@ class DoublePole final : public Plant {
   // without the Coulomb cart friction, whose derivative at xdot = 0 is undefined
   void smooth_interval(const double* x, const double* f, double* next) const override;
   double worst_return(int steps) const override { return step_reward(Region::kFailed, 0, steps); }
+  // The cart-pole's -120 and -80: the same reward (plant/pole_reward.hpp) on the same 500-step
+  // tests, where the best linear controller scores near -58 (docs/plants/doublepole.md).
+  std::vector<Level> levels(int test_steps) const override;
   Region judge(const double* x) const;
 
  private:

@@ -132,6 +132,12 @@ bool Lqr::return_diverged(double test_return, double initial_return) const {
          std::abs(test_return) > kDivergedCostRatio * std::abs(initial_return);
 }
 
+std::vector<Level> Lqr::levels(int test_steps) const {
+  const LqrProblem p = problem(test_steps);
+  const double j_star = minimise_lqr_cost(p, solve_dare(p.A, p.B, p.Q, p.R).K).cost;
+  return {{"gap_0.1", -1.1 * j_star}, {"gap_0.01", -1.01 * j_star}};
+}
+
 LqrProblem Lqr::problem(int steps) const {
   const int n = c_.states;
   return {a_, b_, q_, r_, lqr_matrix(c_.W, n, n), lqr_matrix(c_.S0, n, n), mu0_, steps};

@@ -26,6 +26,9 @@ class Lqr final : public Plant {
   // controller's (or a non-finite one) is a diverged run, an unstable closed loop.
   bool return_diverged(double test_return, double initial_return) const override;
   static constexpr double kDivergedCostRatio = 1e6;
+  // Relative to the exact optimum J* of the test horizon (the best static gain): a mean test
+  // cost within 10% of J* ("gap_0.1", the level -1.1 J*) and within 1% ("gap_0.01").
+  std::vector<Level> levels(int test_steps) const override;
   // -J(K), exact (plant/lqr_math.hpp); the action limit is ignored (J assumes unbounded inputs)
   std::optional<double> exact_return(const double* gains, int steps) const override;
   const LqrConfig& config() const { return c_; }

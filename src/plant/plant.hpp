@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/rng.hpp"
+#include "stats/level.hpp"
 
 namespace pgbench {
 
@@ -129,6 +130,9 @@ class Plant {
     (void)initial_return;
     return !std::isfinite(test_return);
   }
+  // The levels whose first crossing by the mean test return of `test_steps`-step episodes the
+  // summaries of a learning run give (protocol.levels replaces them for one run).
+  virtual std::vector<Level> levels(int test_steps) const = 0;
   // The exact expected return of an episode of `steps` steps under the noise-free linear policy
   // u = K x (gains row-major, action_dim x state_dim), when the plant knows it in closed form
   // (the LQR's -J(K)); nullopt otherwise.

@@ -78,7 +78,6 @@ std::string cost_text(double x) {
     std::snprintf(b, sizeof b, "%.3g", x);
   return b;
 }
-std::string level_text(double l) { return format_double(l); }
 std::string significant(double x, int digits) {
   char b[40];
   std::snprintf(b, sizeof b, "%.*g", digits, x);
@@ -111,6 +110,9 @@ class Beyond {
       for (const auto& e : tuning_index_.at("experiments"))
         tuning_.push_back(make_row(tuning_ex_.at(e.at("name").get<std::string>()), true));
     }
+    std::vector<const Experiment*> xs;
+    for (const auto& r : rows_) xs.push_back(r.x);
+    levels_ = table_levels(o_.levels, xs);
     for (const auto& r : rows_) {
       if (std::find(methods_.begin(), methods_.end(), r.method) == methods_.end()) methods_.push_back(r.method);
       if (std::find(tasks_.begin(), tasks_.end(), r.noise) == tasks_.end()) tasks_.push_back(r.noise);
@@ -305,10 +307,10 @@ class Beyond {
                    : "")
        << ".\n\n"
        << "| method | setting | initial |";
-    for (const double l : o_.levels) md << " > " << level_text(l) << " |";
+    for (const auto& l : levels_) md << " " << level_header(l.name) << " |";
     md << " best | final | IQM final | 95% CI | P(> " << o_.baseline << ") |" << (any_gap ? " IQM gap |" : "")
        << " diverged |\n|---|---|---:|";
-    for (std::size_t i = 0; i < o_.levels.size(); ++i) md << "---:|";
+    for (std::size_t i = 0; i < levels_.size(); ++i) md << "---:|";
     md << "---:|---:|---:|---:|---:|" << (any_gap ? "---:|" : "") << "---:|\n";
     const Row* base = find(o_.baseline, task);
     for (const auto& m : methods_) {
@@ -317,7 +319,7 @@ class Beyond {
       const Experiment& x = *r->x;
       const TaskScores fin{r->finals};
       md << "| " << m << " (`" << x.name << "`) | " << setting(*r) << " | " << cost_text(x.initial) << " |";
-      for (const double l : o_.levels) md << " " << episodes_text(x.reach(l)) << " |";
+      for (const auto& l : levels_) md << " " << episodes_text(x.reach(l.value)) << " |";
       md << " " << cost_text(x.best) << " | " << cost_text(x.final_cost) << " | " << cost_text(interquartile_mean(fin))
          << " | " << ci_text(iqm_stratified_bootstrap_ci(fin, 0.95, kResamples, kSeed), cost_text) << " | "
          << (base && m != o_.baseline ? f2(probability_of_improvement(fin, TaskScores{base->finals})) : "") << " |";
@@ -462,6 +464,7 @@ class Beyond {
 
   BeyondOptions o_;
   Json index_, tuning_index_;
+  std::vector<Level> levels_;  // the task tables' level columns
   Experiments ex_, tuning_ex_;
   std::vector<Row> rows_, tuning_;
   std::vector<std::string> methods_;

@@ -23,9 +23,11 @@ struct BeyondOptions {
   std::string baseline = "vpg-rprop";  // the method the probability of improvement compares with
   // The page's title; empty: the cart-pole's "Beyond the paper" title.
   std::string title;
-  std::vector<double> levels = {-120.0, -80.0};  // test costs whose first crossing the tables give
-  std::vector<std::string> optima;               // `pgbench optimum` files (the optimality gap)
-  std::string figure_prefix = "beyond";          // figure file names: PREFIX-profile.svg, ...
+  // test returns whose first crossing the tables give; empty: the plants' own when the
+  // experiments share them (the cart-pole's -120 and -80), else none
+  std::vector<double> levels;
+  std::vector<std::string> optima;       // `pgbench optimum` files (the optimality gap)
+  std::string figure_prefix = "beyond";  // figure file names: PREFIX-profile.svg, ...
   report::Render render;
 };
 

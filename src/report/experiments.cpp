@@ -1,8 +1,10 @@
 #include "report/experiments.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "experiment/train.hpp"
 #include "io/sweep_index.hpp"
 
 namespace pgbench::report {
@@ -32,6 +34,21 @@ Experiments load_experiments(const std::string& dir, Json& index) {
   }
   index = std::move(ix.doc);
   return ex;
+}
+
+std::vector<Level> table_levels(const std::vector<double>& given, const std::vector<const Experiment*>& xs) {
+  std::vector<Level> levels;
+  for (const double l : given) levels.push_back(absolute_level(l));
+  if (!levels.empty() || xs.empty()) return levels;
+  levels = summary_levels(xs.front()->file.config);
+  for (const Experiment* x : xs) {
+    const auto own = summary_levels(x->file.config);
+    const bool same = own.size() == levels.size() &&
+                      std::equal(own.begin(), own.end(), levels.begin(),
+                                 [](auto& a, auto& b) { return a.name == b.name && a.value == b.value; });
+    if (!same) return {};
+  }
+  return levels;
 }
 
 }  // namespace pgbench::report

@@ -45,6 +45,11 @@ inline std::string episodes_text(const std::optional<int>& e) {
 }
 inline std::string paper_episodes(const Json& v) { return v.is_null() ? "-" : episodes_text(v.get<int>()); }
 
+// The levels of a table of experiments: `given` (absolute test returns, --level) when not
+// empty; else the levels their plants declare (or protocol.levels) when all declare the same;
+// else none.
+std::vector<Level> table_levels(const std::vector<double>& given, const std::vector<const Experiment*>& xs);
+
 // The experiments of a sweep by name.
 using Experiments = std::map<std::string, Experiment>;
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "plant/cart_pole.hpp"
+
 namespace pgbench::report {
 namespace {
 
@@ -27,6 +29,11 @@ const Pair kReadingPairs[] = {
     {"FD-GD, α = 0.01", "table1-fd-gd-0.01", "question-fd-gd-0.01-step-mean", "table1-fd-gd-0.01"},
     {"NG-GD, α = 0.1", "table3-enac-gd-0.1", "question-enac-gd-0.1-step-mean", "table3-enac-gd-0.1"},
 };
+
+// The paper's first level, the cart-pole's own (-120): its findings and the scaling table are
+// about the episodes to it.
+double level() { return cart_pole_levels().front().value; }
+std::string level_name() { return cart_pole_levels().front().name; }
 
 class PaperChecks {
  public:
@@ -57,26 +64,28 @@ class PaperChecks {
     // 1. Rprop speeds FD and VPG up
     {
       const double fd_gd =
-          std::min({reach_or_inf(X("table1-fd-gd-0.01"), -120), reach_or_inf(X("table1-fd-gd-0.001"), -120),
-                    reach_or_inf(X("table1-fd-gd-0.0001"), -120), reach_or_inf(X("table1-fd-gd-0.00001"), -120)});
-      const double fd_rp = reach_or_inf(X("table1-fd-rprop"), -120);
+          std::min({reach_or_inf(X("table1-fd-gd-0.01"), level()), reach_or_inf(X("table1-fd-gd-0.001"), level()),
+                    reach_or_inf(X("table1-fd-gd-0.0001"), level()), reach_or_inf(X("table1-fd-gd-0.00001"), level())});
+      const double fd_rp = reach_or_inf(X("table1-fd-rprop"), level());
       verdict(md, "Rprop speeds FD up, with its standard parameters.", fd_rp < fd_gd,
-              "Rule: FD-Rprop reaches -120 before the best FD-GD row. Ours: FD-Rprop " + ep(fd_rp) +
-                  " episodes, best FD-GD " + ep(fd_gd) + "; FD-GD at the paper's tuned alpha = 0.001: " +
-                  ep(reach_or_inf(X("table1-fd-gd-0.001"), -120)) + " (paper: 7,450 against 12,300 at alpha = 0.001).",
+              "Rule: FD-Rprop reaches " + level_name() + " before the best FD-GD row. Ours: FD-Rprop " + ep(fd_rp) +
+                  " episodes, best FD-GD " + ep(fd_gd) +
+                  "; FD-GD at the paper's tuned alpha = 0.001: " + ep(reach_or_inf(X("table1-fd-gd-0.001"), level())) +
+                  " (paper: 7,450 against 12,300 at alpha = 0.001).",
               X("table1-fd-rprop") && X("table1-fd-gd-0.01") && X("table1-fd-gd-0.001") && X("table1-fd-gd-0.0001") &&
                   X("table1-fd-gd-0.00001"));
       double vpg_gd = INFINITY, vpg_gd_m = INFINITY;
       for (const char* n : {"table2-vpg-gd-0.02", "table2-vpg-gd-0.2", "table2-vpg-gd-2.0"})
-        vpg_gd = std::min(vpg_gd, reach_or_inf(X(n), -120));
+        vpg_gd = std::min(vpg_gd, reach_or_inf(X(n), level()));
       for (const char* n : {"table2-vpg-gd-0.02-matched", "table2-vpg-gd-0.2-matched", "table2-vpg-gd-2.0-matched"})
-        vpg_gd_m = std::min(vpg_gd_m, reach_or_inf(X(n), -120));
-      const double vpg_rp = reach_or_inf(X("table2-vpg-rprop"), -120);
+        vpg_gd_m = std::min(vpg_gd_m, reach_or_inf(X(n), level()));
+      const double vpg_rp = reach_or_inf(X("table2-vpg-rprop"), level());
       verdict(md, "Rprop speeds VPG up, with its standard parameters.", vpg_rp < std::min(vpg_gd, vpg_gd_m),
-              "Rule: VPG-Rprop reaches -120 before every VPG-GD row, as printed and matched. Ours: VPG-Rprop " +
-                  ep(vpg_rp) + ", best VPG-GD " + ep(vpg_gd) + " as printed and " + ep(vpg_gd_m) +
+              "Rule: VPG-Rprop reaches " + level_name() +
+                  " before every VPG-GD row, as printed and matched. Ours: VPG-Rprop " + ep(vpg_rp) + ", best VPG-GD " +
+                  ep(vpg_gd) + " as printed and " + ep(vpg_gd_m) +
                   " matched; matched VPG-GD at the paper's tuned alpha = 0.2: " +
-                  ep(reach_or_inf(X("table2-vpg-gd-0.2-matched"), -120)) +
+                  ep(reach_or_inf(X("table2-vpg-gd-0.2-matched"), level())) +
                   " (paper: 450 against 1,200 at alpha = 0.2).",
               X("table2-vpg-rprop") && X("table2-vpg-gd-0.2") && X("table2-vpg-gd-0.2-matched"));
     }
@@ -190,19 +199,23 @@ class PaperChecks {
       return;
     md << "## Which reading matches the paper\n\n"
        << "The paper's learning rates mean something only with its gradient's scale (docs/methods.md, "
-          "*Gradient scaling*). For each GD row, the table gives the episodes to -120 and the best value of the paper, "
+          "*Gradient scaling*). For each GD row, the table gives the episodes to "
+       << level_name()
+       << " and the best value of the paper, "
           "of our run with the gradient as printed (`episode_mean`), and with it divided by N = 200 (`step_mean`).\n\n"
-       << "| row | paper > -120 | best | as printed > -120 | best | step_mean > -120 | best "
+       << "| row | paper > " << level_name() << " | best | as printed > " << level_name() << " | best | step_mean > "
+       << level_name()
+       << " | best "
           "|\n|---|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& p : kReadingPairs) {
       if (!find(p.printed) && !find(p.matched)) continue;
       const Json* pr = paper_row(p.paper_exp);
       const Experiment* a = find(p.printed);
       const Experiment* b = find(p.matched);
-      md << "| " << p.label << " | " << (pr ? paper_episodes(pr->at("-120")) : "") << " | "
+      md << "| " << p.label << " | " << (pr ? paper_episodes(pr->at(level_name())) : "") << " | "
          << (pr && !pr->at("best").is_null() ? f1(pr->at("best").get<double>()) : "") << " | "
-         << (a ? episodes_text(a->reach(-120)) : "not run") << " | " << (a ? f1(a->best) : "") << " | "
-         << (b ? episodes_text(b->reach(-120)) : "not run") << " | " << (b ? f1(b->best) : "") << " |\n";
+         << (a ? episodes_text(a->reach(level())) : "not run") << " | " << (a ? f1(a->best) : "") << " | "
+         << (b ? episodes_text(b->reach(level())) : "not run") << " | " << (b ? f1(b->best) : "") << " |\n";
     }
     md << "\n";
   }

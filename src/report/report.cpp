@@ -166,16 +166,12 @@ class Report {
     const auto xs = in_sweep_order(false);
     if (xs.empty()) return;
     md << "## " << (paper_present_ > 0 ? "The sweep's other experiments" : "Experiments") << "\n\n";
-    std::vector<double> levels = o_.levels;
-    const bool cartpole = std::all_of(xs.begin(), xs.end(), [](const Experiment* x) {
-      return x->file.doc.at("config").at("plant").at("name") == "cartpole";
-    });
-    if (levels.empty() && cartpole) levels = {-120.0, -80.0};
+    const std::vector<Level> levels = table_levels(o_.levels, xs);
     const bool gaps = !optima_.empty() || std::any_of(xs.begin(), xs.end(), [this](const Experiment* x) {
       return repeat_gaps(*x, optima_).has_value();
     });
     md << "| experiment | method | repeats x episodes |";
-    for (double l : levels) md << " > " << format_double(l) << " |";
+    for (const auto& l : levels) md << " " << level_header(l.name) << " |";
     md << " initial | best | final | diverged |" << (gaps ? " gap to optimum |" : "") << "\n|---|---|---:|";
     for (std::size_t i = 0; i < levels.size(); ++i) md << "---:|";
     md << "---:|---:|---:|---:|" << (gaps ? "---:|" : "") << "\n";
@@ -187,7 +183,7 @@ class Report {
       md << "| " << (x->description.empty() ? "" : x->description + " ") << "`" << x->name << "` | " << method
          << (updater.empty() ? "" : "-" + updater) << " | " << x->repeats << " x "
          << episodes_text(c.at("protocol").at("episodes").get<int>()) << " |";
-      for (double l : levels) md << " " << episodes_text(x->reach(l)) << " |";
+      for (const auto& l : levels) md << " " << episodes_text(x->reach(l.value)) << " |";
       md << " " << f1(x->initial) << " | " << f1(x->best) << " | " << f1(x->final_cost) << " | " << x->diverged << "/"
          << x->repeats << " |";
       if (gaps) md << " " << gap_cell(*x) << " |";

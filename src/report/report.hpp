@@ -18,8 +18,8 @@ struct ReportOptions {
   std::string figures_dir;  // where SVG, .dat and .gp files go
   std::string command;      // the command that regenerates the report, quoted in it; empty: `pgbench report DIR`
   std::string notes_file;   // optional hand-written discussion, appended verbatim
-  // the levels whose first crossing the table of the sweep's own (not the paper's) experiments
-  // gives; empty: -120 and -80 when they all run on the cart-pole, none otherwise
+  // the levels (test returns) whose first crossing the table of the sweep's own (not the
+  // paper's) experiments gives; empty: their plants' own when they all share them, else none
   std::vector<double> levels;
   // `pgbench optimum` results: each table gets the mean optimality gap of the experiments whose
   // plant, initial controllers and test match one (report/optimality.hpp)

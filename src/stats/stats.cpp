@@ -1,8 +1,11 @@
 #include "stats/stats.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 
+#include "core/json.hpp"
 #include "core/rng.hpp"
 
 namespace pgbench {
@@ -85,8 +88,9 @@ std::optional<int> first_reaching(const std::vector<CurvePoint>& curve, double l
   return std::nullopt;
 }
 
-CurveSummary summarize(const std::vector<CurvePoint>& curve) {
+CurveSummary summarize(const std::vector<CurvePoint>& curve, const std::vector<Level>& levels) {
   CurveSummary s;
+  for (const auto& l : levels) s.reached.push_back({l.name, l.value, first_reaching(curve, l.value)});
   if (curve.empty()) return s;
   s.initial = curve.front().mean;
   s.best = curve.front().mean;
@@ -96,9 +100,33 @@ CurveSummary summarize(const std::vector<CurvePoint>& curve) {
       s.best = c.mean;
       s.best_episode = c.episode;
     }
-  s.to_120 = first_reaching(curve, -120.0);
-  s.to_80 = first_reaching(curve, -80.0);
   return s;
+}
+
+Level absolute_level(double value) { return {format_double(value), value}; }
+
+std::optional<double> level_value(const std::string& name) {
+  if (name.empty()) return std::nullopt;
+  char* end = nullptr;
+  const double v = std::strtod(name.c_str(), &end);
+  if (end != name.c_str() + name.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::string level_names(const std::vector<Level>& levels) {
+  std::string s;
+  for (const auto& l : levels) s += (s.empty() ? "" : ", ") + l.name;
+  return s.empty() ? "none" : s;
+}
+
+std::string level_header(const std::string& name) { return level_value(name) ? "> " + name : name; }
+
+std::string level_name_problem(const std::string& name) {
+  if (name.empty() || name.size() > 32) return "a level's name has 1 to 32 characters";
+  for (const char c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_' && c != '-' && c != '+' && c != '%')
+      return "a level's name has only letters, digits and . _ - + %";
+  return {};
 }
 
 }  // namespace pgbench

@@ -6,6 +6,8 @@
 #include <span>
 #include <vector>
 
+#include "stats/level.hpp"
+
 namespace pgbench {
 
 double mean(std::span<const double> x);
@@ -35,14 +37,13 @@ struct CurveSummary {
   double initial = 0.0;  // mean cost at the first evaluation point
   double best = 0.0;     // best (highest) value of the mean curve
   int best_episode = 0;
-  std::optional<int> to_120;  // first evaluation episode with mean >= -120
-  std::optional<int> to_80;   // first evaluation episode with mean >= -80
+  std::vector<LevelReach> reached;  // each level's first evaluation episode with mean >= it, in order
 };
 
 // values[k][p]: cost of repeat k at evaluation point p.
 std::vector<CurvePoint> curve_statistics(const std::vector<int>& episodes,
                                          const std::vector<std::vector<double>>& values, std::uint64_t seed);
 std::optional<int> first_reaching(const std::vector<CurvePoint>& curve, double level);
-CurveSummary summarize(const std::vector<CurvePoint>& curve);
+CurveSummary summarize(const std::vector<CurvePoint>& curve, const std::vector<Level>& levels);
 
 }  // namespace pgbench

@@ -147,8 +147,9 @@ struct SweptKeys {
 };
 SweptKeys swept_keys(const std::vector<SweepExperiment>& ex);
 
-// The summary table as CSV: experiment, method, updater, one column per swept key, then the
-// paper's columns (episodes_to_-120 and episodes_to_-80 keep the level's sign).
+// The summary table as CSV: experiment, method, updater, one column per swept key, then one
+// column per level of the plants' (episodes_to_-120 and episodes_to_-80 for the cart-pole: a
+// level's name keeps its sign).
 // `keys`: the sweep's swept_keys when the caller has them (else computed here).
 std::string sweep_summary_csv(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out,
                               const SweptKeys* keys = nullptr);
@@ -156,7 +157,7 @@ std::string sweep_summary_csv(const std::vector<SweepExperiment>& ex, const std:
 // method, updater, the swept keys, repeat, seed, episode, cost, status.
 std::string sweep_curves_csv(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out,
                              const SweptKeys* keys = nullptr);
-// The summary table with the paper's columns as Markdown.
+// The summary table with the same columns as Markdown.
 std::string sweep_summary_markdown(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out);
 
 }  // namespace pgbench

@@ -56,7 +56,21 @@ void write_sweep_outputs(const fs::path& dir, const SweepManifest& m, const std:
 }
 
 namespace {
-std::string opt(const std::optional<int>& v) { return v ? std::to_string(*v) : ""; }
+// the level columns of a table: every experiment's levels by name, in order of first appearance
+// (one plant's sweep: its levels; a sweep over plants: each plant's, empty where another's)
+std::vector<std::string> level_columns(const std::vector<TrainOutput>& out) {
+  std::vector<std::string> names;
+  for (const auto& o : out)
+    for (const auto& l : o.summary.reached)
+      if (std::find(names.begin(), names.end(), l.name) == names.end()) names.push_back(l.name);
+  return names;
+}
+// an experiment's episodes to a level; `missing` when it never reached it or has no such level
+std::string level_cell(const CurveSummary& m, const std::string& name, const char* missing) {
+  for (const auto& l : m.reached)
+    if (l.name == name) return l.episode ? std::to_string(*l.episode) : missing;
+  return missing;
+}
 std::string fixed1(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f", x);
@@ -109,16 +123,20 @@ std::string sweep_summary_csv(const std::vector<SweepExperiment>& ex, const std:
   const SweptKeys swept = keys ? *keys : swept_keys(ex);
   std::string s = "experiment,method,updater";
   for (const auto& k : swept.keys) s += "," + csv_field(k);
-  s += ",lr,repeats,episodes,initial,episodes_to_-120,episodes_to_-80,best,best_episode,final,diverged\n";
+  const auto levels = level_columns(out);
+  s += ",lr,repeats,episodes,initial";
+  for (const auto& l : levels) s += "," + csv_field("episodes_to_" + l);
+  s += ",best,best_episode,final,diverged\n";
   for (std::size_t i = 0; i < ex.size(); ++i) {
     const Config& c = ex[i].config;
     const CurveSummary& m = out[i].summary;
     s += csv_field(ex[i].name) + "," + c.estimator.method + "," + updater_text(c);
     for (const auto& v : swept.values[i]) s += "," + csv_field(v);
     s += "," + lr_text(c) + "," + std::to_string(c.protocol.repeats) + "," + std::to_string(c.protocol.episodes) + "," +
-         format_double(m.initial) + "," + opt(m.to_120) + "," + opt(m.to_80) + "," + format_double(m.best) + "," +
-         std::to_string(m.best_episode) + "," + format_double(out[i].curve.back().mean) + "," +
-         std::to_string(diverged_count(out[i])) + "\n";
+         format_double(m.initial);
+    for (const auto& l : levels) s += "," + level_cell(m, l, "");
+    s += "," + format_double(m.best) + "," + std::to_string(m.best_episode) + "," +
+         format_double(out[i].curve.back().mean) + "," + std::to_string(diverged_count(out[i])) + "\n";
   }
   return s;
 }
@@ -143,17 +161,20 @@ std::string sweep_curves_csv(const std::vector<SweepExperiment>& ex, const std::
 }
 
 std::string sweep_summary_markdown(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out) {
-  std::string s =
-      "| experiment | method | updater | lr | initial | > -120 | > -80 | best | final | diverged |\n"
-      "|---|---|---|---|---:|---:|---:|---:|---:|---:|\n";
+  const auto levels = level_columns(out);
+  std::string s = "| experiment | method | updater | lr | initial |";
+  for (const auto& l : levels) s += " " + level_header(l) + " |";
+  s += " best | final | diverged |\n|---|---|---|---|---:|";
+  for (std::size_t k = 0; k < levels.size(); ++k) s += "---:|";
+  s += "---:|---:|---:|\n";
   for (std::size_t i = 0; i < ex.size(); ++i) {
     const Config& c = ex[i].config;
     const CurveSummary& m = out[i].summary;
     s += "| " + ex[i].name + " | " + c.estimator.method + " | " + updater_text(c) + " | " + lr_text(c) + " | " +
-         fixed1(m.initial) + " | " + (m.to_120 ? std::to_string(*m.to_120) : "-") + " | " +
-         (m.to_80 ? std::to_string(*m.to_80) : "-") + " | " + fixed1(m.best) + " | " +
-         fixed1(out[i].curve.back().mean) + " | " + std::to_string(diverged_count(out[i])) + "/" +
-         std::to_string(c.protocol.repeats) + " |\n";
+         fixed1(m.initial) + " |";
+    for (const auto& l : levels) s += " " + level_cell(m, l, "-") + " |";
+    s += " " + fixed1(m.best) + " | " + fixed1(out[i].curve.back().mean) + " | " +
+         std::to_string(diverged_count(out[i])) + "/" + std::to_string(c.protocol.repeats) + " |\n";
   }
   return s;
 }
