@@ -1,4 +1,4 @@
-set terminal svg size 1096,860 dynamic noenhanced font 'sans,12'
+set terminal svg size 1096,880 dynamic noenhanced font 'sans,12'
 set output 'docs/figures/beyond/beyond-curves-noisy.svg'
 set linetype 1 lc rgb '#0072B2' dashtype 1
 set linetype 2 lc rgb '#D55E00' dashtype 1
@@ -17,6 +17,7 @@ set linetype 14 lc rgb '#56B4E9' dashtype 2
 set linetype 15 lc rgb '#000000' dashtype 2
 set linetype 16 lc rgb '#999999' dashtype 2
 set linetype 17 lc rgb '#0072B2' dashtype 3
+set linetype 18 lc rgb '#D55E00' dashtype 3
 set title 'Every method on the noisy plant (noise level 0.05)'
 set xlabel 'training episodes'
 set ylabel 'mean test cost'
@@ -39,4 +40,5 @@ plot 'docs/figures/beyond/beyond-curves-noisy.dat' index 0 using 1:3:4 with fill
      'docs/figures/beyond/beyond-curves-noisy.dat' index 13 using 1:3:4 with filledcurves lt 14 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 13 using 1:2 with lines lw 2 lt 14 title 'ARS V2-t, normalised states and the top 3 of 5 directions, nu tuned ...', \
      'docs/figures/beyond/beyond-curves-noisy.dat' index 14 using 1:3:4 with filledcurves lt 15 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 14 using 1:2 with lines lw 2 lt 15 title 'ARS V2-t, normalised states and the top 3 of 5 directions ...', \
      'docs/figures/beyond/beyond-curves-noisy.dat' index 15 using 1:3:4 with filledcurves lt 16 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 15 using 1:2 with lines lw 2 lt 16 title 'CMA-ES (Hansen''s tutorial), lambda = 10 candidates per generation ...', \
-     'docs/figures/beyond/beyond-curves-noisy.dat' index 16 using 1:3:4 with filledcurves lt 17 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 16 using 1:2 with lines lw 2 lt 17 title 'CMA-ES with common random numbers: all 10 candidates of a generation share the start state ...'
+     'docs/figures/beyond/beyond-curves-noisy.dat' index 16 using 1:3:4 with filledcurves lt 17 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 16 using 1:2 with lines lw 2 lt 17 title 'CMA-ES with common random numbers: all 10 candidates of a generation share the start state ...', \
+     'docs/figures/beyond/beyond-curves-noisy.dat' index 17 using 1:3:4 with filledcurves lt 18 notitle, 'docs/figures/beyond/beyond-curves-noisy.dat' index 17 using 1:2 with lines lw 2 lt 18 title 'SNES (Wierstra et al. 2014) with the paper''s defaults: lambda = 4 + floor(3 ln 4) = 8 ...'
