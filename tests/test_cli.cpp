@@ -671,7 +671,6 @@ TEST_CASE("cli: list prints every registered component", "[cli]") {
   }
   std::vector<std::string> registered;
   for (const auto& e : pgbench::plant_table()) registered.emplace_back(e.name);
-  for (const auto& e : pgbench::estimator_table()) registered.emplace_back(e.name);
   for (const auto& e : pgbench::method_table()) registered.emplace_back(e.name);
   for (const auto& e : pgbench::updater_table()) registered.emplace_back(e.name);
   CHECK(registered.size() >= 17);
@@ -679,6 +678,16 @@ TEST_CASE("cli: list prints every registered component", "[cli]") {
     INFO(n);
     CHECK(names.count(n) == 1);
   }
+  // one list of methods, each with its kind
+  for (const auto& m : pgbench::method_table()) {
+    INFO(m.name);
+    CHECK(
+        contains(r.out, "  " + std::string(m.name) + "  [" + (m.uses_updater() ? "gradient" : "direct search") + "]"));
+  }
+  CHECK_FALSE(contains(r.out, "estimators (--method)"));
+  const auto help = run_ok(dir, {"train", "--help"});
+  for (const auto& m : pgbench::method_table()) CHECK(contains(help.out, std::string(m.name)));
+  CHECK(contains(help.out, "cmaes (direct search)"));
   // each plant's state and action components with their units
   CHECK(contains(r.out, "state: angle [rad] angular_velocity [rad/s] position [m] velocity [m/s]"));
   CHECK(contains(r.out, "action: force [N]"));
@@ -752,12 +761,14 @@ TEST_CASE("cli: every registered component trains from the command line", "[cli]
     REQUIRE(j.at("runs").size() == 2);
     for (const auto& run : j.at("runs")) CHECK(run.at("curve").at("cost").size() == 3);  // episodes 0, 50, 100
   };
-  const auto& estimators = pgbench::estimator_table();
+  const auto& methods = pgbench::method_table();
   const auto& updaters = pgbench::updater_table();
-  // every plant with the first pair, every estimator with every updater on the first plant
-  for (const auto& p : pgbench::plant_table()) train(p.name, estimators.front().name, updaters.front().name);
-  for (const auto& e : estimators)
+  // every plant with the first pair, every gradient method with every updater on the first plant
+  REQUIRE(methods.front().uses_updater());
+  for (const auto& p : pgbench::plant_table()) train(p.name, methods.front().name, updaters.front().name);
+  for (const auto& e : methods)
     for (const auto& u : updaters) {
+      if (!e.uses_updater()) break;
       if (std::string(u.name) == "natural" && !e.stochastic) {  // refused: natural needs the policy's scores
         const auto r = run_rejected(dir, {"train", "--method", e.name, "--update", u.name, "-o", "r.json"}, 65);
         CHECK(contains(r.err, "Fisher"));
@@ -767,6 +778,7 @@ TEST_CASE("cli: every registered component trains from the command line", "[cli]
     }
   // the direct-search methods, with their defaults
   for (const auto& m : pgbench::method_table()) {
+    if (m.uses_updater()) continue;
     train(pgbench::plant_table().front().name, m.name, "");
     // a direct-search method takes no update rule: refused in one line, not ignored
     const auto r = run_rejected(dir, {"train", "--method", m.name, "--update", "rprop", "-o", "r.json"}, 2);

@@ -541,7 +541,7 @@ TEST_CASE("config: a config copies its components' sections by value", "[config]
   CHECK(a.plant_params<pgbench::CartPoleConfig>().mass_cart == 3.0);
   // every registered component's section is in the whole tree, in table order
   const Json j = pgbench::to_json(Config{});
-  for (const auto& e : pgbench::estimator_table())
+  for (const auto& e : pgbench::method_table())
     if (e.section) CHECK(j.at("estimator").contains(e.section));
   for (const auto& e : pgbench::updater_table())
     if (e.section) CHECK(j.at("updater").contains(e.section));

@@ -18,8 +18,6 @@ TEST_CASE("docs: presets.md holds the current output of pgbench config --referen
 
 TEST_CASE("docs: the README mentions every registered component and subcommand", "[docs]") {
   const std::string readme = read_text(std::string(PGBENCH_SOURCE_DIR) + "/README.md");
-  for (const auto& e : pgbench::estimator_table())
-    CHECK(readme.find(std::string("`") + e.name + "`") != std::string::npos);
   for (const auto& e : pgbench::method_table())
     CHECK(readme.find(std::string("`") + e.name + "`") != std::string::npos);
   for (const auto& e : pgbench::updater_table())

@@ -151,7 +151,8 @@ TEST_CASE("runner: parallel_for runs every job once, whatever the thread count",
 }
 
 TEST_CASE("determinism: train gives identical results on 1, 2 and 8 threads and on rerun", "[determinism]") {
-  for (const auto& e : estimator_table()) {
+  for (const auto& e : method_table()) {
+    if (!e.uses_updater()) continue;  // the gradient methods, each with Rprop
     INFO(e.name);
     Config cfg = short_config(e.name, "rprop", 150);
     cfg.protocol.repeats = 5;
@@ -182,8 +183,9 @@ TEST_CASE("determinism: every registered method, estimator and updater gives the
   };
   int pairs = 0;
   for (const auto& p : plant_table()) {
-    for (const auto& e : estimator_table())
+    for (const auto& e : method_table())
       for (const auto& u : updater_table()) {
+        if (!e.uses_updater()) break;  // a gradient method with every updater
         INFO(p.name << " " << e.name << " " << u.name);
         Config cfg;
         cfg.select_plant(p.name);
@@ -200,6 +202,7 @@ TEST_CASE("determinism: every registered method, estimator and updater gives the
         ++pairs;
       }
     for (const auto& m : method_table()) {
+      if (m.uses_updater()) continue;  // a direct-search method, alone
       INFO(p.name << " " << m.name);
       Config cfg;
       cfg.select_plant(p.name);

@@ -59,10 +59,9 @@ void setup_list(CLI::App& sub) {
         std::cout << " " << s.action_names[k] << " [" << s.action_units[k] << "]";
       std::cout << "\n";
     }
-    std::cout << "estimators (--method):\n";
-    for (const auto& e : estimator_table()) std::cout << "  " << e.name << "  " << e.description << "\n";
-    std::cout << "direct-search methods (--method; --update does not apply):\n";
-    for (const auto& e : method_table()) std::cout << "  " << e.name << "  " << e.description << "\n";
+    std::cout << "methods (--method; a gradient method takes --update, a direct-search method has its own rule):\n";
+    for (const auto& e : method_table())
+      std::cout << "  " << e.name << "  [" << e.kind_text() << "]  " << e.description << "\n";
     std::cout << "updaters (--update):\n";
     for (const auto& e : updater_table()) std::cout << "  " << e.name << "  " << e.description << "\n";
   });

@@ -81,9 +81,8 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
 void setup_train(CLI::App& sub) {
   auto o = std::make_shared<TrainOptions>();
   sub.add_option("--method", o->method,
-                 "method: a gradient estimator (" + names_or(estimator_names()) +
-                     ", with --update) or a direct-search method (" + names_or(search_method_names()) +
-                     ") (estimator.method)");
+                 "method (estimator.method): " + methods_with_kinds() +
+                     "; a gradient method takes --update, a direct-search method has its own rule");
   sub.add_option("--update", o->update, "update rule: " + names_or(updater_names()) + " (updater.name)");
   sub.add_option("--seeds", o->seeds, "independent repeats (protocol.repeats, default 20)");
   sub.add_option("--episodes", o->episodes, "training episodes per repeat (protocol.episodes, default 50000)");

@@ -33,9 +33,7 @@ std::vector<NamedSection> sections_of(const Tables&... tables) {
 
 }  // namespace
 
-Config::Config()
-    : estimator_sections(sections_of(estimator_table(), method_table())),
-      updater_sections(sections_of(updater_table())) {
+Config::Config() : estimator_sections(sections_of(method_table())), updater_sections(sections_of(updater_table())) {
   sync_plant();
 }
 
@@ -75,11 +73,13 @@ void Config::describe(ConfigVisitor& v) {
   // the echo of what ran (chosen_only) leaves out the sections of components not chosen, and a
   // direct-search method's gradient settings (scale, /updater)
   const bool all = !v.chosen_only();
-  const MethodEntry* search = find_search_method(estimator.method);
+  const MethodEntry* method = nullptr;
+  for (const auto& m : method_table())
+    if (m.name == estimator.method) method = &m;
+  const bool search = method && !method->uses_updater();
   const auto chosen = [&](const std::string& section) {
-    if (search) return search->section && section == search->section;
-    for (const auto& e : estimator_table())
-      if (e.name == estimator.method && e.section && section == e.section) return true;
+    if (method && method->section && section == method->section) return true;
+    if (search) return false;
     for (const auto& u : updater_table())
       if (u.name == updater.name && u.section && section == u.section) return true;
     return false;

@@ -83,62 +83,6 @@ std::string per_update_key(const Config& c, const ParamLayout&) {
   return "/protocol/episodes_per_update (" + std::to_string(c.protocol.episodes_per_update) + ")";
 }
 
-constexpr std::array kEstimators{
-    EstimatorEntry{
-        .name = "fd",
-        .description = "finite differences with a deterministic policy (eq. 3 or the per-parameter pseudocode)",
-        .section = "fd",
-        .section_doc = "finite differences",
-        .defaults = [] { return Section::of<FdConfig>(); },
-        .default_lr = 0.001,
-        .stochastic = false,
-        .make = [](const Config& c,
-                   const ParamLayout& l) { return make_fd_estimator(c, c.section<FdConfig>("fd"), l); },
-        .episodes = [](const Config& c,
-                       const ParamLayout& l) { return fd_episodes_per_estimate(c, c.section<FdConfig>("fd"), l); },
-        .episodes_key = [](const Config& c,
-                           const ParamLayout& l) { return fd_episodes_key(c, c.section<FdConfig>("fd"), l); },
-        .validate = [](const Config& c, const ParamLayout&) { validate_fd(c, c.section<FdConfig>("fd")); }},
-    EstimatorEntry{.name = "vpg",
-                   .description = "'vanilla' likelihood-ratio gradient with the optimal time-dependent baseline",
-                   .section = "vpg",
-                   .section_doc = "'vanilla' policy gradient",
-                   .defaults = [] { return Section::of<VpgConfig>(); },
-                   .default_lr = 0.2,
-                   .stochastic = true,
-                   .make = [](const Config& c,
-                              const ParamLayout& l) { return make_vpg_estimator(c, c.section<VpgConfig>("vpg"), l); },
-                   .episodes = per_update_episodes,
-                   .episodes_key = per_update_key,
-                   .validate = nullptr},
-    EstimatorEntry{
-        .name = "reinforce",
-        .description = "REINFORCE (Williams 1992): episode returns with the optimal constant baseline per component",
-        .section = "vpg",
-        .section_doc = "'vanilla' policy gradient",
-        .defaults = [] { return Section::of<VpgConfig>(); },
-        .default_lr = 0.2,
-        .stochastic = true,
-        .make = [](const Config& c,
-                   const ParamLayout& l) { return make_reinforce_estimator(c, c.section<VpgConfig>("vpg"), l); },
-        .episodes = per_update_episodes,
-        .episodes_key = per_update_key,
-        .validate = nullptr},
-    EstimatorEntry{
-        .name = "enac",
-        .description = "episodic natural actor-critic: returns regressed on summed scores and a constant",
-        .section = "enac",
-        .section_doc = "episodic natural actor-critic",
-        .defaults = [] { return Section::of<EnacConfig>(); },
-        .default_lr = 0.01,
-        .stochastic = true,
-        .make = [](const Config& c,
-                   const ParamLayout& l) { return make_enac_estimator(c, c.section<EnacConfig>("enac"), l); },
-        .episodes = per_update_episodes,
-        .episodes_key = per_update_key,
-        .validate = nullptr},
-};
-
 // PGPE and ARS: protocol.episodes_per_update episodes, as pairs
 constexpr const char* kArsDoc = "augmented random search (Mania, Guy & Recht 2018), shared by its variants";
 Section ars_defaults() { return Section::of<ArsConfig>(); }
@@ -162,28 +106,82 @@ constexpr MethodEntry ars_row(const char* name, const char* description,
                               std::unique_ptr<Method> (*make)(const Config&, const ParamLayout&)) {
   return {.name = name,
           .description = description,
+          .kind = MethodKind::kDirectSearch,
           .section = "ars",
           .section_doc = kArsDoc,
           .defaults = ars_defaults,
-          .make = make,
           .episodes = per_update_episodes,
           .episodes_key = per_update_key,
           .validate = validate_ars_row,
+          .make = make,
           .state_bytes = nullptr};
 }
 
+// a likelihood-ratio gradient row (VPG, REINFORCE, eNAC): the stochastic policy, and
+// protocol.episodes_per_update episodes per estimate
+Section vpg_defaults() { return Section::of<VpgConfig>(); }
+constexpr MethodEntry likelihood_ratio_row(const char* name, const char* description, const char* section,
+                                           const char* section_doc, Section (*defaults)(), double default_lr,
+                                           std::unique_ptr<Estimator> (*make)(const Config&, const ParamLayout&)) {
+  return {.name = name,
+          .description = description,
+          .kind = MethodKind::kGradient,
+          .section = section,
+          .section_doc = section_doc,
+          .defaults = defaults,
+          .episodes = per_update_episodes,
+          .episodes_key = per_update_key,
+          .validate = nullptr,
+          .default_lr = default_lr,
+          .stochastic = true,
+          .make_estimator = make};
+}
+
+// every method of estimator.method: the gradient methods (an estimator with /updater), then the
+// direct-search methods
 constexpr std::array kMethods{
+    MethodEntry{
+        .name = "fd",
+        .description = "finite differences with a deterministic policy (eq. 3 or the per-parameter pseudocode)",
+        .kind = MethodKind::kGradient,
+        .section = "fd",
+        .section_doc = "finite differences",
+        .defaults = [] { return Section::of<FdConfig>(); },
+        .episodes = [](const Config& c,
+                       const ParamLayout& l) { return fd_episodes_per_estimate(c, c.section<FdConfig>("fd"), l); },
+        .episodes_key = [](const Config& c,
+                           const ParamLayout& l) { return fd_episodes_key(c, c.section<FdConfig>("fd"), l); },
+        .validate = [](const Config& c, const ParamLayout&) { validate_fd(c, c.section<FdConfig>("fd")); },
+        .default_lr = 0.001,
+        .stochastic = false,
+        .make_estimator = [](const Config& c,
+                             const ParamLayout& l) { return make_fd_estimator(c, c.section<FdConfig>("fd"), l); }},
+    likelihood_ratio_row(
+        "vpg", "'vanilla' likelihood-ratio gradient with the optimal time-dependent baseline", "vpg",
+        "'vanilla' policy gradient", vpg_defaults, 0.2,
+        [](const Config& c, const ParamLayout& l) { return make_vpg_estimator(c, c.section<VpgConfig>("vpg"), l); }),
+    likelihood_ratio_row("reinforce",
+                         "REINFORCE (Williams 1992): episode returns with the optimal constant baseline per component",
+                         "vpg", "'vanilla' policy gradient", vpg_defaults, 0.2,
+                         [](const Config& c, const ParamLayout& l) {
+                           return make_reinforce_estimator(c, c.section<VpgConfig>("vpg"), l);
+                         }),
+    likelihood_ratio_row(
+        "enac", "episodic natural actor-critic: returns regressed on summed scores and a constant", "enac",
+        "episodic natural actor-critic", [] { return Section::of<EnacConfig>(); }, 0.01,
+        [](const Config& c, const ParamLayout& l) { return make_enac_estimator(c, c.section<EnacConfig>("enac"), l); }),
     MethodEntry{
         .name = "pgpe",
         .description = "PGPE (Sehnke et al. 2010): parameter-space exploration, symmetric sampling",
+        .kind = MethodKind::kDirectSearch,
         .section = "pgpe",
         .section_doc = "PGPE, parameter-exploring policy gradients",
         .defaults = [] { return Section::of<PgpeConfig>(); },
-        .make = [](const Config& c,
-                   const ParamLayout& l) { return make_pgpe_method(c, c.section<PgpeConfig>("pgpe"), l); },
         .episodes = per_update_episodes,
         .episodes_key = per_update_key,
         .validate = [](const Config& c, const ParamLayout&) { validate_pgpe(c, c.section<PgpeConfig>("pgpe")); },
+        .make = [](const Config& c,
+                   const ParamLayout& l) { return make_pgpe_method(c, c.section<PgpeConfig>("pgpe"), l); },
         .state_bytes = nullptr},
     ars_row("ars-v1", "ARS V1 (Mania et al. 2018): random search over the gains, all directions", make_ars_row<kV1>),
     ars_row("ars-v1t", "ARS V1-t: the top b directions only", make_ars_row<kV1t>),
@@ -192,15 +190,16 @@ constexpr std::array kMethods{
     MethodEntry{
         .name = "cmaes",
         .description = "CMA-ES (Hansen's tutorial, 2016): full covariance, one episode per candidate",
+        .kind = MethodKind::kDirectSearch,
         .section = "cmaes",
         .section_doc = "CMA-ES, covariance matrix adaptation",
         .defaults = [] { return Section::of<CmaEsMethodConfig>(); },
-        .make = [](const Config& c,
-                   const ParamLayout& l) { return make_cma_es_method(c, c.section<CmaEsMethodConfig>("cmaes"), l); },
         .episodes = cma_episodes,
         .episodes_key = cma_episodes_key,
         .validate = [](const Config& c,
                        const ParamLayout&) { validate_cma_es(c, c.section<CmaEsMethodConfig>("cmaes")); },
+        .make = [](const Config& c,
+                   const ParamLayout& l) { return make_cma_es_method(c, c.section<CmaEsMethodConfig>("cmaes"), l); },
         .state_bytes =
             [](const Config& c, const ParamLayout& l) {
               return cma_es_state_bytes(c, c.section<CmaEsMethodConfig>("cmaes"), l);
@@ -208,11 +207,10 @@ constexpr std::array kMethods{
     MethodEntry{
         .name = "snes",
         .description = "SNES (Wierstra et al. 2014): separable natural evolution strategies, one episode per candidate",
+        .kind = MethodKind::kDirectSearch,
         .section = "snes",
         .section_doc = "SNES, separable natural evolution strategies",
         .defaults = [] { return Section::of<SnesConfig>(); },
-        .make = [](const Config& c,
-                   const ParamLayout& l) { return make_snes_method(c, c.section<SnesConfig>("snes"), l); },
         .episodes = [](const Config& c,
                        const ParamLayout& l) { return snes_population(c, c.section<SnesConfig>("snes"), l.gains()); },
         .episodes_key =
@@ -221,15 +219,16 @@ constexpr std::array kMethods{
                      std::to_string(snes_population(c, c.section<SnesConfig>("snes"), l.gains())) + ")";
             },
         .validate = [](const Config& c, const ParamLayout& l) { validate_snes(c, c.section<SnesConfig>("snes"), l); },
-        .state_bytes = nullptr},
-};
+        .make = [](const Config& c,
+                   const ParamLayout& l) { return make_snes_method(c, c.section<SnesConfig>("snes"), l); },
+        .state_bytes = nullptr}};
 
 // the updaters that need the policy's scores (natural)
 void validate_needs_scores(const Config& c) {
   if (find_estimator(c.estimator.method).stochastic) return;
   std::vector<std::string> with_scores;
-  for (const auto& e : kEstimators)
-    if (e.stochastic) with_scores.emplace_back(e.name);
+  for (const auto& e : kMethods)
+    if (e.uses_updater() && e.stochastic) with_scores.emplace_back(e.name);
   throw ConfigError("/updater/name: natural measures steps in the Fisher metric of the stochastic policy; estimator " +
                     c.estimator.method + " uses the deterministic one (choose " + names_or(with_scores) + ")");
 }
@@ -308,40 +307,42 @@ const auto& find(const Table& t, const std::string& name, const char* pointer) {
 
 std::span<const PlantEntry> plant_table() { return kPlants; }
 std::span<const MethodEntry> method_table() { return kMethods; }
-std::span<const EstimatorEntry> estimator_table() { return kEstimators; }
 std::span<const UpdaterEntry> updater_table() { return kUpdaters; }
 
 const PlantEntry& find_plant(const std::string& name) { return find(kPlants, name, "/plant/name"); }
-const EstimatorEntry& find_estimator(const std::string& name) {
-  for (const auto& e : kEstimators)
-    if (name == e.name) return e;
-  const auto all = method_names();
-  if (find_search_method(name))
-    throw ConfigError("/estimator/method: " + name +
-                      " is a direct-search method, not a gradient estimator; choose "
-                      "one of: " +
-                      join_names(estimator_names()));
-  throw ConfigError("/estimator/method: unknown value \"" + name + "\"" + did_you_mean_suffix(name, all) +
-                    "; choose one of: " + join_names(all));
+const MethodEntry& find_method(const std::string& name) { return find(kMethods, name, "/estimator/method"); }
+const MethodEntry& find_estimator(const std::string& name) {
+  const MethodEntry& m = find_method(name);
+  if (!m.uses_updater())
+    throw ConfigError(
+        "/estimator/method: " + name +
+        " is a direct-search method, not a gradient estimator; choose one of: " + join_names(estimator_names()));
+  return m;
 }
 const MethodEntry* find_search_method(const std::string& name) {
   for (const auto& e : kMethods)
-    if (name == e.name) return &e;
+    if (name == e.name) return e.uses_updater() ? nullptr : &e;
   return nullptr;
 }
-bool is_gradient_method(const Config& cfg) { return find_search_method(cfg.estimator.method) == nullptr; }
+bool is_gradient_method(const Config& cfg) { return find_method(cfg.estimator.method).uses_updater(); }
 std::string method_label(const Config& cfg) {
   return is_gradient_method(cfg) ? cfg.estimator.method + "-" + cfg.updater.name : cfg.estimator.method;
 }
 const UpdaterEntry& find_updater(const std::string& name) { return find(kUpdaters, name, "/updater/name"); }
 
 std::vector<std::string> plant_names() { return names(kPlants); }
-std::vector<std::string> estimator_names() { return names(kEstimators); }
 std::vector<std::string> updater_names() { return names(kUpdaters); }
-std::vector<std::string> search_method_names() { return names(kMethods); }
-std::vector<std::string> method_names() {
-  auto v = names(kEstimators);
-  for (const auto& m : kMethods) v.emplace_back(m.name);
+std::vector<std::string> method_names() { return names(kMethods); }
+std::vector<std::string> estimator_names() {
+  std::vector<std::string> v;
+  for (const auto& m : kMethods)
+    if (m.uses_updater()) v.emplace_back(m.name);
+  return v;
+}
+std::vector<std::string> search_method_names() {
+  std::vector<std::string> v;
+  for (const auto& m : kMethods)
+    if (!m.uses_updater()) v.emplace_back(m.name);
   return v;
 }
 ComponentNames component_names() {
@@ -350,6 +351,12 @@ ComponentNames component_names() {
 std::string names_or(const std::vector<std::string>& v) {
   std::string s;
   for (std::size_t i = 0; i < v.size(); ++i) s += (i == 0 ? "" : i + 1 == v.size() ? " or " : ", ") + v[i];
+  return s;
+}
+
+std::string methods_with_kinds() {
+  std::string s;
+  for (const auto& m : kMethods) s += (s.empty() ? "" : ", ") + std::string(m.name) + " (" + m.kind_text() + ")";
   return s;
 }
 
@@ -364,31 +371,30 @@ ParamLayout param_layout(const Config& cfg, const Plant& plant) {
 }
 
 std::unique_ptr<Estimator> make_estimator(const Config& cfg, const ParamLayout& layout) {
-  return find_estimator(cfg.estimator.method).make(cfg, layout);
+  return find_estimator(cfg.estimator.method).make_estimator(cfg, layout);
 }
 
 std::unique_ptr<Method> make_method(const Config& cfg, const ParamLayout& layout) {
-  if (const MethodEntry* m = find_search_method(cfg.estimator.method)) return m->make(cfg, layout);
-  return make_gradient_method(make_estimator(cfg, layout), find_updater(cfg.updater.name).make(cfg, layout), layout,
+  const MethodEntry& m = find_method(cfg.estimator.method);
+  if (!m.uses_updater()) return m.make(cfg, layout);
+  return make_gradient_method(m.make_estimator(cfg, layout), find_updater(cfg.updater.name).make(cfg, layout), layout,
                               cfg.policy.sigma, cfg.policy.sigma_min);
 }
 
 int episodes_per_update(const Config& cfg, const ParamLayout& layout) {
-  if (const MethodEntry* m = find_search_method(cfg.estimator.method)) return m->episodes(cfg, layout);
-  return find_estimator(cfg.estimator.method).episodes(cfg, layout);
+  return find_method(cfg.estimator.method).episodes(cfg, layout);
 }
 
 void resolve(Config& cfg) {
-  if (cfg.updater.lr || !is_gradient_method(cfg)) return;
-  for (const auto& e : kEstimators)
-    if (cfg.estimator.method == e.name) cfg.updater.lr = e.default_lr;
+  if (cfg.updater.lr) return;
+  for (const auto& e : kMethods)
+    if (cfg.estimator.method == e.name && e.uses_updater()) cfg.updater.lr = e.default_lr;
 }
 
 void validate(Config& cfg, Use use) {
   validate_fields(cfg);
   const PlantEntry& plant_row = find_plant(cfg.plant.name);
-  const MethodEntry* search = find_search_method(cfg.estimator.method);
-  const EstimatorEntry* estimator_row = search ? nullptr : &find_estimator(cfg.estimator.method);
+  const MethodEntry& method_row = find_method(cfg.estimator.method);
   const UpdaterEntry& updater_row = find_updater(cfg.updater.name);
   if (plant_row.validate) plant_row.validate(cfg);
   const auto plant = plant_row.make(cfg);
@@ -418,24 +424,20 @@ void validate(Config& cfg, Use use) {
   check_if("gains", cfg.init.gains, plain.gains, kind == "fixed");
   check_if("stab_low", cfg.init.stab_low, plain.stab_low, kind == "random_stabilising");
   check_if("stab_high", cfg.init.stab_high, plain.stab_high, kind == "random_stabilising");
-  if (search) {  // the updater does not apply
-    if (search->validate) search->validate(cfg, layout);
-    if (search->state_bytes)
-      if (const double bytes = search->state_bytes(cfg, layout); bytes > kMaxMethodBytes)
-        throw ConfigError("/estimator/method: " + cfg.estimator.method + " would hold " +
-                          std::to_string(static_cast<long long>(bytes / (1 << 20))) + " MiB of state for " +
-                          std::to_string(layout.size()) + " parameters, more than the " +
-                          std::to_string(static_cast<long long>(kMaxMethodBytes / (1 << 20))) +
-                          " MiB allowed (a smaller population or fewer gains)");
-  } else {
-    if (estimator_row->validate) estimator_row->validate(cfg, layout);
+  if (method_row.validate) method_row.validate(cfg, layout);
+  if (method_row.uses_updater()) {
     if (updater_row.validate) updater_row.validate(cfg);
+  } else if (method_row.state_bytes) {  // the updater does not apply
+    if (const double bytes = method_row.state_bytes(cfg, layout); bytes > kMaxMethodBytes)
+      throw ConfigError("/estimator/method: " + cfg.estimator.method + " would hold " +
+                        std::to_string(static_cast<long long>(bytes / (1 << 20))) + " MiB of state for " +
+                        std::to_string(layout.size()) + " parameters, more than the " +
+                        std::to_string(static_cast<long long>(kMaxMethodBytes / (1 << 20))) +
+                        " MiB allowed (a smaller population or fewer gains)");
   }
   // a recorded step holds the state after it, the sampled and the applied action, and the reward
   const double doubles_per_step = static_cast<double>(layout.state_dim + 2 * layout.action_dim + 1);
-  validate_protocol(cfg, search ? search->episodes(cfg, layout) : estimator_row->episodes(cfg, layout),
-                    search ? search->episodes_key(cfg, layout) : estimator_row->episodes_key(cfg, layout),
-                    doubles_per_step, use);
+  validate_protocol(cfg, method_row.episodes(cfg, layout), method_row.episodes_key(cfg, layout), doubles_per_step, use);
 }
 
 std::string config_reference_markdown() {

@@ -1,5 +1,5 @@
 #pragma once
-// The one table of components: plants, gradient estimators and update rules. Each row carries
+// The tables of components: plants, methods (of two kinds) and update rules. Each row carries
 // everything specific to its component: its name, a one-line description, its factory, its
 // defaults that depend on it (gd's learning rate for an estimator), the training episodes of
 // one update, and its own validation. Nothing registers itself; resolve(), validate(), the help
@@ -32,23 +32,6 @@ struct PlantEntry {
   // The plant's cross-field checks (ConfigError naming the field); nullptr: none.
   void (*validate)(const Config&);
 };
-struct EstimatorEntry {
-  const char* name;
-  const char* description;
-  // its settings as the section /estimator/<section> (nullptr: none; rows may share one)
-  const char* section;
-  const char* section_doc;
-  Section (*defaults)();
-  double default_lr;  // gd's learning rate when updater.lr is null (the paper's rate)
-  bool stochastic;    // uses the Gaussian policy (and can learn sigma)
-  std::unique_ptr<Estimator> (*make)(const Config&, const ParamLayout&);
-  // Training episodes of one estimate.
-  int (*episodes)(const Config&, const ParamLayout&);
-  // What sets that number, for messages, e.g. "/protocol/episodes_per_update (10)".
-  std::string (*episodes_key)(const Config&, const ParamLayout&);
-  // The estimator's own checks; nullptr: none.
-  void (*validate)(const Config&, const ParamLayout&);
-};
 struct UpdaterEntry {
   const char* name;
   const char* description;
@@ -60,22 +43,41 @@ struct UpdaterEntry {
   void (*validate)(const Config&);  // nullptr: none
 };
 
-// A direct-search method (PGPE, ARS, CMA-ES): its own search rule over the gains, with the
-// deterministic policy; /updater does not apply. Named by estimator.method like an estimator.
+// What kind of method a row is: the command line and the tables ask (an updater applies or
+// not); the learning loop never does (it drives every Method alike).
+enum class MethodKind {
+  kGradient,      // a gradient estimator, combined with the update rule updater.name
+  kDirectSearch,  // its own search state over the gains (PGPE, ARS, CMA-ES, SNES); /updater does not apply
+};
+
+// One method of estimator.method, of either kind, in one table.
 struct MethodEntry {
   const char* name;
   const char* description;
-  const char* section;  // its settings as /estimator/<section> (rows may share one)
+  MethodKind kind;
+  const char* section;  // its settings as /estimator/<section> (nullptr: none; rows may share one)
   const char* section_doc;
   Section (*defaults)();
-  std::unique_ptr<Method> (*make)(const Config&, const ParamLayout&);
+  // Training episodes of one estimate or generation, and what sets that number for messages,
+  // e.g. "/protocol/episodes_per_update (10)".
   int (*episodes)(const Config&, const ParamLayout&);
   std::string (*episodes_key)(const Config&, const ParamLayout&);
-  void (*validate)(const Config&, const ParamLayout&);  // nullptr: none
-  // the bytes its state holds at once beyond the rollout's batch (the covariance and candidates of
-  // CMA-ES): validate() refuses a config whose estimate exceeds kMaxMethodBytes before it runs.
-  // nullptr: small (a few vectors of the gains' size)
-  double (*state_bytes)(const Config&, const ParamLayout&);
+  void (*validate)(const Config&, const ParamLayout&);  // its own checks; nullptr: none
+  // kGradient: gd's learning rate when updater.lr is null (the paper's rate), whether it uses
+  // the Gaussian policy (and can learn sigma), and its estimator (make_method combines it with
+  // the updater)
+  double default_lr = 0.0;
+  bool stochastic = false;
+  std::unique_ptr<Estimator> (*make_estimator)(const Config&, const ParamLayout&) = nullptr;
+  // kDirectSearch: the method itself, and the bytes its state holds at once beyond the
+  // rollout's batch (the covariance and candidates of CMA-ES): validate() refuses a config whose
+  // estimate exceeds kMaxMethodBytes before it runs; nullptr: small (a few vectors of the gains' size)
+  std::unique_ptr<Method> (*make)(const Config&, const ParamLayout&) = nullptr;
+  double (*state_bytes)(const Config&, const ParamLayout&) = nullptr;
+
+  bool uses_updater() const { return kind == MethodKind::kGradient; }
+  // "gradient" or "direct search", for lists
+  const char* kind_text() const { return uses_updater() ? "gradient" : "direct search"; }
 };
 
 // The largest method state validate() lets a run allocate (MethodEntry::state_bytes).
@@ -83,15 +85,16 @@ inline constexpr double kMaxMethodBytes = 2.0 * (1u << 30);
 
 std::span<const PlantEntry> plant_table();
 std::span<const MethodEntry> method_table();
-std::span<const EstimatorEntry> estimator_table();
 std::span<const UpdaterEntry> updater_table();
 
 // Look-ups by name; an unknown name throws ConfigError naming the field, with "did you mean".
 const PlantEntry& find_plant(const std::string& name);
-const EstimatorEntry& find_estimator(const std::string& name);
-// The direct-search method of that name; nullptr when it names none (e.g. an estimator).
+const MethodEntry& find_method(const std::string& name);
+// The gradient method of that name (ConfigError when it names a direct-search method or none).
+const MethodEntry& find_estimator(const std::string& name);
+// The direct-search method of that name; nullptr when it names none (e.g. a gradient method).
 const MethodEntry* find_search_method(const std::string& name);
-// Whether estimator.method names a gradient estimator (combined with /updater).
+// Whether estimator.method names a gradient method (combined with /updater).
 bool is_gradient_method(const Config& cfg);
 // "vpg-rprop" for a gradient estimator with its updater, the method's name otherwise.
 std::string method_label(const Config& cfg);
@@ -99,13 +102,15 @@ const UpdaterEntry& find_updater(const std::string& name);
 
 // The names of a table, and "a, b or c" for help texts.
 std::vector<std::string> plant_names();
-std::vector<std::string> estimator_names();
-// every name estimator.method takes: the estimators, then the direct-search methods
+// every name estimator.method takes, in table order; those of one kind
 std::vector<std::string> method_names();
+std::vector<std::string> estimator_names();  // the gradient methods
 std::vector<std::string> search_method_names();
 std::vector<std::string> updater_names();
 ComponentNames component_names();
 std::string names_or(const std::vector<std::string>& names);
+// "fd (gradient), ..., snes (direct search)": every method with its kind, for help texts
+std::string methods_with_kinds();
 
 std::unique_ptr<Plant> make_plant(const Config& cfg);
 // The policy's parameter layout on this plant: its dimensions, and sigma when it is learned
