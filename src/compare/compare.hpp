@@ -52,6 +52,9 @@ struct CompareOptions {
   std::size_t max_listed = 10;  // exact: differences listed per experiment
 };
 
+// A value of a config as messages show it: compact JSON, "(missing)" for an absent one.
+std::string json_text(const Json& j);
+
 // The metric names `stat` understands, with their meaning, for --help and validation.
 std::vector<std::pair<std::string, std::string>> compare_metrics();
 
