@@ -2,8 +2,8 @@
 # Regenerates docs/beyond.md and docs/figures/beyond/ from scratch: the tuning sweep of the new
 # methods (presets/beyond/tuning.json, 10 repeats x 50,000 episodes under seed 1000), then every
 # method at its tuned setting beside the paper's best (presets/beyond/sweep.json, 20 repeats x
-# 50,000 episodes, noise-free and noisy), then the page. About 6 minutes on 2 cores
-# (docs/beyond.md gives the sweep's time). The tuned settings live in the method presets; the
+# 50,000 episodes, noise-free and noisy), then the page. About 35 minutes on 2 cores after the
+# build (measured: the tuning 988 s, the sweep 1,014 s; docs/beyond.md gives the sweep's time). The tuned settings live in the method presets; the
 # page marks each tuning pick and says whether the reported experiment uses it. Rerunning
 # resumes from results/beyond-tuning/jobs and results/beyond/jobs (not committed).
 set -euo pipefail
