@@ -8,7 +8,6 @@
 #include "config/load.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
-#include "experiment/train.hpp"
 #include "io/result_file.hpp"
 #include "io/sweep_index.hpp"
 

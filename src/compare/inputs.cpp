@@ -4,7 +4,6 @@
 
 #include "compare/compare.hpp"
 #include "config/load.hpp"
-#include "experiment/train.hpp"
 #include "io/result_file.hpp"
 #include "io/sweep_index.hpp"
 
@@ -28,14 +27,14 @@ ResultSet load_results(const std::string& path) {
       d.source = (dir / e.file).string();
       ResultFile f = read_result_file(d.source);
       d.config = echo_json(f.config);
-      d.levels = summary_levels(f.config);
+      d.levels = f.levels;
       d.doc = std::move(f.doc);
       s.experiments.push_back(std::move(d));
     }
     return s;
   }
   ResultFile f = parse_result(std::move(j), file.string());
-  s.experiments.push_back({"run", file.string(), std::move(f.doc), echo_json(f.config), summary_levels(f.config)});
+  s.experiments.push_back({"run", file.string(), std::move(f.doc), echo_json(f.config), f.levels});
   return s;
 }
 

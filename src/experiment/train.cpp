@@ -7,8 +7,10 @@
 
 namespace pgbench {
 
-std::vector<Level> summary_levels(const Config& cfg) {
-  if (cfg.protocol.levels.empty()) return make_plant(cfg)->levels(cfg.protocol.test_steps);
+std::vector<Level> summary_levels(const Config& cfg) { return summary_levels(cfg, *make_plant(cfg)); }
+
+std::vector<Level> summary_levels(const Config& cfg, const Plant& plant) {
+  if (cfg.protocol.levels.empty()) return plant.levels(cfg.protocol.test_steps);
   std::vector<Level> v;
   for (const double l : cfg.protocol.levels) v.push_back(absolute_level(l));
   return v;

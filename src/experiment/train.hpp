@@ -19,6 +19,8 @@ struct TrainOutput {
 // The levels of a run's summary: protocol.levels when set (absolute levels), else the plant's
 // own (Plant::levels for the protocol's test episodes).
 std::vector<Level> summary_levels(const Config& cfg);
+// The same with the config's plant already made.
+std::vector<Level> summary_levels(const Config& cfg, const Plant& plant);
 
 // Aggregates finished runs (used by train and sweep).
 TrainOutput aggregate_runs(const Config& cfg, std::vector<RunResult> runs);

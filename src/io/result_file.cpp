@@ -216,7 +216,8 @@ ResultFile parse_result(Json doc, const std::string& source) {
   // plant's levels, or an absolute level's own text (an LQR file of an earlier version has "-120")
   const JsonIn to = s.at("episodes_to");
   if (!to.json().is_object()) to.fail("expected an object of levels, got " + json_kind(to.json()));
-  const std::vector<Level> levels = summary_levels(f.config);
+  f.levels = summary_levels(f.config, *plant);
+  const std::vector<Level>& levels = f.levels;
   for (auto it = to.json().begin(); it != to.json().end(); ++it) {
     const JsonIn e = to.at(it.key());
     if (const std::string why = level_name_problem(it.key()); !why.empty()) e.fail(why);

@@ -41,6 +41,7 @@ struct ResultFile {
   Json doc;       // the whole file, checked: for exact comparisons and reports of its context
   Config config;  // the config it echoes, resolved and validated
   ParamLayout layout;
+  std::vector<Level> levels;    // its config's summary levels (summary_levels), computed once here
   std::vector<ResultRun> runs;  // runs[k].run.repeat == k
   std::vector<CurvePoint> curve;
   ResultSummary summary;

@@ -4,7 +4,6 @@
 #include <filesystem>
 
 #include "core/error.hpp"
-#include "experiment/train.hpp"
 #include "io/sweep_index.hpp"
 
 namespace pgbench::report {
@@ -40,9 +39,9 @@ std::vector<Level> table_levels(const std::vector<double>& given, const std::vec
   std::vector<Level> levels;
   for (const double l : given) levels.push_back(absolute_level(l));
   if (!levels.empty() || xs.empty()) return levels;
-  levels = summary_levels(xs.front()->file.config);
+  levels = xs.front()->file.levels;
   for (const Experiment* x : xs) {
-    const auto own = summary_levels(x->file.config);
+    const auto& own = x->file.levels;
     const bool same = own.size() == levels.size() &&
                       std::equal(own.begin(), own.end(), levels.begin(),
                                  [](auto& a, auto& b) { return a.name == b.name && a.value == b.value; });
