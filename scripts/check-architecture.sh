@@ -9,6 +9,9 @@
 #   plant-number  no cart-pole level (-120, -80) outside src/plant/ and the front end (src/cli/,
 #              src/main.cpp): a plant declares its levels (Plant::levels) and everything else
 #              reads them from it.
+#   plant-step the rollout engine (src/rollout/rollout.cpp) is the only caller of a plant's
+#              step (Plant::step_lanes, Plant::step_linear): everything else runs episodes
+#              through rollout().
 #
 # Each violation is printed as `file:line: rule: detail`; the last line is either
 # `check-architecture: N violations (...)` (exit 1) or `check-architecture: ok (L layers, F files
@@ -115,6 +118,13 @@ PLANT_NUMBER=(
   'level -120|(^|[^[:alnum:]_.])-120([.]0*)?([^[:alnum:]_.]|$)'
   'level -80|(^|[^[:alnum:]_.])-80([.]0*)?([^[:alnum:]_.]|$)'
 )
+
+# Rule plant-step: a call of a plant's step, through an object or a pointer; the one file allowed.
+PLANT_STEP=(
+  'step_lanes(|([.]|->)step_lanes[[:space:]]*[(]'
+  'step_linear(|([.]|->)step_linear[[:space:]]*[(]'
+)
+PLANT_STEP_CALLER=src/rollout/rollout.cpp
 
 # =============================================================================================
 case "${1:-}" in
@@ -241,9 +251,16 @@ check_plant_number() {
     match plant-number "a plant's number outside src/plant/; ask the plant (Plant::levels)" "${files[@]}"
 }
 
+check_plant_step() {
+  local f files=()
+  for f in "${FILES[@]}"; do [[ -f "$f" && "$f" != "$PLANT_STEP_CALLER" ]] && files+=("$f"); done
+  CA_PATTERNS=$(printf '%s\n' "${PLANT_STEP[@]}") CA_EXEMPT="" \
+    match plant-step "only the rollout engine ($PLANT_STEP_CALLER) steps a plant; call rollout()" "${files[@]}"
+}
+
 # =============================================================================================
 total=0 summary=""
-for rule in layer no-print state-dim plant-number; do
+for rule in layer no-print state-dim plant-number plant-step; do
   out=$("check_${rule//-/_}" | sorted)
   n=0
   if [[ -n "$out" ]]; then

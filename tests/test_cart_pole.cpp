@@ -44,7 +44,7 @@ State lane(const BatchState& s, std::size_t i) {
 // Buffers of the outputs of one step_lanes call for n lanes.
 struct StepBuffers {
   std::vector<double> applied, reward;
-  std::vector<std::uint8_t> ended;
+  std::vector<std::uint64_t> ended;
   explicit StepBuffers(std::size_t n) : applied(n), reward(n), ended(n) {}
   pgbench::StepOutput out() { return {applied.data(), reward.data(), ended.data()}; }
 };
@@ -398,10 +398,10 @@ TEST_CASE("cart_pole: deterministic step equals cart_pole_interval", "[cart_pole
     force[i] = 2.0 * k - 4.0;  // within the force limit: applied as commanded
     s.set(i, x0[i].data());
   }
-  std::vector<pgbench::Rng> noise;
-  for (std::size_t i = 0; i < n; ++i) noise.emplace_back(i + 1);
+  pgbench::RngLanes noise(n);
+  for (std::size_t i = 0; i < n; ++i) noise.set(i, pgbench::Rng(i + 1));
   StepBuffers buf(n);
-  plant.step_lanes(s, running, force.data(), noise.data(), 0, 200, buf.out());
+  plant.step_lanes(s, running, force.data(), &noise, 0, 200, buf.out());
   for (std::size_t i = 0; i < n; ++i) {
     INFO("episode " << i);
     if (i < running)  // the batched kernel: to a few ulp (tests/test_batch_kernel.cpp)
@@ -411,12 +411,12 @@ TEST_CASE("cart_pole: deterministic step equals cart_pole_interval", "[cart_pole
   }
   for (std::size_t i = 0; i < running; ++i) CHECK(buf.applied[i] == force[i]);
   // the plant-noise streams were not consumed by the deterministic plant
-  for (std::size_t i = 0; i < n; ++i) CHECK(noise[i].next_u64() == pgbench::Rng(i + 1).next_u64());
+  for (std::size_t i = 0; i < n; ++i) CHECK(noise.get(i).next_u64() == pgbench::Rng(i + 1).next_u64());
   // the scalar reference kernel is cart_pole_interval exactly
   p.kernel = "scalar";
   const CartPole reference{p};
   for (std::size_t i = 0; i < n; ++i) s.set(i, x0[i].data());
-  reference.step_lanes(s, running, force.data(), noise.data(), 0, 200, buf.out());
+  reference.step_lanes(s, running, force.data(), &noise, 0, 200, buf.out());
   for (std::size_t i = 0; i < n; ++i)
     CHECK(lane(s, i) == (i < running ? pgbench::cart_pole_interval(p, x0[i], force[i]) : x0[i]));
 }
@@ -433,11 +433,11 @@ TEST_CASE("cart_pole: plant noise has std noise_level * s_i per component", "[ca
   BatchState s(4, n);
   for (std::size_t i = 0; i < n; ++i) s.set(i, x0.data());
   std::vector<double> force(n, f);
-  std::vector<pgbench::Rng> noise;
-  noise.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) noise.emplace_back(pgbench::derive_seed(99, {pgbench::kStreamTestNoise, i}));
+  pgbench::RngLanes noise(n);
+  for (std::size_t i = 0; i < n; ++i)
+    noise.set(i, pgbench::Rng(pgbench::derive_seed(99, {pgbench::kStreamTestNoise, i})));
   StepBuffers buf(n);
-  plant.step_lanes(s, n, force.data(), noise.data(), 0, 200, buf.out());
+  plant.step_lanes(s, n, force.data(), &noise, 0, 200, buf.out());
 
   std::array<double, 4> sum{}, sum2{};
   double cross01 = 0.0, cross23 = 0.0;
@@ -467,12 +467,12 @@ TEST_CASE("cart_pole: plant noise has std noise_level * s_i per component", "[ca
 
   // the same streams reproduce the same noisy states
   BatchState s2(4, 3);
-  std::vector<pgbench::Rng> noise2;
+  pgbench::RngLanes noise2(3);
   for (std::size_t i = 0; i < 3; ++i) {
     s2.set(i, x0.data());
-    noise2.emplace_back(pgbench::derive_seed(99, {pgbench::kStreamTestNoise, i}));
+    noise2.set(i, pgbench::Rng(pgbench::derive_seed(99, {pgbench::kStreamTestNoise, i})));
   }
   StepBuffers buf2(3);
-  plant.step_lanes(s2, 3, force.data(), noise2.data(), 0, 200, buf2.out());
+  plant.step_lanes(s2, 3, force.data(), &noise2, 0, 200, buf2.out());
   for (std::size_t i = 0; i < 3; ++i) CHECK(s2.get(i) == s.get(i));
 }

@@ -31,7 +31,7 @@ class LinearPlant final : public Plant {
   void draw_start(Rng& rng, double* x) const override {
     for (int k = 0; k < 3; ++k) x[k] = rng.uniform(-1.0, 1.0);
   }
-  std::size_t step_lanes(BatchState& s, std::size_t n, const double* u, Rng*, int, int,
+  std::size_t step_lanes(BatchState& s, std::size_t n, const double* u, RngLanes*, int, int,
                          const StepOutput& out) const override {
     std::size_t ended = 0;
     const std::size_t stride = s.size();

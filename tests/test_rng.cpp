@@ -367,22 +367,23 @@ TEST_CASE("rng: normal_lanes draws bit for bit what normal() draws lane by lane"
   // ragged lane counts across the 64-lane chunks; about 1.2% of the draws take the slow path
   for (std::size_t n : {std::size_t{1}, std::size_t{7}, std::size_t{64}, std::size_t{65}, std::size_t{130}}) {
     CAPTURE(n);
-    std::vector<Rng> lanes, alone;
+    pgbench::RngLanes lanes(n);
+    std::vector<Rng> alone;
     for (std::size_t i = 0; i < n; ++i) {
-      lanes.emplace_back(1000 + i);
+      lanes.set(i, Rng(1000 + i));
       alone.emplace_back(1000 + i);
     }
     std::vector<double> out(n);
     int differ = 0, slow = 0;
     for (int round = 0; round < 400; ++round) {
-      pgbench::normal_lanes(lanes.data(), n, out.data());
+      pgbench::normal_lanes(lanes, n, out.data());
       for (std::size_t i = 0; i < n; ++i) {
         const double v = alone[i].normal();
         differ += std::bit_cast<std::uint64_t>(v) == std::bit_cast<std::uint64_t>(out[i]) ? 0 : 1;
       }
     }
     // the engines end in the same states
-    for (std::size_t i = 0; i < n; ++i) differ += lanes[i].next_u64() == alone[i].next_u64() ? 0 : 1;
+    for (std::size_t i = 0; i < n; ++i) differ += lanes.get(i).next_u64() == alone[i].next_u64() ? 0 : 1;
     for (std::size_t i = 0; i < n; ++i) {
       Rng probe(1000 + i);
       for (int round = 0; round < 400; ++round) {
@@ -396,26 +397,6 @@ TEST_CASE("rng: normal_lanes draws bit for bit what normal() draws lane by lane"
     CHECK(differ == 0);
     if (n >= 64) CHECK(slow > 0);  // the slow path was exercised
   }
-}
-
-TEST_CASE("rng: normal_lanes with k outputs draws each lane's normals in order", "[rng]") {
-  const std::size_t n = 70;
-  std::vector<Rng> lanes, alone;
-  for (std::size_t i = 0; i < n; ++i) {
-    lanes.emplace_back(5000 + i);
-    alone.emplace_back(5000 + i);
-  }
-  std::vector<double> a(n), b(n), c(n);
-  double* const out[] = {a.data(), b.data(), c.data()};
-  int differ = 0;
-  for (int round = 0; round < 300; ++round) {  // about 750 slow-path draws in all
-    pgbench::normal_lanes(lanes.data(), n, out);
-    for (std::size_t i = 0; i < n; ++i)
-      for (const double* o : out)
-        differ += std::bit_cast<std::uint64_t>(alone[i].normal()) == std::bit_cast<std::uint64_t>(o[i]) ? 0 : 1;
-  }
-  for (std::size_t i = 0; i < n; ++i) differ += lanes[i].next_u64() == alone[i].next_u64() ? 0 : 1;
-  CHECK(differ == 0);
 }
 
 TEST_CASE("rng: normal_lanes on engines in structure-of-arrays form draws what normal() draws", "[rng]") {

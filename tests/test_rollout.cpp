@@ -11,7 +11,7 @@
 #include "plant/cart_pole.hpp"
 #include "plant/cart_pole_config.hpp"
 #include "registry/config.hpp"
-#include "rollout/blocks.hpp"
+#include "registry/registry.hpp"
 #include "rollout/rollout.hpp"
 
 using pgbench::CartPole;
@@ -347,8 +347,8 @@ class Unfused final : public pgbench::Plant {
   const pgbench::PlantSpec& spec() const override { return p_.spec(); }
   bool noisy() const override { return p_.noisy(); }
   void draw_start(pgbench::Rng& rng, double* x) const override { p_.draw_start(rng, x); }
-  std::size_t step_lanes(pgbench::BatchState& s, std::size_t n, const double* u, pgbench::Rng* noise, int t, int steps,
-                         const pgbench::StepOutput& out) const override {
+  std::size_t step_lanes(pgbench::BatchState& s, std::size_t n, const double* u, pgbench::RngLanes* noise, int t,
+                         int steps, const pgbench::StepOutput& out) const override {
     return p_.step_lanes(s, n, u, noise, t, steps, out);
   }
   void interval(const double* x, const double* f, double* next) const override { p_.interval(x, f, next); }
@@ -418,4 +418,61 @@ TEST_CASE("rollout: the fused block path gives bit for bit what the per-pass pat
         }
       }
   }
+}
+
+TEST_CASE("rollout: on the engine's own policy path, blocks and packing change no bit of a multi-action noisy plant",
+          "[rollout]") {
+  // The LQR of Dean et al. (3 states, 3 inputs, process noise W = I): no fused pass, so the engine computes
+  // u = K x (+ u_0) (+ sigma eps) itself and the plant steps given it. 600 episodes make three blocks; violent gains
+  // diverge within a few steps, so lanes leave their blocks all the time.
+  pgbench::Config cfg = pgbench::load_config("", {"plant.name=lqr"});
+  pgbench::resolve(cfg);
+  const auto plant = pgbench::make_plant(cfg);
+  REQUIRE(plant->noisy());
+  REQUIRE_FALSE(plant->steps_linear());
+  const std::size_t dim = 3, m = 3;
+  const int steps = 60;
+  pgbench::Rng rng(31);
+  std::vector<EpisodeSpec> specs(600);
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    EpisodeSpec& e = specs[i];
+    e.gains = pgbench::Vec::Zero(static_cast<Eigen::Index>(dim * m));
+    for (Eigen::Index c = 0; c < e.gains.size(); ++c) e.gains[c] = rng.uniform(-0.5, 0.5);
+    if (i % 7 == 3) e.gains *= 1.0e3;  // diverges
+    e.start = State{rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)};
+    e.sigma = i % 3 == 0 ? 0.0 : rng.uniform(0.1, 1.0);
+    if (i % 2 == 1) e.offset = pgbench::Vec::Constant(static_cast<Eigen::Index>(m), rng.uniform(-0.3, 0.3));
+    e.policy_seed = 700 + i;
+    e.plant_seed = 9700 + i;
+  }
+  std::vector<Trajectory> batch;
+  pgbench::rollout(*plant, specs, steps, true, batch);
+  int differ = 0, ended = 0, policy_off = 0;
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const Trajectory alone = run_one(*plant, specs[i], steps);
+    const Trajectory& b = batch[i];
+    differ += b.length == alone.length && b.failed == alone.failed &&
+                      std::bit_cast<std::uint64_t>(b.ret) == std::bit_cast<std::uint64_t>(alone.ret) &&
+                      same_bits(b.states, alone.states) && same_bits(b.actions, alone.actions) &&
+                      same_bits(b.forces, alone.forces)
+                  ? 0
+                  : 1;
+    ended += b.failed ? 1 : 0;
+    // every action is the policy of the recorded state, summed as policy_mean, plus the offset, plus sigma times the
+    // episode's exploration normals drawn action by action, step by step, from its own stream
+    const EpisodeSpec& e = specs[i];
+    pgbench::Rng explore(e.policy_seed);
+    for (std::size_t t = 0; t < static_cast<std::size_t>(b.length); ++t)
+      for (std::size_t a = 0; a < m; ++a) {
+        double u = pgbench::policy_mean(e.gains.data() + a * dim, b.state(t), dim);
+        if (e.offset.size() > 0) u = u + e.offset[static_cast<Eigen::Index>(a)];
+        const double eps = e.sigma > 0.0 ? explore.normal() : 0.0;
+        if (e.sigma > 0.0) u = u + e.sigma * eps;
+        policy_off += std::bit_cast<std::uint64_t>(u) == std::bit_cast<std::uint64_t>(b.action(t)[a]) ? 0 : 1;
+      }
+  }
+  CHECK(differ == 0);
+  CHECK(policy_off == 0);
+  CHECK(ended > 20);   // lanes left their blocks
+  CHECK(ended < 600);  // and others ran the whole horizon
 }

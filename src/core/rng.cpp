@@ -99,40 +99,6 @@ PGBENCH_SIMD_CLONES std::uint64_t normal_chunk(std::size_t n, std::uint64_t* __r
 }
 }  // namespace
 
-void normal_lanes(Rng* rngs, std::size_t n, std::span<double* const> out) {
-  alignas(64) std::uint64_t s0[kLaneChunk], s1[kLaneChunk], s2[kLaneChunk], s3[kLaneChunk], bits[kLaneChunk];
-  alignas(64) double z[kLaneChunk];
-  alignas(64) std::uint64_t miss[kLaneChunk];
-  for (std::size_t j = 0; j < n; j += kLaneChunk) {
-    const std::size_t m = std::min(kLaneChunk, n - j);
-    Rng* r = rngs + j;
-    for (std::size_t i = 0; i < m; ++i) {
-      s0[i] = r[i].s_[0];
-      s1[i] = r[i].s_[1];
-      s2[i] = r[i].s_[2];
-      s3[i] = r[i].s_[3];
-    }
-    for (double* o : out) {
-      // a draw that missed the fast path finishes in the lane's own engine before its next
-      for (std::uint64_t left = normal_chunk(m, s0, s1, s2, s3, bits, z, miss, o + j); left != 0; left &= left - 1) {
-        const auto i = static_cast<std::size_t>(std::countr_zero(left));
-        r[i].s_ = {s0[i], s1[i], s2[i], s3[i]};
-        o[j + i] = r[i].normal_slow(bits[i] & 0xFF, z[i], (bits[i] & 0x100) != 0);
-        s0[i] = r[i].s_[0];
-        s1[i] = r[i].s_[1];
-        s2[i] = r[i].s_[2];
-        s3[i] = r[i].s_[3];
-      }
-    }
-    for (std::size_t i = 0; i < m; ++i) r[i].s_ = {s0[i], s1[i], s2[i], s3[i]};
-  }
-}
-
-void normal_lanes(Rng* rngs, std::size_t n, double* out) {
-  double* const one[] = {out};
-  normal_lanes(rngs, n, one);
-}
-
 void normal_lanes(RngLanes& rngs, std::size_t n, double* out) {
   alignas(64) std::uint64_t bits[kLaneChunk], miss[kLaneChunk];
   alignas(64) double z[kLaneChunk];

@@ -76,7 +76,6 @@ class Rng {
   std::uint64_t below(std::uint64_t n);
 
  private:
-  friend void normal_lanes(Rng* rngs, std::size_t n, std::span<double* const> out);
   friend class RngLanes;
   friend void normal_lanes(RngLanes& rngs, std::size_t n, double* out);
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
@@ -85,15 +84,6 @@ class Rng {
 
   std::array<std::uint64_t, 4> s_{};
 };
-
-// One standard normal per lane: out[i] = rngs[i].normal() for i < n, bit for bit the same draws
-// and the same engine states after them, with the ziggurat's fast path vectorised over lanes
-// (the engines' states are gathered into arrays, stepped together and scattered back; the draws
-// that miss the fast path finish in scalar code).
-void normal_lanes(Rng* rngs, std::size_t n, double* out);
-// k = out.size() normals per lane: lane i draws out[0][i], out[1][i], ... in that order from its
-// engine, as k calls of the above (with one gather and scatter of the engines' states).
-void normal_lanes(Rng* rngs, std::size_t n, std::span<double* const> out);
 
 // The states of many engines in structure-of-arrays form: word w of engine i at w * capacity + i.
 // What a batch of episodes keeps for its streams, so that normal_lanes steps them in place,

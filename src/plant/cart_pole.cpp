@@ -103,7 +103,7 @@ PGBENCH_SIMD_CLONES void judge_loop(const double* __restrict angle, const double
 // r_i = step_reward(region_i, t, N) with `penalty` the failure's -2 (N - t), ended_i = failed;
 // returns the number of failed lanes
 PGBENCH_SIMD_CLONES std::size_t reward_loop(std::size_t n, const Region* __restrict region, double penalty,
-                                            double* __restrict reward, std::uint8_t* __restrict ended) {
+                                            double* __restrict reward, std::uint64_t* __restrict ended) {
   std::size_t failures = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const Region r = region[i];
@@ -115,7 +115,7 @@ PGBENCH_SIMD_CLONES std::size_t reward_loop(std::size_t n, const Region* __restr
 }
 }  // namespace
 
-std::size_t CartPole::step_lanes(BatchState& s, std::size_t n, const double* u, Rng* noise, int t, int steps,
+std::size_t CartPole::step_lanes(BatchState& s, std::size_t n, const double* u, RngLanes* noise, int t, int steps,
                                  const StepOutput& out) const {
   // the applied force: clipped, or the commanded one
   double* const force = out.applied;
@@ -143,11 +143,10 @@ std::size_t CartPole::step_lanes(BatchState& s, std::size_t n, const double* u, 
     const auto& f = p_.noise_std_factors;
     thread_local std::vector<double> xi;
     xi.resize(4 * n);
-    double* const draws[] = {xi.data(), xi.data() + n, xi.data() + 2 * n, xi.data() + 3 * n};
-    normal_lanes(noise, n, draws);
+    for (std::size_t k = 0; k < 4; ++k) normal_lanes(*noise, n, xi.data() + k * n);
     for (std::size_t k = 0; k < 4; ++k) {
       double* v = s.comp(k);
-      const double* d = draws[k];
+      const double* d = xi.data() + k * n;
       const double scale = p_.noise_level * f[k];
       for (std::size_t i = 0; i < n; ++i) v[i] += scale * d[i];
     }

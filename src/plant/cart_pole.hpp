@@ -44,7 +44,7 @@ class CartPole final : public Plant {
   bool noisy() const override { return p_.noise_level > 0.0; }
   // angle ~ U[-angle, angle], then position ~ U[-position, position]; velocities 0
   void draw_start(Rng& rng, double* x) const override;
-  std::size_t step_lanes(BatchState& s, std::size_t n, const double* u, Rng* noise, int t, int steps,
+  std::size_t step_lanes(BatchState& s, std::size_t n, const double* u, RngLanes* noise, int t, int steps,
                          const StepOutput& out) const override;
   // the fused pass (cart_pole_step_linear): the batched kernel with one RK4 step per interval
   bool steps_linear() const override { return !scalar_ && p_.rk4_substeps == 1; }

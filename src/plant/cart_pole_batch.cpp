@@ -179,7 +179,7 @@ struct LoopConsts {
 };
 
 // One lane of the fused interval, in the arithmetic of the separate passes it replaces: the
-// policy (policy_fixed<4> in rollout.cpp, then the offset, then the exploration), the clipping
+// policy (policy_fixed<4> in rollout/rollout.cpp, then the offset, then the exploration), the clipping
 // (clamp_lanes), one RK4 step (rk4_lane), the noise, the judge and the reward (judge_loop and
 // reward_loop in cart_pole.cpp) and the return. Returns whether every stage angle was inside the
 // range of SC.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/error.hpp"
 
@@ -63,8 +64,14 @@ Region DoublePole::judge(const double* x) const {
   return Region::kOther;
 }
 
-std::size_t DoublePole::step_lanes(BatchState& s, std::size_t n, const double* u, Rng* noise, int t, int steps,
+std::size_t DoublePole::step_lanes(BatchState& s, std::size_t n, const double* u, RngLanes* noise, int t, int steps,
                                    const StepOutput& out) const {
+  // the plant noise: each lane's engine draws its components' normals in component order
+  thread_local std::vector<double> xi;
+  if (noisy()) {
+    xi.resize(6 * n);
+    for (std::size_t k = 0; k < 6; ++k) normal_lanes(*noise, n, xi.data() + k * n);
+  }
   std::size_t ends = 0;
   double x[6], next[6];
   for (std::size_t i = 0; i < n; ++i) {
@@ -72,8 +79,8 @@ std::size_t DoublePole::step_lanes(BatchState& s, std::size_t n, const double* u
     const double f = c_.clip_force ? std::clamp(u[i], -c_.force_limit, c_.force_limit) : u[i];
     out.applied[i] = f;
     integrate(p_, x, f, next);
-    if (noisy())  // the draws of each lane's engine in component order
-      for (std::size_t k = 0; k < 6; ++k) next[k] += c_.noise_level * c_.noise_std_factors[k] * noise[i].normal();
+    if (noisy())
+      for (std::size_t k = 0; k < 6; ++k) next[k] += c_.noise_level * c_.noise_std_factors[k] * xi[k * n + i];
     for (std::size_t k = 0; k < 6; ++k) s.comp(k)[i] = next[k];
     const Region r = judge(next);
     out.reward[i] = step_reward(r, t, steps);

@@ -18,7 +18,7 @@ class DoublePole final : public Plant {
   bool noisy() const override { return c_.noise_level > 0.0; }
   // theta1 ~ U[-angle1, angle1], then x ~ U[-position, position]; the rest 0
   void draw_start(Rng& rng, double* x) const override;
-  std::size_t step_lanes(BatchState& s, std::size_t n, const double* u, Rng* noise, int t, int steps,
+  std::size_t step_lanes(BatchState& s, std::size_t n, const double* u, RngLanes* noise, int t, int steps,
                          const StepOutput& out) const override;
   void interval(const double* x, const double* f, double* next) const override;
   // without the Coulomb cart friction, whose derivative at xdot = 0 is undefined

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "core/error.hpp"
 
@@ -85,11 +86,18 @@ void Lqr::draw_start(Rng& rng, double* x) const {
   for (Eigen::Index i = 0; i < n; ++i) x[i] = x0[i];
 }
 
-std::size_t Lqr::step_lanes(BatchState& s, std::size_t n, const double* u, Rng* noise, int t, int steps,
+std::size_t Lqr::step_lanes(BatchState& s, std::size_t n, const double* u, RngLanes* noise, int t, int steps,
                             const StepOutput& out) const {
   const Eigen::Index nx = a_.rows(), nu = b_.cols();
   const std::size_t stride = s.size();  // actions are action_dim x capacity
   Eigen::VectorXd x(nx), v(nu), next(nx), z(nx);
+  // the process noise: each lane's engine draws its components' normals in component order
+  const bool draw = noisy_ && noise != nullptr;
+  thread_local std::vector<double> xi;
+  if (draw) {
+    xi.resize(static_cast<std::size_t>(nx) * n);
+    for (std::size_t k = 0; k < static_cast<std::size_t>(nx); ++k) normal_lanes(*noise, n, xi.data() + k * n);
+  }
   std::size_t ends = 0;
   for (std::size_t i = 0; i < n; ++i) {
     for (Eigen::Index k = 0; k < nx; ++k) x[k] = s.comp(static_cast<std::size_t>(k))[i];
@@ -101,8 +109,8 @@ std::size_t Lqr::step_lanes(BatchState& s, std::size_t n, const double* u, Rng* 
     }
     double cost = x.dot(q_ * x) + v.dot(r_ * v);
     next.noalias() = a_ * x + b_ * v;
-    if (noisy_ && noise) {
-      for (Eigen::Index k = 0; k < nx; ++k) z[k] = noise[i].normal();
+    if (draw) {
+      for (Eigen::Index k = 0; k < nx; ++k) z[k] = xi[static_cast<std::size_t>(k) * n + i];
       next.noalias() += w_sqrt_ * z;
     }
     const bool diverged = !next.allFinite() || !std::isfinite(cost) || next.cwiseAbs().maxCoeff() > c_.divergence_bound;

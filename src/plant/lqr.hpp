@@ -18,7 +18,7 @@ class Lqr final : public Plant {
   const PlantSpec& spec() const override { return spec_; }
   bool noisy() const override { return noisy_; }
   void draw_start(Rng& rng, double* x) const override;
-  std::size_t step_lanes(BatchState& s, std::size_t n, const double* u, Rng* noise, int t, int steps,
+  std::size_t step_lanes(BatchState& s, std::size_t n, const double* u, RngLanes* noise, int t, int steps,
                          const StepOutput& out) const override;
   void interval(const double* x, const double* f, double* next) const override;
   double worst_return(int steps) const override;

@@ -59,9 +59,9 @@ class BatchState {
 
 // The outcome of one control interval for lanes [0, n) of a batch.
 struct StepOutput {
-  double* applied;      // action_dim x lanes (stride BatchState::size()): the action the plant received (e.g. clipped)
-  double* reward;       // n: the reward of the step, the plant's own
-  std::uint8_t* ended;  // n: 1 when the episode ends with this step (failure), else 0
+  double* applied;       // action_dim x lanes (stride BatchState::size()): the action the plant received (e.g. clipped)
+  double* reward;        // n: the reward of the step, the plant's own
+  std::uint64_t* ended;  // n: 1 when the episode ends with this step (failure), else 0
 };
 
 // One block of a closed-loop rollout under the linear policy u = K x (+ u_0) (+ sigma eps), for
@@ -91,17 +91,20 @@ class Plant {
  public:
   virtual ~Plant() = default;
   virtual const PlantSpec& spec() const = 0;
-  // Whether step_lanes adds random plant noise (it then reads noise[i] of each lane).
+  // Whether step_lanes adds random plant noise (it then draws from engine i of `noise` for lane i).
   virtual bool noisy() const = 0;
   // A start state from the plant's start distribution, written to x[0 .. state_dim).
   virtual void draw_start(Rng& rng, double* x) const = 0;
   // One control interval, step t (0-based) of an N-step episode, for the dense prefix [0, n) of
   // a batch, every lane running: the commanded actions u (action_dim x lanes, stride s.size(), the batch's capacity)
-  // become the applied ones, the state advances (plus noise from noise[i]), and each lane's reward and end are judged.
-  // Returns the number of lanes that ended. Never throws; a non-finite state ends its episode.
-  virtual std::size_t step_lanes(BatchState& s, std::size_t n, const double* u, Rng* noise, int t, int steps,
+  // become the applied ones, the state advances in place (plus noise from engine i of `noise`, which is nullptr
+  // unless noisy()), and each lane's reward and end are judged. Returns the number of lanes that ended. Never
+  // throws; a non-finite state ends its episode. The rollout engine (rollout/rollout.cpp) is its only caller
+  // outside the tests (scripts/check-architecture.sh).
+  virtual std::size_t step_lanes(BatchState& s, std::size_t n, const double* u, RngLanes* noise, int t, int steps,
                                  const StepOutput& out) const = 0;
-  // Whether step_linear is available (the fused fast path; the rollout uses step_lanes otherwise).
+  // Whether step_linear is available: a plant capability the engine then chooses over its own
+  // policy followed by step_lanes.
   virtual bool steps_linear() const { return false; }
   // One control interval of a block under the linear policy, fused into one pass over the lanes:
   // the policy's actions, the applied ones, the interval, the plant noise, the reward and the

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cassert>
+#include <utility>
 
 #include "core/simd.hpp"
-#include "rollout/blocks.hpp"
 
 namespace pgbench {
 
@@ -13,210 +13,251 @@ namespace {
 
 std::atomic<std::uint64_t> g_plant_steps{0};
 
-// The episodes of a batch as lanes in structure-of-arrays form: component c of lane i at
-// array[c * cap + i], cap the batch size. The running episodes are kept packed in lanes
-// [0, running): when one ends, the last running lane moves into its place, so the plant always
-// steps a dense prefix with every lane busy. Lanes never interact, so the packing order changes
-// no result.
-struct Lanes {
-  std::size_t cap, gains_n, actions_n;
-  BatchState s;
-  std::vector<double> gains, sigma, offset, eps, action, force, reward, ret;
-  std::vector<std::uint8_t> ended;
-  std::vector<std::size_t> episode;  // the spec (and output) index of each lane
-  std::vector<Rng> explore, noise;
-
-  Lanes(std::size_t n, std::size_t state_dim, std::size_t action_dim)
-      : cap(n),
-        gains_n(state_dim * action_dim),
-        actions_n(action_dim),
-        s(state_dim, n),
-        gains(gains_n * n),
-        sigma(n),
-        eps(action_dim * n),
-        action(action_dim * n),
-        force(action_dim * n),
-        reward(n),
-        ret(n, 0.0),
-        ended(n),
-        episode(n) {}
-
-  // lane j takes over lane i's episode
-  void move(std::size_t i, std::size_t j) {
-    s.move(i, j);
-    for (std::size_t c = 0; c < gains_n; ++c) gains[c * cap + j] = gains[c * cap + i];
-    sigma[j] = sigma[i];
-    for (std::size_t a = 0; a < actions_n && !offset.empty(); ++a) offset[a * cap + j] = offset[a * cap + i];
-    for (std::size_t a = 0; a < actions_n; ++a) {
-      action[a * cap + j] = action[a * cap + i];
-      force[a * cap + j] = force[a * cap + i];
-    }
-    reward[j] = reward[i];
-    ret[j] = ret[i];
-    ended[j] = ended[i];
-    episode[j] = episode[i];
-    if (!explore.empty()) explore[j] = explore[i];
-    if (!noise.empty()) noise[j] = noise[i];
-  }
-};
-
 // u_i = sum_j g_j[i] x_j[i] over D state components, summed in order j = 0, 1, ... (as
-// policy_mean); arrays of components at stride `cap`
+// policy_mean); arrays of components at stride `stride`
 template <std::size_t D>
-[[gnu::always_inline]] inline void policy_fixed(std::size_t n, std::size_t cap, const double* __restrict g,
+[[gnu::always_inline]] inline void policy_fixed(std::size_t n, std::size_t stride, const double* __restrict g,
                                                 const double* __restrict x, double* __restrict u) {
   for (std::size_t i = 0; i < n; ++i) {
     double acc = g[i] * x[i];
-    for (std::size_t j = 1; j < D; ++j) acc = acc + g[j * cap + i] * x[j * cap + i];
+    for (std::size_t j = 1; j < D; ++j) acc = acc + g[j * stride + i] * x[j * stride + i];
     u[i] = acc;
   }
 }
 
-PGBENCH_SIMD_CLONES void policy_lanes(std::size_t n, std::size_t cap, std::size_t dim, const double* __restrict g,
+PGBENCH_SIMD_CLONES void policy_lanes(std::size_t n, std::size_t stride, std::size_t dim, const double* __restrict g,
                                       const double* __restrict x, double* __restrict u) {
   switch (dim) {
     case 1:
-      return policy_fixed<1>(n, cap, g, x, u);
+      return policy_fixed<1>(n, stride, g, x, u);
     case 2:
-      return policy_fixed<2>(n, cap, g, x, u);
+      return policy_fixed<2>(n, stride, g, x, u);
     case 3:
-      return policy_fixed<3>(n, cap, g, x, u);
+      return policy_fixed<3>(n, stride, g, x, u);
     case 4:
-      return policy_fixed<4>(n, cap, g, x, u);
+      return policy_fixed<4>(n, stride, g, x, u);
     case 5:
-      return policy_fixed<5>(n, cap, g, x, u);
+      return policy_fixed<5>(n, stride, g, x, u);
     case 6:
-      return policy_fixed<6>(n, cap, g, x, u);
+      return policy_fixed<6>(n, stride, g, x, u);
     default:
       break;
   }
   for (std::size_t i = 0; i < n; ++i) u[i] = g[i] * x[i];
   for (std::size_t j = 1; j < dim; ++j)
-    for (std::size_t i = 0; i < n; ++i) u[i] = u[i] + g[j * cap + i] * x[j * cap + i];
+    for (std::size_t i = 0; i < n; ++i) u[i] = u[i] + g[j * stride + i] * x[j * stride + i];
 }
 
-// ret_i += r_i
-PGBENCH_SIMD_CLONES void accumulate_lanes(std::size_t n, const double* __restrict reward, double* __restrict ret) {
-  for (std::size_t i = 0; i < n; ++i) ret[i] += reward[i];
+// y_i += v_i
+PGBENCH_SIMD_CLONES void add_lanes(std::size_t n, const double* __restrict v, double* __restrict y) {
+  for (std::size_t i = 0; i < n; ++i) y[i] += v[i];
 }
 
-// The rollout for a plant of D states and M actions, known at compile time for the common
-// shapes (every inner loop then unrolls), or at run time when D = M = 0.
-template <std::size_t D, std::size_t M>
-void rollout_impl(const Plant& plant, std::span<const EpisodeSpec> specs, int steps, bool record,
-                  std::vector<Trajectory>& out) {
-  const std::size_t n = specs.size();
-  const std::size_t dim = D > 0 ? D : plant.spec().state_dim(), m = M > 0 ? M : plant.spec().action_dim();
-  out.assign(n, Trajectory{});
-  Lanes l(n, dim, m);
-  bool stochastic = false;
-  bool affine = false;  // some episode has a constant action term
-  for (const auto& e : specs) {
-    stochastic = stochastic || e.sigma > 0.0;
-    affine = affine || e.offset.size() > 0;
+// The lanes of one block in structure-of-arrays form, component c of lane i at c * stride + i.
+// The running episodes are packed in lanes [0, running): when one ends, the last running lane
+// moves into its place, so the plant always steps a dense prefix with every lane busy. The lanes
+// behind them hold zeros in the state, the gains, the offset and sigma, which a fused pass may
+// step and ignore (LinearBlock). Lanes never interact, so neither the blocks nor the packing
+// order change a result.
+struct Block {
+  std::size_t stride, dim, m;
+  BatchState x, x_next;  // x_next: the fused pass's output, swapped with x after each step
+  std::vector<double> ret, ret_next, gains, offset, sigma, eps, action, applied, reward;
+  std::vector<std::uint64_t> ended;
+  std::vector<std::size_t> episode;  // the spec (and output) index of each lane
+  RngLanes explore, noise;
+
+  Block(std::size_t lanes, std::size_t state_dim, std::size_t action_dim, bool affine, bool stochastic, bool noisy,
+        bool fused)
+      : stride((lanes + LinearBlock::kPad - 1) / LinearBlock::kPad * LinearBlock::kPad),
+        dim(state_dim),
+        m(action_dim),
+        x(dim, stride),
+        x_next(fused ? dim : 0, fused ? stride : 0),
+        ret(stride),
+        ret_next(fused ? stride : 0),
+        gains(dim * m * stride),
+        offset(affine ? m * stride : 0),
+        sigma(stochastic ? stride : 0),
+        eps(stochastic ? m * stride : 0),
+        action(m * stride),
+        applied(m * stride),
+        reward(stride),
+        ended(stride),
+        episode(stride),
+        explore(stochastic ? stride : 0),
+        noise(noisy ? stride : 0) {}
+
+  // lane i holds nothing: zeros where a fused pass may read it
+  void clear(std::size_t i) {
+    for (std::size_t k = 0; k < dim; ++k) x.comp(k)[i] = 0.0;
+    for (std::size_t c = 0; c < dim * m; ++c) gains[c * stride + i] = 0.0;
+    for (std::size_t a = 0; a < m && !offset.empty(); ++a) offset[a * stride + i] = 0.0;
+    if (!sigma.empty()) sigma[i] = 0.0;
+    ret[i] = 0.0;
   }
-  if (affine) l.offset.assign(m * n, 0.0);
-  if (stochastic) l.explore.reserve(n);
-  if (plant.noisy()) l.noise.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const EpisodeSpec& e = specs[i];
-    assert(e.start.size() == dim && static_cast<std::size_t>(e.gains.size()) == dim * m);
-    l.s.set(i, e.start);
-    for (std::size_t c = 0; c < dim * m; ++c) l.gains[c * n + i] = e.gains[static_cast<Eigen::Index>(c)];
-    l.sigma[i] = e.sigma;
-    assert(e.offset.size() == 0 || static_cast<std::size_t>(e.offset.size()) == m);
-    for (std::size_t a = 0; a < static_cast<std::size_t>(e.offset.size()); ++a)
-      l.offset[a * n + i] = e.offset[static_cast<Eigen::Index>(a)];
-    l.episode[i] = i;
-    if (stochastic) l.explore.emplace_back(e.policy_seed);
-    if (plant.noisy()) l.noise.emplace_back(e.plant_seed);
+  // lane j takes over lane i's episode
+  void move(std::size_t i, std::size_t j) {
+    x.move(i, j);
+    for (std::size_t c = 0; c < dim * m; ++c) gains[c * stride + j] = gains[c * stride + i];
+    for (std::size_t a = 0; a < m && !offset.empty(); ++a) offset[a * stride + j] = offset[a * stride + i];
+    if (!sigma.empty()) sigma[j] = sigma[i];
+    ret[j] = ret[i];
+    ended[j] = ended[i];
+    episode[j] = episode[i];
+    if (explore.capacity() > 0) explore.move(i, j);
+    if (noise.capacity() > 0) noise.move(i, j);
   }
-  size_trajectories(specs, dim, m, steps, record, out);
-  std::size_t running = n;
-  int t = 0;
-  const StepOutput step_out{l.force.data(), l.reward.data(), l.ended.data()};
-  std::vector<double*> eps_rows;  // multi-action plants only
-  if (m > 1)
-    for (std::size_t a = 0; a < m; ++a) eps_rows.push_back(l.eps.data() + a * n);
-  for (; t < steps && running > 0; ++t) {
-    // actions: u = K x (+ u_0) (+ sigma eps)
+
+  // One control interval of the running lanes [0, n) under the plant's fused pass: the policy
+  // and the step in one loop, the states and returns into x_next and ret_next, then swapped in.
+  std::size_t step_fused(const Plant& plant, std::size_t n, int t, int steps) {
+    LinearBlock lb;
+    lb.n = n;
+    lb.stride = stride;
+    lb.x = x.comp(0);
+    lb.ret = ret.data();
+    lb.gains = gains.data();
+    lb.offset = offset.empty() ? nullptr : offset.data();
+    lb.sigma = sigma.empty() ? nullptr : sigma.data();
+    lb.eps = eps.empty() ? nullptr : eps.data();
+    lb.noise = noise.capacity() > 0 ? &noise : nullptr;
+    lb.x_next = x_next.comp(0);
+    lb.ret_next = ret_next.data();
+    lb.action = action.data();
+    lb.applied = applied.data();
+    lb.reward = reward.data();
+    lb.ended = ended.data();
+    const std::size_t ends = plant.step_linear(lb, t, steps);
+    std::swap(x, x_next);
+    std::swap(ret, ret_next);
+    return ends;
+  }
+
+  // One control interval of the running lanes [0, n), pass by pass: the engine's policy
+  // u = K x (+ u_0) (+ sigma eps), then the plant's step of the states in place, then the return.
+  std::size_t step_plain(const Plant& plant, std::size_t n, int t, int steps) {
     for (std::size_t a = 0; a < m; ++a)
-      policy_lanes(running, n, dim, l.gains.data() + a * dim * n, l.s.comp(0), l.action.data() + a * n);
-    if (affine)
-      for (std::size_t a = 0; a < m; ++a) accumulate_lanes(running, l.offset.data() + a * n, l.action.data() + a * n);
-    if (stochastic) {
-      // every lane draws (a lane with sigma = 0 uses its exploration stream for nothing else)
-      if (m == 1)
-        normal_lanes(l.explore.data(), running, l.eps.data());
-      else
-        normal_lanes(l.explore.data(), running, std::span<double* const>(eps_rows));
-      for (std::size_t a = 0; a < m; ++a) {
-        double* u = l.action.data() + a * n;
-        const double* e = l.eps.data() + a * n;
-        for (std::size_t i = 0; i < running; ++i)
-          if (l.sigma[i] > 0.0) u[i] = u[i] + l.sigma[i] * e[i];
-      }
+      policy_lanes(n, stride, dim, gains.data() + a * dim * stride, x.comp(0), action.data() + a * stride);
+    for (std::size_t a = 0; a < m && !offset.empty(); ++a)
+      add_lanes(n, offset.data() + a * stride, action.data() + a * stride);
+    for (std::size_t a = 0; a < m && !sigma.empty(); ++a) {
+      double* u = action.data() + a * stride;
+      const double* e = eps.data() + a * stride;
+      for (std::size_t i = 0; i < n; ++i)
+        if (sigma[i] > 0.0) u[i] = u[i] + sigma[i] * e[i];
     }
-    // one control interval for the running lanes, with the plant's rewards and ends
-    std::size_t ends =
-        plant.step_lanes(l.s, running, l.action.data(), l.noise.empty() ? nullptr : l.noise.data(), t, steps, step_out);
-    accumulate_lanes(running, l.reward.data(), l.ret.data());
+    const StepOutput out{applied.data(), reward.data(), ended.data()};
+    const std::size_t ends =
+        plant.step_lanes(x, n, action.data(), noise.capacity() > 0 ? &noise : nullptr, t, steps, out);
+    add_lanes(n, reward.data(), ret.data());
+    return ends;
+  }
+};
+
+// Runs specs [lo, hi) (hi - lo <= the block's stride) for their whole horizon; D states and M
+// actions known at compile time for the common shape (the recording's loops then unroll), or at
+// run time when D = M = 0.
+template <std::size_t D, std::size_t M>
+void run_block(const Plant& plant, bool fused, std::span<const EpisodeSpec> specs, std::size_t lo, std::size_t hi,
+               int steps, bool record, Block& b, std::vector<Trajectory>& out) {
+  const std::size_t dim = D > 0 ? D : b.dim, m = M > 0 ? M : b.m, s = b.stride;
+  std::size_t running = hi - lo;
+  for (std::size_t i = 0; i < s; ++i) b.clear(i);
+  for (std::size_t i = 0; i < running; ++i) {
+    const EpisodeSpec& e = specs[lo + i];
+    b.x.set(i, e.start);
+    for (std::size_t c = 0; c < dim * m; ++c) b.gains[c * s + i] = e.gains[static_cast<Eigen::Index>(c)];
+    for (std::size_t a = 0; a < static_cast<std::size_t>(e.offset.size()); ++a)
+      b.offset[a * s + i] = e.offset[static_cast<Eigen::Index>(a)];
+    if (!b.sigma.empty()) {
+      b.sigma[i] = e.sigma;
+      b.explore.set(i, Rng(e.policy_seed));
+    }
+    if (b.noise.capacity() > 0) b.noise.set(i, Rng(e.plant_seed));
+    b.episode[i] = lo + i;
+  }
+  int t = 0;
+  for (; t < steps && running > 0; ++t) {
+    // every lane draws its exploration (a lane with sigma = 0 uses its stream for nothing else),
+    // action by action
+    for (std::size_t a = 0; a < m && !b.sigma.empty(); ++a) normal_lanes(b.explore, running, b.eps.data() + a * s);
+    std::size_t ends = fused ? b.step_fused(plant, running, t, steps) : b.step_plain(plant, running, t, steps);
     if (record) {
       const auto ti = static_cast<std::size_t>(t);
       for (std::size_t i = 0; i < running; ++i) {
-        Trajectory& tr = out[l.episode[i]];
-        double* x = tr.states.data() + (ti + 1) * dim;
-        for (std::size_t k = 0; k < dim; ++k) x[k] = l.s.comp(k)[i];
+        Trajectory& tr = out[b.episode[i]];
+        double* xs = tr.states.data() + (ti + 1) * dim;
+        for (std::size_t k = 0; k < dim; ++k) xs[k] = b.x.comp(k)[i];
         for (std::size_t a = 0; a < m; ++a) {
-          tr.actions[ti * m + a] = l.action[a * n + i];
-          tr.forces[ti * m + a] = l.force[a * n + i];
+          tr.actions[ti * m + a] = b.action[a * s + i];
+          tr.forces[ti * m + a] = b.applied[a * s + i];
         }
-        tr.rewards[ti] = l.reward[i];
+        tr.rewards[ti] = b.reward[i];
       }
     }
     // finished episodes leave; the last running lane fills the gap
     for (std::size_t i = 0; ends > 0 && i < running;) {
-      if (l.ended[i] == 0) {
+      if (b.ended[i] == 0) {
         ++i;
         continue;
       }
-      Trajectory& tr = out[l.episode[i]];
+      Trajectory& tr = out[b.episode[i]];
       tr.failed = true;
       tr.length = t + 1;
-      tr.ret = l.ret[i];
+      tr.ret = b.ret[i];
       --ends;
       --running;
-      if (i != running) l.move(running, i);
+      if (i != running) b.move(running, i);
+      b.clear(running);
     }
   }
   for (std::size_t i = 0; i < running; ++i) {
-    Trajectory& tr = out[l.episode[i]];
+    Trajectory& tr = out[b.episode[i]];
     tr.length = t;
-    tr.ret = l.ret[i];
+    tr.ret = b.ret[i];
   }
-  g_plant_steps.fetch_add(cut_trajectories(record, out), std::memory_order_relaxed);
 }
 
 }  // namespace
 
-void size_trajectories(std::span<const EpisodeSpec> specs, std::size_t dim, std::size_t m, int steps, bool record,
-                       std::vector<Trajectory>& out) {
-  const auto cap = static_cast<std::size_t>(steps);
-  for (std::size_t i = 0; i < specs.size(); ++i) {
+void rollout(const Plant& plant, std::span<const EpisodeSpec> specs, int steps, bool record,
+             std::vector<Trajectory>& out) {
+  const std::size_t n = specs.size();
+  const std::size_t dim = plant.spec().state_dim(), m = plant.spec().action_dim();
+  out.assign(n, Trajectory{});
+  if (n == 0) return;
+  bool stochastic = false, affine = false;
+  for (const auto& e : specs) {
+    assert(e.start.size() == dim && static_cast<std::size_t>(e.gains.size()) == dim * m);
+    assert(e.offset.size() == 0 || static_cast<std::size_t>(e.offset.size()) == m);
+    stochastic = stochastic || e.sigma > 0.0;
+    affine = affine || e.offset.size() > 0;
+  }
+  const auto horizon = static_cast<std::size_t>(std::max(steps, 0));
+  for (std::size_t i = 0; i < n; ++i) {
     Trajectory& tr = out[i];
     tr.state_dim = dim;
     tr.action_dim = m;
     if (!record) continue;
     // sized for the longest episode, written by index, cut to length at the end
-    tr.states.resize((cap + 1) * dim);
-    tr.actions.resize(cap * m);
-    tr.forces.resize(cap * m);
-    tr.rewards.resize(cap);
+    tr.states.resize((horizon + 1) * dim);
+    tr.actions.resize(horizon * m);
+    tr.forces.resize(horizon * m);
+    tr.rewards.resize(horizon);
     std::copy(specs[i].start.begin(), specs[i].start.end(), tr.states.begin());
   }
-}
-
-std::uint64_t cut_trajectories(bool record, std::vector<Trajectory>& out) {
+  // blocks of equal size, at most kMaxBlockLanes each
+  const bool fused = plant.steps_linear();
+  const std::size_t blocks = (n + kMaxBlockLanes - 1) / kMaxBlockLanes, size = (n + blocks - 1) / blocks;
+  Block b(size, dim, m, affine, stochastic, plant.noisy(), fused);
+  for (std::size_t lo = 0; lo < n; lo += size) {
+    const std::size_t hi = std::min(n, lo + size);
+    if (dim == 4 && m == 1)
+      run_block<4, 1>(plant, fused, specs, lo, hi, steps, record, b, out);
+    else
+      run_block<0, 0>(plant, fused, specs, lo, hi, steps, record, b, out);
+  }
   std::uint64_t taken = 0;
   for (Trajectory& tr : out) {
     const auto len = static_cast<std::size_t>(tr.length);
@@ -227,18 +268,7 @@ std::uint64_t cut_trajectories(bool record, std::vector<Trajectory>& out) {
     tr.forces.resize(len * tr.action_dim);
     tr.rewards.resize(len);
   }
-  return taken;
-}
-
-void rollout(const Plant& plant, std::span<const EpisodeSpec> specs, int steps, bool record,
-             std::vector<Trajectory>& out) {
-  if (plant.steps_linear()) {
-    g_plant_steps.fetch_add(rollout_blocks(plant, specs, steps, record, out), std::memory_order_relaxed);
-    return;
-  }
-  const std::size_t dim = plant.spec().state_dim(), m = plant.spec().action_dim();
-  if (dim == 4 && m == 1) return rollout_impl<4, 1>(plant, specs, steps, record, out);
-  rollout_impl<0, 0>(plant, specs, steps, record, out);
+  g_plant_steps.fetch_add(taken, std::memory_order_relaxed);
 }
 
 std::uint64_t plant_steps_taken() { return g_plant_steps.load(std::memory_order_relaxed); }

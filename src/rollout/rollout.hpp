@@ -1,8 +1,16 @@
 #pragma once
-// Runs a batch of episodes of the linear policy on a plant, in lockstep; the plant judges each
-// step's reward and end. Each episode has its own gains, exploration sigma, start state and two
-// random streams (exploration, plant noise), so a batch's result depends only on its specs,
-// never on the order or thread it runs on.
+// The rollout engine, the only caller of a plant's step: runs a batch of episodes of the linear
+// policy on a plant, in lockstep; the plant judges each step's reward and end. Each episode has
+// its own gains, exploration sigma, start state and two random streams (exploration, plant
+// noise), so a batch's result depends only on its specs, never on the order or thread it runs on.
+//
+// The episodes run in cache-sized blocks of lanes, each block for its whole horizon before the
+// next starts, with its states, gains and random engines in structure-of-arrays form. Each
+// control interval is one of two paths: the engine applies the policy u = K x (+ u_0) (+ sigma
+// eps) and the plant steps given the actions (Plant::step_lanes), or, when the plant offers it
+// (Plant::steps_linear), the plant's fused pass does both in one vector loop, bit for bit the
+// same (tests/test_rollout.cpp).
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -11,6 +19,12 @@
 #include "policy/linear_policy.hpp"
 
 namespace pgbench {
+
+// Lanes per block at most. A block's arrays (about 20 doubles per lane) stay in the L1 and L2
+// caches over all its steps. Running episodes are packed only within their block, so smaller
+// blocks leave more vectors part-filled once episodes fail: at 64 lanes the 216-job sweep took
+// as long as the per-pass path, at 256 lanes 13% less CPU (docs/performance.md).
+inline constexpr std::size_t kMaxBlockLanes = 256;
 
 struct EpisodeSpec {
   Vec gains;                      // K, row-major (ParamLayout), action_dim x state_dim entries
