@@ -17,8 +17,8 @@
 #include "plant/cart_pole.hpp"
 #include "plant/cart_pole_config.hpp"
 #include "plant/sincos.hpp"
-#include "registry/config.hpp"
 #include "registry/registry.hpp"
+#include "registry/run_config.hpp"
 #include "rollout/rollout.hpp"
 
 using pgbench::BatchState;

@@ -12,7 +12,7 @@
 #include "plant/cart_pole.hpp"
 #include "plant/cart_pole_config.hpp"
 #include "plant/plant.hpp"
-#include "registry/config.hpp"
+#include "registry/run_config.hpp"
 
 using pgbench::BatchState;
 using pgbench::CartPole;

@@ -12,8 +12,8 @@
 #include "config/load.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
-#include "registry/config.hpp"
 #include "registry/registry.hpp"
+#include "registry/run_config.hpp"
 #include "test_support.hpp"
 
 namespace {

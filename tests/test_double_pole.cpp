@@ -9,8 +9,8 @@
 #include "experiment/learn.hpp"
 #include "experiment/setup.hpp"
 #include "plant/double_pole.hpp"
-#include "registry/config.hpp"
 #include "registry/registry.hpp"
+#include "registry/run_config.hpp"
 
 using namespace pgbench;
 

@@ -14,8 +14,8 @@
 #include "estimators/vpg.hpp"
 #include "plant/cart_pole.hpp"
 #include "plant/cart_pole_config.hpp"
-#include "registry/config.hpp"
 #include "registry/registry.hpp"
+#include "registry/run_config.hpp"
 #include "rollout/rollout.hpp"
 
 using namespace pgbench;

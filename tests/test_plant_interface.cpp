@@ -10,8 +10,8 @@
 #include "experiment/setup.hpp"
 #include "plant/plant.hpp"
 #include "policy/linear_policy.hpp"
-#include "registry/config.hpp"
 #include "registry/registry.hpp"
+#include "registry/run_config.hpp"
 #include "rollout/episode_source.hpp"
 #include "rollout/rollout.hpp"
 

@@ -178,6 +178,44 @@ TEST_CASE("readers: a summary's levels are the plant's, an absolute level's text
   fs::remove_all(d);
 }
 
+TEST_CASE("readers: an LQR echo holds the LQR's initial controllers, or (an earlier version) the cart-pole's unread",
+          "[readers]") {
+  const fs::path d = fresh_temp_dir("pgbench-readers-init");
+  REQUIRE(run(exe() + " -q train --preset " + presets() + "/lqr/dean.json --episodes 200 --seeds 2 -o " +
+                  (d / "r.json").string(),
+              d)
+              .code == 0);
+  const Json good = load(d / "r.json");
+  // the LQR's own: the zero gain, and no vector (none has a default of the LQR's shape)
+  CHECK(good.at("config").at("init") == Json{{"kind", "zero"}});
+  // an earlier version echoed the cart-pole's default vectors for every plant; unread by init.kind=zero: read
+  const Json legacy = {{"low", {-50.0, -50.0, -50.0, -50.0}},
+                       {"high", {50.0, 50.0, 50.0, 50.0}},
+                       {"gains", {30.61, 7.77, 0.45, 1.72}},
+                       {"stab_low", {5.0, 0.5, 0.5, 0.5}},
+                       {"stab_high", {45.0, 10.0, 4.0, 8.0}}};
+  Json j = good;
+  for (const auto& [k, v] : legacy.items()) j["config"]["init"][k] = v;
+  save(d / "old.json", j);
+  const ResultFile old = read_result_file((d / "old.json").string());
+  CHECK(old.config.init.kind == "zero");
+  CHECK(old.config.init.low.empty());
+  CHECK(
+      run(exe() + " compare " + (d / "r.json").string() + " " + (d / "old.json").string() + " --mode exact", d).code ==
+      0);
+  // any other vector of the wrong shape is refused, read or not
+  j = good;
+  j["config"]["init"]["low"] = {-50.0, -50.0, -50.0, -49.0};
+  save(d / "x.json", j);
+  check_refused(run(exe() + " evaluate --from " + (d / "x.json").string(), d), "x.json", "/init/low");
+  j = good;
+  j["config"]["init"]["kind"] = "fixed";
+  j["config"]["init"]["gains"] = legacy.at("gains");
+  save(d / "x.json", j);
+  check_refused(run(exe() + " evaluate --from " + (d / "x.json").string(), d), "x.json", "/init/gains");
+  fs::remove_all(d);
+}
+
 TEST_CASE("readers: every golden result file and index reads back through the checked readers", "[readers]") {
   const fs::path g = fs::path(PGBENCH_TESTS_DIR) / "golden" / "ci-sweep";
   const SweepIndex ix = read_sweep_index(g);

@@ -10,8 +10,8 @@
 #include "core/rng.hpp"
 #include "plant/cart_pole.hpp"
 #include "plant/cart_pole_config.hpp"
-#include "registry/config.hpp"
 #include "registry/registry.hpp"
+#include "registry/run_config.hpp"
 #include "rollout/rollout.hpp"
 
 using pgbench::CartPole;

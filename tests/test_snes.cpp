@@ -11,8 +11,8 @@
 #include "experiment/optimum.hpp"
 #include "experiment/train.hpp"
 #include "methods/snes.hpp"
-#include "registry/config.hpp"
 #include "registry/registry.hpp"
+#include "registry/run_config.hpp"
 
 using namespace pgbench;
 

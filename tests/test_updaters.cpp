@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "registry/config.hpp"
 #include "registry/registry.hpp"
+#include "registry/run_config.hpp"
 #include "updaters/adam.hpp"
 #include "updaters/gd.hpp"
 #include "updaters/natural.hpp"

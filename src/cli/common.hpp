@@ -10,8 +10,8 @@
 #include "io/context.hpp"
 #include "plant/plant.hpp"
 #include "policy/linear_policy.hpp"
-#include "registry/config.hpp"
 #include "registry/registry.hpp"
+#include "registry/run_config.hpp"
 
 namespace pgbench::cli {
 

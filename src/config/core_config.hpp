@@ -3,7 +3,7 @@
 // controllers, protocol) and the names of the chosen components, as plain structs with
 // defaults. Each component's own settings live in the component's file as a Section; the full
 // Config, core plus every component's section, is assembled by the registry
-// (registry/config.hpp). Defaults are the paper's values; each field's unit and meaning is
+// (registry/run_config.hpp). Defaults are the paper's values; each field's unit and meaning is
 // stated once, in its describe(), which drives JSON loading, echoing, validation and the
 // generated preset reference (docs/presets.md).
 #include <cstdint>
@@ -41,15 +41,14 @@ struct UpdaterChoice {
 
 struct InitConfig {
   std::string kind = "random_stabilising";  // random_stabilising | zero | uniform | fixed
-  // every vector init.kind reads has one entry per gain (action_dim x state_dim, row-major), checked
-  // against the plant
-  std::vector<double> low{-50.0, -50.0, -50.0, -50.0};  // uniform: lower corner
-  std::vector<double> high{50.0, 50.0, 50.0, 50.0};     // uniform: upper corner
-  std::vector<double> gains{30.61, 7.77, 0.45, 1.72};   // fixed: the gains
-  // random_stabilising: gains ~ U[stab_low, stab_high], redrawn until the linearised closed
-  // loop is stable. The box is calibrated so that the mean initial test cost is near -245.7.
-  std::vector<double> stab_low{5.0, 0.5, 0.5, 0.5};
-  std::vector<double> stab_high{45.0, 10.0, 4.0, 8.0};
+  // Every vector init.kind reads has one entry per gain (action_dim x state_dim, row-major),
+  // checked against the plant. Their defaults are the chosen plant's, declared in the plant's own
+  // file and brought by its registry row (PlantEntry::init): none here.
+  std::vector<double> low;        // uniform: lower corner
+  std::vector<double> high;       // uniform: upper corner
+  std::vector<double> gains;      // fixed: the gains
+  std::vector<double> stab_low;   // random_stabilising: lower corner of the proposal box, redrawn
+  std::vector<double> stab_high;  // until the linearised closed loop is stable; upper corner
 };
 
 struct ProtocolConfig {
@@ -110,12 +109,13 @@ inline void describe(PolicyConfig& c, ConfigVisitor& v) {
 
 inline void describe(InitConfig& c, ConfigVisitor& v) {
   v.choice("kind", c.kind, {"random_stabilising", "zero", "uniform", "fixed"}, "initial controller of each repeat");
-  v.vec("low", c.low, "gain units", "uniform: lower corner of the box", Range::any(), 0);
-  v.vec("high", c.high, "gain units", "uniform: upper corner of the box", Range::any(), 0);
-  v.vec("gains", c.gains, "gain units", "fixed: the initial gains", Range::any(), 0);
-  v.vec("stab_low", c.stab_low, "gain units", "random_stabilising: lower corner of the proposal box", Range::any(), 0);
+  v.vec("low", c.low, "gain units", "uniform: lower corner of the box", Range::any(), kGainList);
+  v.vec("high", c.high, "gain units", "uniform: upper corner of the box", Range::any(), kGainList);
+  v.vec("gains", c.gains, "gain units", "fixed: the initial gains", Range::any(), kGainList);
+  v.vec("stab_low", c.stab_low, "gain units", "random_stabilising: lower corner of the proposal box", Range::any(),
+        kGainList);
   v.vec("stab_high", c.stab_high, "gain units", "random_stabilising: upper corner of the proposal box", Range::any(),
-        0);
+        kGainList);
 }
 
 inline void describe(ProtocolConfig& c, ConfigVisitor& v) {

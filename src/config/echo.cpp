@@ -27,7 +27,7 @@ class ToJson final : public ConfigVisitor {
   void vec(const char* k, std::vector<double>& x, const char*, const char*, const Range&, std::size_t size) override {
     // an optional list left empty (protocol.levels: the plant's own) is left out, as loading
     // refuses []; so an optional list added later changes no existing echo
-    if (size != kOptionalList || !x.empty()) top()[k] = x;
+    if ((size != kOptionalList && size != kGainList) || !x.empty()) top()[k] = x;
   }
   bool enter(const char* k, const char*) override {
     top()[k] = Json::object();

@@ -71,7 +71,7 @@ class FromJson final : public ConfigVisitor {
   }
   void vec(const char* k, std::vector<double>& x, const char*, const char*, const Range&, std::size_t size) override {
     if (const Json* j = find(k)) {
-      if (size > 0 && size != kOptionalList && (!j->is_array() || j->size() != size))
+      if (size > 0 && size != kOptionalList && size != kGainList && (!j->is_array() || j->size() != size))
         fail(k, "expected an array of " + std::to_string(size) + " numbers, got " + compact_json(*j));
       if (!j->is_array() || j->empty()) fail(k, "expected a non-empty array of numbers, got " + compact_json(*j));
       std::vector<double> v(j->size());

@@ -38,6 +38,7 @@ class DocWriter final : public PathVisitor {
            std::size_t size) override {
     row(k,
         size == kOptionalList ? "array of numbers, optional"
+        : size == kGainList   ? "array of numbers, one per gain (the default: the plant's)"
         : size > 0            ? std::to_string(size) + " numbers"
                               : "array of numbers, one per gain",
         unit, doc, range_text(r));

@@ -31,10 +31,11 @@ class Validate final : public PathVisitor {
   }
   void component(const char*, std::string&, const char*, const char*) override {}
   void vec(const char* k, std::vector<double>& x, const char*, const char*, const Range& r, std::size_t size) override {
-    if (size > 0 && size != kOptionalList && x.size() != size)
+    const bool optional = size == kOptionalList || size == kGainList;
+    if (size > 0 && !optional && x.size() != size)
       throw ConfigError(pointer(k) + ": expected " + std::to_string(size) + " numbers, got " +
                         std::to_string(x.size()));
-    if (x.empty() && size != kOptionalList) throw ConfigError(pointer(k) + ": expected at least one number");
+    if (x.empty() && !optional) throw ConfigError(pointer(k) + ": expected at least one number");
     for (std::size_t i = 0; i < x.size(); ++i) check((std::string(k) + "/" + std::to_string(i)).c_str(), x[i], r);
   }
 

@@ -25,6 +25,10 @@ struct Range {
 
 // vec()'s size for an optional list: any length, and left out (none) by default.
 inline constexpr std::size_t kOptionalList = static_cast<std::size_t>(-1);
+// vec()'s size for a list of one number per gain (checked against the plant later), whose
+// default is the chosen plant's: none when the plant has none (its size is not known before the
+// plant's settings are), and then left out of the echo.
+inline constexpr std::size_t kGainList = static_cast<std::size_t>(-2);
 
 class ConfigVisitor {
  public:
@@ -41,7 +45,7 @@ class ConfigVisitor {
   // the registry
   virtual void component(const char* key, std::string& x, const char* kind, const char* doc) = 0;
   // numbers; size 0: any length but none (checked against other fields later); kOptionalList: any
-  // length, none included (written out only when not empty)
+  // length, none included (written out only when not empty); kGainList: the same, one per gain
   virtual void vec(const char* key, std::vector<double>& x, const char* unit, const char* doc, const Range& r,
                    std::size_t size) = 0;
   // a nested object; false: skip its fields (e.g. absent from the JSON being read)

@@ -11,7 +11,7 @@
 
 #include "plant/plant.hpp"
 #include "policy/linear_policy.hpp"
-#include "registry/config.hpp"
+#include "registry/run_config.hpp"
 
 namespace pgbench {
 

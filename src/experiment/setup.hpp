@@ -5,7 +5,7 @@
 #include "core/rng.hpp"
 #include "plant/plant.hpp"
 #include "policy/linear_policy.hpp"
-#include "registry/config.hpp"
+#include "registry/run_config.hpp"
 
 namespace pgbench {
 

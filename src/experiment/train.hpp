@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "experiment/learn.hpp"
-#include "registry/config.hpp"
+#include "registry/run_config.hpp"
 #include "runner/observer.hpp"
 #include "stats/stats.hpp"
 

@@ -15,7 +15,7 @@
 #include "experiment/learn.hpp"
 #include "io/context.hpp"
 #include "io/output.hpp"
-#include "registry/config.hpp"
+#include "registry/run_config.hpp"
 
 namespace pgbench {
 

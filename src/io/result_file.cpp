@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "config/load.hpp"
 #include "core/error.hpp"
@@ -44,6 +45,27 @@ std::optional<double> opt_number(const std::optional<JsonIn>& v) {
 
 }  // namespace
 
+namespace {
+// An echo of an earlier version held the default plant's initial-controller vectors whatever
+// the plant (they were InitConfig's own defaults then). On another plant, a vector that the
+// run's init.kind does not read and that equals the default plant's decided nothing: it is
+// read as the plant's own default, and its leaf (returned) is not part of what ran.
+std::set<std::string> forgive_legacy_init(Config& cfg) {
+  std::set<std::string> out;
+  const Config defaults;
+  if (cfg.plant.name == defaults.plant.name) return out;
+  const InitConfig own = find_plant(cfg.plant.name).init();
+  for (const InitVector& iv : init_vectors()) {
+    std::vector<double>& v = cfg.init.*iv.field;
+    if (!init_kind_reads(cfg.init.kind, iv.key) && !v.empty() && v == defaults.init.*iv.field && v != own.*iv.field) {
+      v = own.*iv.field;
+      out.insert(std::string("/init/") + iv.key);
+    }
+  }
+  return out;
+}
+}  // namespace
+
 Config config_from_echo(const JsonIn& at, Use use, Echo kind) {
   at.object({"plant", "policy", "estimator", "updater", "init", "protocol"});
   Config cfg;
@@ -52,6 +74,7 @@ Config config_from_echo(const JsonIn& at, Use use, Echo kind) {
   if (!warnings.empty())
     at.fail("the echo uses a key's old place (" + warnings.front() + "); not an echo of this version");
   resolve(cfg);
+  const std::set<std::string> legacy = forgive_legacy_init(cfg);
   try {
     validate(cfg, use);
   } catch (const ConfigError& e) {
@@ -77,7 +100,7 @@ Config config_from_echo(const JsonIn& at, Use use, Echo kind) {
   // version's echo has none
   if (kind == Echo::kExact)
     for (const auto& [path, v] : echoed)
-      if (!ran.contains(Json::json_pointer(path)))
+      if (!ran.contains(Json::json_pointer(path)) && !legacy.contains(path))
         throw ConfigError(at.where() + path + ": a setting of a component that did not run (" + method_label(cfg) +
                           " on " + cfg.plant.name + "); an echo of this version holds what ran and nothing else");
   return cfg;

@@ -11,7 +11,7 @@
 #include "experiment/learn.hpp"
 #include "io/checked_json.hpp"
 #include "policy/linear_policy.hpp"
-#include "registry/config.hpp"
+#include "registry/run_config.hpp"
 #include "stats/stats.hpp"
 
 namespace pgbench {

@@ -5,7 +5,7 @@
 #include "experiment/train.hpp"
 #include "io/context.hpp"
 #include "io/output.hpp"
-#include "registry/config.hpp"
+#include "registry/run_config.hpp"
 
 namespace pgbench {
 

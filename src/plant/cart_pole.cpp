@@ -74,6 +74,17 @@ void CartPole::draw_start(Rng& rng, double* x) const {
 
 std::vector<Level> cart_pole_levels() { return {absolute_level(-120.0), absolute_level(-80.0)}; }
 
+InitConfig cart_pole_init() {
+  InitConfig i;
+  i.kind = "random_stabilising";
+  i.low = {-50.0, -50.0, -50.0, -50.0};
+  i.high = {50.0, 50.0, 50.0, 50.0};
+  i.gains = {30.61, 7.77, 0.45, 1.72};
+  i.stab_low = {5.0, 0.5, 0.5, 0.5};
+  i.stab_high = {45.0, 10.0, 4.0, 8.0};
+  return i;
+}
+
 void CartPole::interval(const double* x, const double* f, double* next) const {
   const CartPoleState y = cart_pole_interval(p_, CartPoleState{x[0], x[1], x[2], x[3]}, f[0]);
   std::copy(y.begin(), y.end(), next);

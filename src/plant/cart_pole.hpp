@@ -4,6 +4,7 @@
 // velocity [rad/s], cart position [m], cart velocity [m/s]); one action, the force [N].
 #include <array>
 
+#include "config/core_config.hpp"
 #include "plant/cart_pole_config.hpp"
 #include "plant/plant.hpp"
 #include "plant/pole_reward.hpp"
@@ -34,6 +35,10 @@ double cart_pole_energy(const CartPoleConfig& p, const CartPoleState& x);
 
 // The paper's levels: the episodes to a mean test cost of -120 and of -80 (its Tables 1 to 3).
 std::vector<Level> cart_pole_levels();
+// The cart-pole's initial controllers: random_stabilising over a box calibrated so that the mean
+// initial test cost is near -245.7 (docs/methods.md), the paper's uniform box of +-50, and the
+// stabilising gains of a fixed start.
+InitConfig cart_pole_init();
 
 class CartPole final : public Plant {
  public:

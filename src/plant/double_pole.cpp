@@ -90,6 +90,19 @@ std::size_t DoublePole::step_lanes(BatchState& s, std::size_t n, const double* u
   return ends;
 }
 
+InitConfig double_pole_init() {
+  InitConfig i;
+  i.kind = "random_stabilising";
+  i.gains = {-0.684354, -1.71657, -45.0264, -11.9465, 38.1598, 3.20759};
+  for (const double k : i.gains) {
+    i.stab_low.push_back(k < 0 ? 1.5 * k : 0.5 * k);
+    i.stab_high.push_back(k < 0 ? 0.5 * k : 1.5 * k);
+  }
+  i.low = i.stab_low;
+  i.high = i.stab_high;
+  return i;
+}
+
 void validate_double_pole(const DoublePoleConfig& c) {
   if (c.noise_std_factors.size() != 6)
     throw ConfigError("/plant/noise_std_factors: expected 6 numbers, one per state component");

@@ -4,6 +4,7 @@
 // (plant/double_pole_dynamics.hpp) integrated by RK4, and the paper's reward form: failure
 // (|x| > 2.4 m, or either |theta_i| > 36 degrees) gives -2 (N - t) and ends the episode, the
 // target (|x|, |theta_1|, |theta_2| <= 0.05) gives 0, any other step -1.
+#include "config/core_config.hpp"
 #include "plant/double_pole_config.hpp"
 #include "plant/double_pole_dynamics.hpp"
 #include "plant/plant.hpp"
@@ -37,5 +38,10 @@ class DoublePole final : public Plant {
 };
 
 void validate_double_pole(const DoublePoleConfig& c);
+// The double pole's initial controllers: random_stabilising over the box of +-50% around K_ref,
+// the DARE gain (Q = I, R = 1) of its linearisation without the Coulomb cart friction (whose
+// derivative at rest is undefined); docs/methods.md gives its derivation and calibration. The
+// uniform box is the same, and the fixed start K_ref itself.
+InitConfig double_pole_init();
 
 }  // namespace pgbench

@@ -36,6 +36,12 @@ Eigen::MatrixXd lqr_matrix(const std::vector<double>& v, int rows, int cols) {
   return m;
 }
 
+InitConfig lqr_init() {
+  InitConfig i;
+  i.kind = "zero";
+  return i;
+}
+
 void validate_lqr(const LqrConfig& c) {
   const int n = c.states, m = c.inputs;
   check_size("A", c.A, n, n);

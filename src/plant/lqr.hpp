@@ -6,6 +6,7 @@
 // a static gain is plant/lqr_math.hpp's J(K).
 #include <Eigen/Core>
 
+#include "config/core_config.hpp"
 #include "plant/lqr_config.hpp"
 #include "plant/lqr_math.hpp"
 #include "plant/plant.hpp"
@@ -45,5 +46,9 @@ class Lqr final : public Plant {
 
 // The settings' matrices as Eigen matrices (row-major flat vectors, shapes from states/inputs).
 Eigen::MatrixXd lqr_matrix(const std::vector<double>& v, int rows, int cols);
+
+// The LQR's initial controller: the zero gain, as in the ARS code; its size follows plant.states
+// and plant.inputs, so no vector has a default (init.kind = uniform or fixed must set its own).
+InitConfig lqr_init();
 
 }  // namespace pgbench

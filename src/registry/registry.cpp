@@ -26,29 +26,11 @@ namespace {
 // --- the registry: one row per component ---------------------------------------------------
 // A row's functions unpack the component's own section from the Config and call the factory
 // and checks of the component's file.
-// The double pole's initial controllers: random_stabilising over the box of +-50% around K_ref,
-// the DARE gain (Q = I, R = 1) of its linearisation without the Coulomb cart friction (whose
-// derivative at rest is undefined); docs/methods.md gives its derivation and calibration.
-InitConfig double_pole_init() {
-  InitConfig i;
-  i.kind = "random_stabilising";
-  i.gains = {-0.684354, -1.71657, -45.0264, -11.9465, 38.1598, 3.20759};
-  i.stab_low.clear();
-  i.stab_high.clear();
-  for (const double k : i.gains) {
-    i.stab_low.push_back(k < 0 ? 1.5 * k : 0.5 * k);
-    i.stab_high.push_back(k < 0 ? 0.5 * k : 1.5 * k);
-  }
-  i.low = i.stab_low;
-  i.high = i.stab_high;
-  return i;
-}
-
 constexpr std::array kPlants{
     PlantEntry{.name = "cartpole",
                .description = "cart-pole of Appendix VI, RK4; noisy when plant.noise_level > 0",
                .defaults = [] { return Section::of<CartPoleConfig>(); },
-               .init = [] { return InitConfig{}; },
+               .init = cart_pole_init,
                .make = [](const Config& c) -> std::unique_ptr<Plant> {
                  return std::make_unique<CartPole>(c.plant_params<CartPoleConfig>());
                },
@@ -57,12 +39,7 @@ constexpr std::array kPlants{
                .description =
                    "linear-quadratic regulator x' = Ax + Bu + w, reward -(x'Qx + u'Ru); exact J(K) (Dean et al. 2017)",
                .defaults = [] { return Section::of<LqrConfig>(); },
-               .init =
-                   [] {
-                     InitConfig i;
-                     i.kind = "zero";
-                     return i;
-                   },
+               .init = lqr_init,
                .make = [](const Config& c) -> std::unique_ptr<Plant> {
                  return std::make_unique<Lqr>(c.plant_params<LqrConfig>());
                },
@@ -391,6 +368,23 @@ void resolve(Config& cfg) {
     if (cfg.estimator.method == e.name && e.uses_updater()) cfg.updater.lr = e.default_lr;
 }
 
+constexpr std::array kInitVectors{
+    InitVector{"low", &InitConfig::low},
+    InitVector{"high", &InitConfig::high},
+    InitVector{"gains", &InitConfig::gains},
+    InitVector{"stab_low", &InitConfig::stab_low},
+    InitVector{"stab_high", &InitConfig::stab_high},
+};
+
+std::span<const InitVector> init_vectors() { return kInitVectors; }
+
+bool init_kind_reads(const std::string& kind, const std::string& key) {
+  if (kind == "uniform") return key == "low" || key == "high";
+  if (kind == "fixed") return key == "gains";
+  if (kind == "random_stabilising") return key == "stab_low" || key == "stab_high";
+  return false;  // zero
+}
+
 void validate(Config& cfg, Use use) {
   validate_fields(cfg);
   const PlantEntry& plant_row = find_plant(cfg.plant.name);
@@ -407,7 +401,7 @@ void validate(Config& cfg, Use use) {
                         " action x " + std::to_string(layout.state_dim) + " states), got " + std::to_string(v.size()));
   };
   // the vectors the initial-controller kind reads, and any other that differs from the plant's
-  // defaults (a plant of another shape ignores default vectors it does not read)
+  // defaults (its own file's, PlantEntry::init), have the plant's shape
   const InitConfig plain = plant_row.init();
   const auto check_if = [&](const char* key, const std::vector<double>& v, const std::vector<double>& def, bool read) {
     // a vector the kind reads but the user never set: the plant has no default of its shape
@@ -418,12 +412,8 @@ void validate(Config& cfg, Use use) {
                         " action x " + std::to_string(layout.state_dim) + " states)");
     if (read || v != def) check_size(key, v);
   };
-  const std::string& kind = cfg.init.kind;
-  check_if("low", cfg.init.low, plain.low, kind == "uniform");
-  check_if("high", cfg.init.high, plain.high, kind == "uniform");
-  check_if("gains", cfg.init.gains, plain.gains, kind == "fixed");
-  check_if("stab_low", cfg.init.stab_low, plain.stab_low, kind == "random_stabilising");
-  check_if("stab_high", cfg.init.stab_high, plain.stab_high, kind == "random_stabilising");
+  for (const InitVector& iv : kInitVectors)
+    check_if(iv.key, cfg.init.*iv.field, plain.*iv.field, init_kind_reads(cfg.init.kind, iv.key));
   if (method_row.validate) method_row.validate(cfg, layout);
   if (method_row.uses_updater()) {
     if (updater_row.validate) updater_row.validate(cfg);

@@ -18,7 +18,7 @@
 #include "methods/method.hpp"
 #include "plant/plant.hpp"
 #include "policy/linear_policy.hpp"
-#include "registry/config.hpp"
+#include "registry/run_config.hpp"
 #include "updaters/updater.hpp"
 
 namespace pgbench {
@@ -122,6 +122,15 @@ std::unique_ptr<Method> make_method(const Config& cfg, const ParamLayout& layout
 std::unique_ptr<Estimator> make_estimator(const Config& cfg, const ParamLayout& layout);
 // Training episodes of one update of the configured method.
 int episodes_per_update(const Config& cfg, const ParamLayout& layout);
+
+// The initial controllers' vectors (/init/<key>), and whether an init.kind reads one (the others
+// decide nothing in that run).
+struct InitVector {
+  const char* key;
+  std::vector<double> InitConfig::*field;
+};
+std::span<const InitVector> init_vectors();
+bool init_kind_reads(const std::string& kind, const std::string& key);
 
 // Fills fields whose default depends on the components (updater.lr from the estimator's row).
 void resolve(Config& cfg);

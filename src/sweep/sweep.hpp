@@ -15,7 +15,7 @@
 #include "experiment/train.hpp"
 #include "io/context.hpp"
 #include "io/jobfile.hpp"
-#include "registry/config.hpp"
+#include "registry/run_config.hpp"
 #include "runner/observer.hpp"
 
 namespace pgbench {

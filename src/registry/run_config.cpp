@@ -1,4 +1,4 @@
-#include "registry/config.hpp"
+#include "registry/run_config.hpp"
 
 #include <array>
 
@@ -49,8 +49,8 @@ Section& Config::find_section(const std::string& name) {
 void Config::sync_plant() {
   if (plant.params_of == plant.name && !plant.params.empty()) return;
   const PlantEntry& row = find_plant(plant.name);  // ConfigError for an unknown name
-  // a newly chosen plant brings its own initial controllers (the first sync keeps the defaults)
-  if (!plant.params_of.empty()) init = row.init();
+  // a newly chosen plant brings its own initial controllers (the default config: the default plant's)
+  init = row.init();
   plant.params = row.defaults();
   plant.params_of = plant.name;
 }
