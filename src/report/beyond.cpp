@@ -10,6 +10,7 @@
 #include "core/input.hpp"
 #include "io/output.hpp"
 #include "registry/registry.hpp"
+#include "report/beyond_rows.hpp"
 #include "report/optimality.hpp"
 #include "stats/aggregate.hpp"
 #include "stats/stats.hpp"
@@ -22,77 +23,7 @@ using namespace report;
 constexpr int kResamples = 2000;
 constexpr std::uint64_t kSeed = 20211206;  // the bootstrap streams (rliable's paper date)
 
-// An experiment of the sweep with what the page groups it by.
-struct Row {
-  const Experiment* x = nullptr;
-  std::string method;  // the experiment's name without its task (or tuned value): "vpg-rprop", "pgpe", ...
-  double noise = 0.0;  // plant.noise_level: the task
-  Json config;
-  std::vector<double> finals, bests;  // per repeat: last and best test cost
-  std::optional<Gaps> gaps;           // per repeat: the distance from the best linear controller
-};
-
-// id: the experiment's name up to `suffix` (the task or the tuned value)
-Row make_row(const Experiment& x, bool tuning) {
-  Row r;
-  r.x = &x;
-  r.config = echo_json(x.file.config);  // what ran, whatever the file's version
-  const std::string& n = x.name;
-  if (tuning)
-    r.method = n.substr(0, n.rfind('-'));
-  else
-    r.method = n.size() > 6 && n.ends_with("-noisy") ? n.substr(0, n.size() - 6) : n;
-  r.noise = r.config.at("plant").value("noise_level", 0.0);
-  for (const auto& run : x.file.doc.at("runs")) {
-    const auto costs = run.at("curve").at("cost").get<std::vector<double>>();
-    r.finals.push_back(costs.back());
-    r.bests.push_back(*std::max_element(costs.begin(), costs.end()));
-  }
-  return r;
-}
-
-std::string task_name(double noise) {
-  return noise > 0.0 ? "noisy plant (noise level " + format_double(noise) + ")" : "noise-free plant";
-}
-
-std::string f2(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f", x);
-  return b;
-}
-std::string f3(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, std::abs(x) < 1e4 ? "%.3f" : "%.3g", x);
-  return b;
-}
 std::string ci_text(const Interval& i, std::string (*fmt)(double)) { return "[" + fmt(i.lo) + ", " + fmt(i.hi) + "]"; }
-// a test cost: one decimal; three below 10; 3 significant digits once it is too large for one
-// decimal to be read (a controller whose gains have run off on an unbounded plant)
-std::string cost_text(double x) {
-  char b[32];
-  if (std::abs(x) < 10.0)  // a small cost (the double integrator's J* = 2.95): three decimals
-    std::snprintf(b, sizeof b, "%.3f", x);
-  else if (std::abs(x) < 1e6)
-    return f1(x);
-  else
-    std::snprintf(b, sizeof b, "%.3g", x);
-  return b;
-}
-std::string significant(double x, int digits) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.*g", digits, x);
-  return b;
-}
-
-// The settings that differ between configs of one method (the tuned key), as JSON pointers in
-// their sorted order.
-std::vector<std::string> differing_keys(const std::vector<const Row*>& rows) {
-  std::vector<const Json*> docs;
-  for (const Row* r : rows) docs.push_back(&r->config);
-  auto keys = differing_leaves(docs, "/");
-  std::sort(keys.begin(), keys.end());
-  return keys;
-}
 
 class Beyond {
  public:

@@ -1,6 +1,7 @@
 #pragma once
 // A sweep's experiments as the report reads them back from its result files, and the number
 // formats of the report's tables.
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <optional>
@@ -37,6 +38,34 @@ inline std::string f1(double x) {
   std::snprintf(b, sizeof b, "%.1f", x);
   return b;
 }
+inline std::string f2(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", x);
+  return b;
+}
+inline std::string f3(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, std::abs(x) < 1e4 ? "%.3f" : "%.3g", x);
+  return b;
+}
+// a test cost: one decimal; three below 10; 3 significant digits once it is too large for one
+// decimal to be read (a controller whose gains have run off on an unbounded plant)
+inline std::string cost_text(double x) {
+  char b[32];
+  if (std::abs(x) < 10.0)  // a small cost (the double integrator's J* = 2.95): three decimals
+    std::snprintf(b, sizeof b, "%.3f", x);
+  else if (std::abs(x) < 1e6)
+    return f1(x);
+  else
+    std::snprintf(b, sizeof b, "%.3g", x);
+  return b;
+}
+inline std::string significant(double x, int digits) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.*g", digits, x);
+  return b;
+}
+
 inline std::string episodes_text(const std::optional<int>& e) {
   if (!e) return "-";
   std::string s = std::to_string(*e);

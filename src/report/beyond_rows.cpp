@@ -1,0 +1,39 @@
+#include "report/beyond_rows.hpp"
+
+#include <algorithm>
+
+#include "config/load.hpp"
+
+namespace pgbench::report {
+
+Row make_row(const Experiment& x, bool tuning) {
+  Row r;
+  r.x = &x;
+  r.config = echo_json(x.file.config);  // what ran, whatever the file's version
+  const std::string& n = x.name;
+  if (tuning)
+    r.method = n.substr(0, n.rfind('-'));
+  else
+    r.method = n.size() > 6 && n.ends_with("-noisy") ? n.substr(0, n.size() - 6) : n;
+  r.noise = r.config.at("plant").value("noise_level", 0.0);
+  for (const auto& run : x.file.doc.at("runs")) {
+    const auto costs = run.at("curve").at("cost").get<std::vector<double>>();
+    r.finals.push_back(costs.back());
+    r.bests.push_back(*std::max_element(costs.begin(), costs.end()));
+  }
+  return r;
+}
+
+std::string task_name(double noise) {
+  return noise > 0.0 ? "noisy plant (noise level " + format_double(noise) + ")" : "noise-free plant";
+}
+
+std::vector<std::string> differing_keys(const std::vector<const Row*>& rows) {
+  std::vector<const Json*> docs;
+  for (const Row* r : rows) docs.push_back(&r->config);
+  auto keys = differing_leaves(docs, "/");
+  std::sort(keys.begin(), keys.end());
+  return keys;
+}
+
+}  // namespace pgbench::report
