@@ -25,7 +25,8 @@ PGBENCH_FUZZ_READER({
     const auto plant = pgbench::make_plant(job_config());
     const pgbench::Json none;
     const std::string source = "fuzz";
-    pgbench::check_run(rec->run, job_config(), pgbench::param_layout(job_config(), *plant),
-                       pgbench::JsonIn(none, source, "/run"));
+    const pgbench::ParamLayout layout = pgbench::param_layout(job_config(), *plant);
+    static const bool affine = pgbench::method_has_offset(job_config(), layout);
+    pgbench::check_run(rec->run, job_config(), layout, affine, pgbench::JsonIn(none, source, "/run"));
   }
 })

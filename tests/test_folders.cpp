@@ -176,3 +176,29 @@ TEST_CASE("folders: the manifest reader refuses paths outside the folder and bad
   CHECK_FALSE(is_job_file_text("{\"mine\": 1}"));
   fs::remove_all(d);
 }
+
+TEST_CASE("folders: remove_ours removes only unchanged listed files, names the changed, and saves the manifest once",
+          "[folders]") {
+  const fs::path d = fresh_temp_dir("pgbench-folders-remove");
+  {
+    FolderFiles f(d);
+    f.write({{"a.json", "{\"a\": 1}\n"}, {"b.json", "{\"b\": 1}\n"}, {"sub/c.csv", "c\n1\n"}, {"gone.md", "x\n"}},
+            "test");
+  }
+  write(d / "b.json", "{\"b\": 2, \"edited\": true}\n");  // the user changed it
+  fs::remove(d / "gone.md");                              // the user removed it
+  write(d / "mine.txt", "the user's\n");                  // never listed
+  FolderFiles f(d);
+  std::vector<std::string> changed;
+  CHECK(f.remove_ours(f.listed(), &changed) == 2);
+  CHECK(changed == std::vector<std::string>{"b.json"});
+  CHECK_FALSE(fs::exists(d / "a.json"));
+  CHECK_FALSE(fs::exists(d / "sub/c.csv"));
+  CHECK(read_text(d / "b.json") == "{\"b\": 2, \"edited\": true}\n");
+  CHECK(read_text(d / "mine.txt") == "the user's\n");
+  // the manifest on disk forgets what was removed or gone, and keeps the changed file listed (still not ours)
+  const FolderFiles again(d);
+  CHECK(again.listed() == std::vector<std::string>{"b.json"});
+  CHECK_FALSE(again.ours("b.json"));
+  fs::remove_all(d);
+}

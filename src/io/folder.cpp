@@ -161,12 +161,28 @@ void FolderFiles::record(const std::vector<std::string>& rels) {
   save();
 }
 
-bool FolderFiles::remove_if_ours(const std::string& rel) {
-  if (!ours(rel)) return false;
+std::size_t FolderFiles::remove_ours(const std::vector<std::string>& rels, std::vector<std::string>* changed) {
+  std::size_t removed = 0;
+  bool forgot = false;
   std::error_code ec;
-  const bool removed = fs::remove(dir_ / rel, ec);
-  files_.erase(rel);
-  save();
+  for (const auto& rel : rels) {
+    if (!ours(rel)) {
+      if (!files_.count(rel)) continue;
+      if (!fs::exists(dir_ / rel, ec)) {  // listed, and gone: forgotten
+        files_.erase(rel);
+        forgot = true;
+      } else if (changed) {
+        changed->push_back(rel);
+      }
+      continue;
+    }
+    if (fs::remove(dir_ / rel, ec)) ++removed;
+    files_.erase(rel);
+    forgot = true;
+  }
+  // one save for all: a run stopped before it leaves listed files that are gone, which ours()
+  // tells apart (no content to match) and the next call forgets
+  if (forgot) save();
   return removed;
 }
 

@@ -55,8 +55,10 @@ class FolderFiles {
   // Lists files that were just written by another route (the report's figures, which gnuplot
   // writes) with the hash of their content now.
   void record(const std::vector<std::string>& rels);
-  // Removes `rel` when it is pgbench's and forgets it; returns whether it was removed.
-  bool remove_if_ours(const std::string& rel);
+  // Removes each of `rels` that is pgbench's and forgets it, saving the manifest once; returns
+  // how many were removed. Each listed one that exists but changed since pgbench wrote it is
+  // left, and named in `changed` (when given); a listed one that is gone is forgotten.
+  std::size_t remove_ours(const std::vector<std::string>& rels, std::vector<std::string>* changed = nullptr);
   // The listed files whose path starts with `prefix`.
   std::vector<std::string> listed(const std::string& prefix = "") const;
 

@@ -161,7 +161,8 @@ std::optional<JobRecord> read_job_for(const std::filesystem::path& path, const C
     const Json dummy;
     const std::string source = path.string();
     const auto plant = make_plant(cfg);
-    check_run(rec->run, cfg, param_layout(cfg, *plant), JsonIn(dummy, source, "/run"));
+    const ParamLayout layout = param_layout(cfg, *plant);
+    check_run(rec->run, cfg, layout, method_has_offset(cfg, layout), JsonIn(dummy, source, "/run"));
   } catch (const ConfigError& e) {
     std::string what = e.what();
     if (what.rfind(path.string() + ": ", 0) == 0) what = what.substr(path.string().size() + 2);  // named already

@@ -106,7 +106,13 @@ Config config_from_echo(const JsonIn& at, Use use, Echo kind) {
   return cfg;
 }
 
-void check_run(const RunResult& r, const Config& cfg, const ParamLayout& layout, const JsonIn& at) {
+bool method_has_offset(const Config& cfg, const ParamLayout& layout) {
+  auto method = make_method(cfg, layout);
+  method->reset(Vec::Zero(layout.size_i()), 0);
+  return method->offset().size() > 0;
+}
+
+void check_run(const RunResult& r, const Config& cfg, const ParamLayout& layout, bool affine, const JsonIn& at) {
   const auto& p = cfg.protocol;
   const auto fail_at = [&](const std::string& field, const std::string& what) {
     throw ConfigError(at.where() + "/" + field + ": " + what);
@@ -125,9 +131,6 @@ void check_run(const RunResult& r, const Config& cfg, const ParamLayout& layout,
   sized(r.initial_params, layout.size(), "initial");
   sized(r.final_params, layout.size(), "final");
   // the offset: exactly when the method's controller is affine
-  auto method = make_method(cfg, layout);
-  method->reset(r.initial_params.array().isFinite().all() ? r.initial_params : Vec::Zero(layout.size_i()), 0);
-  const bool affine = method->offset().size() > 0;
   if (affine && static_cast<std::size_t>(r.final_offset.size()) != layout.action_dim)
     fail_at("final_offset", std::to_string(r.final_offset.size()) + " values, while " + method_label(cfg) + " on " +
                                 cfg.plant.name + " has " + std::to_string(layout.action_dim) + " (one per action)");
@@ -181,6 +184,7 @@ ResultFile parse_result(Json doc, const std::string& source) {
   f.layout = param_layout(f.config, *plant);
   const auto& p = f.config.protocol;
   const std::vector<int> points = evaluation_points(p);
+  const bool affine = method_has_offset(f.config, f.layout);
 
   const JsonIn runs = root.at("runs");
   runs.array(static_cast<std::size_t>(p.repeats));
@@ -210,7 +214,7 @@ ResultFile parse_result(Json doc, const std::string& source) {
     r.eval_costs = c.at("cost").numbers_or_null(points.size());
     if (const auto v = x.find("final_exact_cost")) rr.final_exact_cost = v->number_or_null();
     if (const auto v = x.find("optimality_gap")) rr.optimality_gap = v->number_or_null();
-    check_run(r, f.config, f.layout, x);
+    check_run(r, f.config, f.layout, affine, x);
     f.runs.push_back(std::move(rr));
   }
 

@@ -60,9 +60,13 @@ enum class Echo { kExact, kWithForeign };
 // present, each equal to what it resolves to. `at` names the echo.
 Config config_from_echo(const JsonIn& at, Use use = Use::kLearning, Echo kind = Echo::kExact);
 
+// Whether the configured method's controller is affine (has an offset u_0, as ARS V2's).
+bool method_has_offset(const Config& cfg, const ParamLayout& layout);
+
 // A run against the config it ran: its repeat in [0, repeats), its seed the repeat's, the
-// parameters the layout's size, an offset exactly when the method has one (action_dim values),
-// the evaluation points the protocol's, and a consistent status. `at` names the run.
-void check_run(const RunResult& r, const Config& cfg, const ParamLayout& layout, const JsonIn& at);
+// parameters the layout's size, an offset exactly when the method has one (`affine`,
+// method_has_offset: action_dim values), the evaluation points the protocol's, and a consistent
+// status. `at` names the run.
+void check_run(const RunResult& r, const Config& cfg, const ParamLayout& layout, bool affine, const JsonIn& at);
 
 }  // namespace pgbench

@@ -65,48 +65,10 @@ bool Pgpe::tell(std::span<const double> returns) {
   return mu_.allFinite() && sigma_.allFinite();
 }
 
-namespace {
-
-class PgpeMethod final : public Method {
- public:
-  PgpeMethod(const PgpeConfig& c, int episodes, const ParamLayout& layout)
-      : core_(c, static_cast<std::size_t>(episodes / 2)),
-        crn_(c.common_random_numbers),
-        layout_(layout),
-        episodes_(episodes) {}
-  void reset(const Vec& theta0, std::uint64_t) override {
-    core_.reset(layout_.gains_of(theta0));
-    params_ = theta0;
-  }
-  int episodes() const override { return episodes_; }
-  bool needs_trajectories() const override { return false; }
-  std::vector<EpisodeSpec> ask(const EpisodeSource& source) override {
-    Rng rng(source.estimator_seed());
-    core_.sample(rng);
-    std::vector<EpisodeSpec> specs;
-    for (std::size_t k = 0; k < static_cast<std::size_t>(episodes_); ++k)
-      specs.push_back(probe_spec(core_.candidate(k), source, crn_ ? k / 2 : k));
-    return specs;
-  }
-  bool tell(std::span<const EpisodeSpec>, std::span<const Trajectory> batch) override {
-    const bool finite = core_.tell(returns_of(batch));
-    params_ = core_.mean();
-    return finite;
-  }
-  const Vec& current() const override { return params_; }
-
- private:
-  Pgpe core_;
-  bool crn_;
-  ParamLayout layout_;
-  int episodes_;
-  Vec params_;
-};
-
-}  // namespace
-
 std::unique_ptr<Method> make_pgpe_method(const CoreConfig& core, const PgpeConfig& c, const ParamLayout& layout) {
-  return std::make_unique<PgpeMethod>(c, core.protocol.episodes_per_update, layout);
+  const int episodes = core.protocol.episodes_per_update;
+  return std::make_unique<PopulationMethod<Pgpe>>(Pgpe(c, static_cast<std::size_t>(episodes / 2)), episodes,
+                                                  c.common_random_numbers ? 2 : 1, layout);
 }
 
 void validate_pgpe(const CoreConfig& core, const PgpeConfig& c) {

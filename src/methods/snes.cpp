@@ -99,40 +99,11 @@ SnesConfig with_population(SnesConfig c, int lambda) {
   return c;
 }
 
-class SnesMethod final : public Method {
- public:
-  SnesMethod(const SnesConfig& c, int lambda, const ParamLayout& layout)
-      : core_(with_population(c, lambda), layout.gains()), layout_(layout) {}
-  void reset(const Vec& theta0, std::uint64_t) override {
-    core_.reset(layout_.gains_of(theta0));
-    params_ = theta0;
-  }
-  int episodes() const override { return static_cast<int>(core_.population()); }
-  bool needs_trajectories() const override { return false; }
-  std::vector<EpisodeSpec> ask(const EpisodeSource& source) override {
-    Rng rng(source.estimator_seed());
-    core_.sample(rng);
-    std::vector<EpisodeSpec> specs;
-    for (std::size_t k = 0; k < core_.population(); ++k) specs.push_back(probe_spec(core_.candidate(k), source, k));
-    return specs;
-  }
-  bool tell(std::span<const EpisodeSpec>, std::span<const Trajectory> batch) override {
-    const bool finite = core_.tell(returns_of(batch));
-    params_ = core_.mean();
-    return finite;
-  }
-  const Vec& current() const override { return params_; }
-
- private:
-  Snes core_;
-  ParamLayout layout_;
-  Vec params_;
-};
-
 }  // namespace
 
 std::unique_ptr<Method> make_snes_method(const CoreConfig& core, const SnesConfig& c, const ParamLayout& layout) {
-  return std::make_unique<SnesMethod>(c, snes_population(core, c, layout.gains()), layout);
+  const int lambda = snes_population(core, c, layout.gains());
+  return std::make_unique<PopulationMethod<Snes>>(Snes(with_population(c, lambda), layout.gains()), lambda, 1, layout);
 }
 
 void validate_snes(const CoreConfig& core, const SnesConfig& c, const ParamLayout& layout) {

@@ -107,12 +107,10 @@ std::size_t remove_sweep_files(const fs::path& dir, const SweepManifest& old, co
   std::size_t removed = 0;
   std::error_code ec;
   FolderFiles folder(dir);
-  for (const auto& rel : folder.listed()) {
-    if (folder.remove_if_ours(rel))
-      ++removed;
-    else if (fs::exists(dir / rel, ec) && left)
-      left->push_back(rel + " (changed since pgbench wrote it)");
-  }
+  std::vector<std::string> changed;
+  removed += folder.remove_ours(folder.listed(), &changed);
+  if (left)
+    for (const auto& rel : changed) left->push_back(rel + " (changed since pgbench wrote it)");
   for (const auto& e : old.experiments) {
     if (keep.count(e.name)) continue;
     const fs::path jobs = dir / "jobs" / e.name;
