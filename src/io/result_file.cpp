@@ -47,9 +47,9 @@ std::optional<double> opt_number(const std::optional<JsonIn>& v) {
 
 namespace {
 // An echo of an earlier version held the default plant's initial-controller vectors whatever
-// the plant (they were InitConfig's own defaults then). On another plant, a vector that the
-// run's init.kind does not read and that equals the default plant's decided nothing: it is
-// read as the plant's own default, and its leaf (returned) is not part of what ran.
+// the plant (they were InitConfig's own defaults then). On another plant that has no default of
+// its own for a vector, one that the run's init.kind does not read and that equals the default
+// plant's decided nothing: it is read as absent, and its leaf (returned) is not part of what ran.
 std::set<std::string> forgive_legacy_init(Config& cfg) {
   std::set<std::string> out;
   const Config defaults;
@@ -57,8 +57,9 @@ std::set<std::string> forgive_legacy_init(Config& cfg) {
   const InitConfig own = find_plant(cfg.plant.name).init();
   for (const InitVector& iv : init_vectors()) {
     std::vector<double>& v = cfg.init.*iv.field;
-    if (!init_kind_reads(cfg.init.kind, iv.key) && !v.empty() && v == defaults.init.*iv.field && v != own.*iv.field) {
-      v = own.*iv.field;
+    if (!init_kind_reads(cfg.init.kind, iv.key) && !v.empty() && v == defaults.init.*iv.field &&
+        (own.*iv.field).empty()) {
+      v.clear();
       out.insert(std::string("/init/") + iv.key);
     }
   }

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <numeric>
 #include <string>
+#include <utility>
 
 #include "core/error.hpp"
 #include "methods/direct_search.hpp"
@@ -102,8 +103,9 @@ SnesConfig with_population(SnesConfig c, int lambda) {
 }  // namespace
 
 std::unique_ptr<Method> make_snes_method(const CoreConfig& core, const SnesConfig& c, const ParamLayout& layout) {
-  const int lambda = snes_population(core, c, layout.gains());
-  return std::make_unique<PopulationMethod<Snes>>(Snes(with_population(c, lambda), layout.gains()), lambda, 1, layout);
+  Snes rule(with_population(c, snes_population(core, c, layout.gains())), layout.gains());
+  const auto episodes = static_cast<int>(rule.population());  // the rule's own count of candidates
+  return std::make_unique<PopulationMethod<Snes>>(std::move(rule), episodes, 1, layout);
 }
 
 void validate_snes(const CoreConfig& core, const SnesConfig& c, const ParamLayout& layout) {
