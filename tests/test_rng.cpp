@@ -423,3 +423,27 @@ TEST_CASE("rng: normal_lanes on engines in structure-of-arrays form draws what n
     CHECK(differ == 0);
   }
 }
+
+TEST_CASE("rng: normal_lanes by rows draws each lane's normals row after row", "[rng]") {
+  const std::size_t n = 70, rows = 3, stride = 75;  // a stride beyond the lanes drawn
+  pgbench::RngLanes lanes(n);
+  std::vector<Rng> alone;
+  for (std::size_t i = 0; i < n; ++i) {
+    alone.emplace_back(4000 + i);
+    lanes.set(i, Rng(4000 + i));
+  }
+  std::vector<double> out(rows * stride, -7.0);
+  int differ = 0;
+  for (int round = 0; round < 100; ++round) {
+    pgbench::normal_lanes(lanes, n, rows, stride, out.data());
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t r = 0; r < rows; ++r)
+        differ += std::bit_cast<std::uint64_t>(alone[i].normal()) == std::bit_cast<std::uint64_t>(out[r * stride + i])
+                      ? 0
+                      : 1;
+  }
+  for (std::size_t r = 0; r < rows; ++r)
+    for (std::size_t i = n; i < stride; ++i)
+      differ += out[r * stride + i] == -7.0 ? 0 : 1;  // past the lanes: untouched
+  CHECK(differ == 0);
+}

@@ -117,6 +117,10 @@ void normal_lanes(RngLanes& rngs, std::size_t n, double* out) {
   }
 }
 
+void normal_lanes(RngLanes& rngs, std::size_t n, std::size_t rows, std::size_t stride, double* out) {
+  for (std::size_t r = 0; r < rows; ++r) normal_lanes(rngs, n, out + r * stride);
+}
+
 std::uint64_t Rng::below(std::uint64_t n) {
   if (n == 0) return 0;
   __extension__ typedef unsigned __int128 u128;

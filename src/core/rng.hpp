@@ -115,5 +115,9 @@ class RngLanes {
 // out[i] = the next normal of engine i of `rngs`, i < n: the same draws and engine states as
 // Rng::normal, stepped in place.
 void normal_lanes(RngLanes& rngs, std::size_t n, double* out);
+// `rows` normals per lane, row by row: out[r * stride + i] is the r-th normal that engine i draws
+// (i < n), as `rows` calls of the above (a plant's noise component by component, an action's
+// exploration action by action).
+void normal_lanes(RngLanes& rngs, std::size_t n, std::size_t rows, std::size_t stride, double* out);
 
 }  // namespace pgbench

@@ -52,13 +52,12 @@ namespace {
 // plant's decided nothing: it is read as absent, and its leaf (returned) is not part of what ran.
 std::set<std::string> forgive_legacy_init(Config& cfg) {
   std::set<std::string> out;
-  const Config defaults;
-  if (cfg.plant.name == defaults.plant.name) return out;
-  const InitConfig own = find_plant(cfg.plant.name).init();
+  const std::string default_plant = PlantChoice{}.name;
+  if (cfg.plant.name == default_plant) return out;
+  const InitConfig old = find_plant(default_plant).init(), own = find_plant(cfg.plant.name).init();
   for (const InitVector& iv : init_vectors()) {
     std::vector<double>& v = cfg.init.*iv.field;
-    if (!init_kind_reads(cfg.init.kind, iv.key) && !v.empty() && v == defaults.init.*iv.field &&
-        (own.*iv.field).empty()) {
+    if (!init_kind_reads(cfg.init.kind, iv.key) && !v.empty() && v == old.*iv.field && (own.*iv.field).empty()) {
       v.clear();
       out.insert(std::string("/init/") + iv.key);
     }

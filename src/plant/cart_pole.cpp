@@ -154,7 +154,7 @@ std::size_t CartPole::step_lanes(BatchState& s, std::size_t n, const double* u, 
     const auto& f = p_.noise_std_factors;
     thread_local std::vector<double> xi;
     xi.resize(4 * n);
-    for (std::size_t k = 0; k < 4; ++k) normal_lanes(*noise, n, xi.data() + k * n);
+    normal_lanes(*noise, n, 4, n, xi.data());
     for (std::size_t k = 0; k < 4; ++k) {
       double* v = s.comp(k);
       const double* d = xi.data() + k * n;

@@ -374,10 +374,8 @@ std::size_t cart_pole_step_linear(const CartPoleConfig& p, const LinearBlock& b,
     // each lane's engine draws the angle's, the angular velocity's, the position's and the
     // velocity's normal, in that order (as CartPole::step_lanes)
     xi.resize(4 * s);
-    for (std::size_t k = 0; k < 4; ++k) {
-      normal_lanes(*b.noise, b.n, xi.data() + k * s);
-      c.scale[k] = p.noise_level * p.noise_std_factors[k];
-    }
+    normal_lanes(*b.noise, b.n, 4, s, xi.data());
+    for (std::size_t k = 0; k < 4; ++k) c.scale[k] = p.noise_level * p.noise_std_factors[k];
   }
   const LoopArrays a{s,
                      b.x,

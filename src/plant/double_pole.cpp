@@ -70,7 +70,7 @@ std::size_t DoublePole::step_lanes(BatchState& s, std::size_t n, const double* u
   thread_local std::vector<double> xi;
   if (noisy()) {
     xi.resize(6 * n);
-    for (std::size_t k = 0; k < 6; ++k) normal_lanes(*noise, n, xi.data() + k * n);
+    normal_lanes(*noise, n, 6, n, xi.data());
   }
   std::size_t ends = 0;
   double x[6], next[6];

@@ -102,7 +102,7 @@ std::size_t Lqr::step_lanes(BatchState& s, std::size_t n, const double* u, RngLa
   thread_local std::vector<double> xi;
   if (draw) {
     xi.resize(static_cast<std::size_t>(nx) * n);
-    for (std::size_t k = 0; k < static_cast<std::size_t>(nx); ++k) normal_lanes(*noise, n, xi.data() + k * n);
+    normal_lanes(*noise, n, static_cast<std::size_t>(nx), n, xi.data());
   }
   std::size_t ends = 0;
   for (std::size_t i = 0; i < n; ++i) {

@@ -181,7 +181,7 @@ void run_block(const Plant& plant, bool fused, std::span<const EpisodeSpec> spec
   for (; t < steps && running > 0; ++t) {
     // every lane draws its exploration (a lane with sigma = 0 uses its stream for nothing else),
     // action by action
-    for (std::size_t a = 0; a < m && !b.sigma.empty(); ++a) normal_lanes(b.explore, running, b.eps.data() + a * s);
+    if (!b.sigma.empty()) normal_lanes(b.explore, running, m, s, b.eps.data());
     std::size_t ends = fused ? b.step_fused(plant, running, t, steps) : b.step_plain(plant, running, t, steps);
     if (record) {
       const auto ti = static_cast<std::size_t>(t);
