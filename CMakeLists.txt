@@ -173,7 +173,7 @@ endif()
 # libFuzzer targets for the config loader and the file readers (clang only): cmake --preset
 # fuzz; see docs/cli.md.
 if(PGBENCH_FUZZ)
-  foreach(target fuzz_preset fuzz_set fuzz_result fuzz_job fuzz_index fuzz_optimum fuzz_paper)
+  foreach(target fuzz_preset fuzz_set fuzz_result fuzz_job fuzz_index fuzz_optimum fuzz_paper fuzz_picks)
     add_executable(${target} fuzz/${target}.cpp)
     target_compile_options(${target} PRIVATE ${PGBENCH_WARNINGS} -fsanitize=fuzzer)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs the libFuzzer targets for SECONDS each (default 30): the config loader and the --set
 # parser, seeded with the presets and fuzz/corpus, and the readers of the files pgbench reads
-# back (results, job files, sweep indexes, optimum results, the paper's numbers), seeded with the
+# back (results, job files, sweep indexes, optimum results, the paper's numbers, tune's picks), seeded with the
 # golden files, docs/paper-numbers.json and the files a short run of PGBENCH (default
 # build/ci/pgbench) writes. The learned corpus is kept in build/fuzz/corpus-*. Exit non-zero when
 # a target finds a crash, a leak or a sanitizer report. Build first:
@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-30}
 pgbench=${2:-build/ci/pgbench}
 dir=build/fuzz
-readers=(fuzz_result fuzz_job fuzz_index fuzz_optimum fuzz_paper)
+readers=(fuzz_result fuzz_job fuzz_index fuzz_optimum fuzz_paper fuzz_picks)
 for target in fuzz_preset fuzz_set "${readers[@]}"; do
   [[ -x $dir/$target ]] || { echo "fuzz.sh: $dir/$target is not built (cmake --preset fuzz && cmake --build --preset fuzz)" >&2; exit 2; }
 done
@@ -44,7 +44,7 @@ run fuzz_set "$dir/corpus-set" fuzz/corpus/set
 # optimum of the LQR and of the cart-pole) and the golden results
 seeds=$dir/seeds-files
 rm -rf "$seeds"
-mkdir -p "$seeds"/{result,job,index,optimum,paper}
+mkdir -p "$seeds"/{result,job,index,optimum,paper,picks}
 if [[ -x $pgbench ]]; then
   # the job files: presets/quick.json with 2 repeats of 100 episodes (fuzz/fuzz_job.cpp's config)
   "$pgbench" -q sweep --preset presets/quick.json --seeds 2 --episodes 100 -o "$seeds/sweep" --threads 2
@@ -60,7 +60,8 @@ fi
 cp tests/golden/ci-sweep/index.json "$seeds/index/golden.json"
 for f in tests/golden/ci-sweep/*.json; do [[ $(basename "$f") == index.json ]] || cp "$f" "$seeds/result/"; done
 cp docs/paper-numbers.json "$seeds/paper/"
-for kind in result job index optimum paper; do
+cp fuzz/corpus/picks/*.json "$seeds/picks/"
+for kind in result job index optimum paper picks; do
   mkdir -p "$dir/corpus-$kind"
   run "fuzz_$kind" "$dir/corpus-$kind" "$seeds/$kind"
 done

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Regenerates docs/plants/*.md and docs/figures/plants/: for each plant beyond the cart-pole (the
 # Dean et al. LQR, the double integrator, the double pole on a cart), the tuning sweep of every
-# method (presets/<plant>/tuning-*.json, 10 repeats under seed 1000), every method at its pick
-# (presets/<plant>/sweep-*.json, 20 repeats under seed 1), the best linear controller
+# method by `pgbench tune` (presets/<plant>/tune-*.json: two keys, 9 configurations each, grids
+# extended at an edge; 10 repeats under seed 1000), every method at its pick (scripts/apply-picks.py
+# writes the picks into presets/<plant>/sweep-*.json; 20 repeats under seed 1), the best linear
+# controller
 # (`pgbench optimum`: exact for the LQR, a CMA-ES search of each repeat's test set for the double
 # pole), and the page with each method's optimality gap. The picks live in the sweep files; a
 # page marks a reported setting that is not its tuning's pick. Rerunning resumes from
@@ -21,7 +23,8 @@ page() {  # name preset-dir title levels...
   shift 3
   local levels=()
   for l in "$@"; do levels+=(--level "$l"); done
-  $pg sweep "presets/$dir/tuning-$name.json" -o "$out/tuning-$name" --force
+  $pg tune "presets/$dir/tune-$name.json" -o "$out/tuning-$name" --force
+  python3 scripts/apply-picks.py "$out/tuning-$name/picks.json" "presets/$dir/sweep-$name.json"
   $pg sweep "presets/$dir/sweep-$name.json" -o "$out/$name" --force
   local optimum=()
   if [[ -f "$out/optimum-$name.json" ]]; then optimum=(--optimum "$out/optimum-$name.json"); fi

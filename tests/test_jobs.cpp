@@ -232,6 +232,15 @@ TEST_CASE("jobs: the sweep manifest reads back to the same experiments and hash"
   other[0].config.protocol.seed = 7;
   CHECK(sweep_definition_hash(other) != m.hash);
   CHECK_THROWS_AS(read_sweep_manifest(d / "nowhere"), InputError);
+  // a manifest of what an earlier version ran reads as a record (merge, --force): eNAC on the
+  // Dean LQR with 10 episodes per update, refused for a new run since it is a square regression
+  auto old = expand_sweep("", std::string(PGBENCH_PRESETS_DIR) + "/lqr/dean.json", {}, {}, {});
+  REQUIRE(old.size() == 1);
+  old[0].config.estimator.method = "enac";
+  old[0].config.protocol.episodes_per_update = 10;
+  CHECK_THROWS_AS(validate(old[0].config), ConfigError);
+  write_sweep_manifest(d, {sweep_definition_hash(old), "dean.json", old});
+  CHECK(read_sweep_manifest(d).experiments.at(0).config.protocol.episodes_per_update == 10);
   fs::remove_all(d);
 }
 

@@ -42,6 +42,10 @@ constexpr std::array kCommands{
             "pgbench sweep presets/paper/sweep.json --shard 0/4 -o results/paper"},
     Command{"merge", "merge the job files of a sharded sweep into its results", setup_merge,
             "pgbench merge results/paper"},
+    Command{"tune",
+            "tune every method on the same number of configurations, extending a grid whose best value is at "
+            "its edge",
+            setup_tune, "pgbench tune presets/lqr/tune-double-integrator.json -o results/tune-di"},
     Command{"report", "turn a sweep's result files into Markdown with tables, figures and checked findings",
             setup_report,
             "pgbench report my-sweep                  # my-sweep/report.md, figures in my-sweep/figures\n"

@@ -95,6 +95,7 @@ void setup_train(CLI::App& sub);
 void setup_estimate(CLI::App& sub);
 void setup_sweep(CLI::App& sub);
 void setup_merge(CLI::App& sub);
+void setup_tune(CLI::App& sub);
 void setup_report(CLI::App& sub);
 void setup_compare(CLI::App& sub);
 void setup_validate(CLI::App& sub);

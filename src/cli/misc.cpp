@@ -4,9 +4,11 @@
 
 #include "cli/common.hpp"
 #include "config/load.hpp"
+#include "core/error.hpp"
 #include "io/output.hpp"
 #include "registry/registry.hpp"
 #include "sweep/sweep.hpp"
+#include "sweep/tune.hpp"
 
 namespace pgbench::cli {
 
@@ -17,6 +19,15 @@ void setup_validate(CLI::App& sub) {
   sub.callback([o] {
     // a sweep file (base / set / experiments / axes) is checked by expanding every experiment
     const Json j = read_json_file(o->preset);
+    // a tune file (configurations / methods): its first round's sweep
+    if (j.is_object() && j.contains("configurations") && j.contains("methods")) {
+      if (!o->sets.empty()) throw UsageError("validate: --set does not apply to a tune file");
+      const TuneSpec spec = read_tune_spec(o->preset);
+      const auto ex = expand_tune(spec, o->preset);
+      std::cout << o->preset << ": ok (tune file: " << spec.methods.size() << " methods x " << spec.configurations
+                << " configurations, " << ex.size() << " experiments)\n";
+      return;
+    }
     if (j.is_object() && (j.contains("experiments") || j.contains("axes") || j.contains("base"))) {
       const auto ex = expand_sweep(o->preset, "", o->sets, {}, {});
       std::cout << o->preset << ": ok (sweep of " << ex.size() << " experiments)\n";

@@ -14,6 +14,7 @@
 
 #include "cli/common.hpp"
 #include "cli/progress.hpp"
+#include "cli/sweep_run.hpp"
 #include "core/error.hpp"
 #include "io/folder.hpp"
 #include "io/jobfile.hpp"
@@ -160,80 +161,45 @@ void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
   const bool whole = selected.size() == all.size() && !sub.count("--job");
 
   const std::filesystem::path dir(o.output);
+  if (whole) {
+    WholeSweepOptions w;
+    w.threads = threads;
+    w.replace_other = o.force;
+    run_whole_sweep(m, dir, ctx, w);
+    return;
+  }
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir)) throw OutputError("cannot create the output folder " + o.output);
-  // one writer per folder: the whole list writes results (exclusive); shards and single jobs
-  // write only their own job files, so several may run at once (shared)
-  const FolderLock lock(dir, whole ? FolderLock::Mode::kExclusive : FolderLock::Mode::kShared, "sweep");
+  // shards and single jobs write only their own job files, so several may run at once (shared)
+  const FolderLock lock(dir, FolderLock::Mode::kShared, "sweep");
   check_writable((dir / "index.json").string());
-  // every result file must be writable before hours of work go into it
-  if (whole)
-    for (const auto& e : m.experiments) check_writable((dir / (e.name + ".json")).string());
-  // no stale results: another sweep's files would sit beside this one's index
   if (const auto old = other_sweep_in(dir, m)) {
     const std::string held = old->sweep.empty() ? std::string("a sweep") : "the sweep " + old->sweep;
     if (!o.force)
       throw OutputError("sweep: " + o.output + " holds the results of another sweep (" + held + ", definition " +
                         (old->hash.empty() ? std::string("unreadable") : old->hash) +
                         "); choose another -o folder, or add --force to replace that sweep's files");
-    if (!whole) throw UsageError("sweep: --force replaces another sweep's results: run the whole sweep, not a shard");
-    std::vector<std::string> left;
-    spdlog::warn("sweep: --force: removed {} files of {} from {}", remove_sweep_files(dir, *old, m, &left), held,
-                 o.output);
-    if (!left.empty()) {
-      std::string list;
-      for (std::size_t i = 0; i < left.size() && i < 20; ++i) list += (i ? ", " : "") + left[i];
-      if (left.size() > 20) list += fmt::format(" and {} more", left.size() - 20);
-      spdlog::warn("sweep: --force: left {} file{} that pgbench did not write or that changed since: {}", left.size(),
-                   left.size() == 1 ? "" : "s", list);
-    }
+    throw UsageError("sweep: --force replaces another sweep's results: run the whole sweep, not a shard");
   }
-  // the results may not overwrite a file that is not pgbench's: refused now, not after the run
-  if (whole) FolderFiles(dir).check_writable(sweep_output_names(m), "sweep");
   LogObserver log;
   write_sweep_manifest(dir, m, &log);
   if (const auto n = remove_stale_temporaries(dir, std::chrono::seconds(60)))
     spdlog::info("sweep: removed {} temporary files left by a killed run", n);
-
   const auto todo = pending_jobs(m.experiments, selected, dir, &log);
   std::int64_t episodes = 0;
   for (const auto& j : todo) episodes += m.experiments[j.experiment].config.protocol.episodes;
-  if (whole && todo.size() == all.size())
-    spdlog::info("sweep: {} experiments, {} jobs on {} thread{}", m.experiments.size(), all.size(), threads,
-                 threads == 1 ? "" : "s");
-  else
-    spdlog::info("sweep: {} experiments, {} jobs; {}: {} to run, {} already done, on {} thread{}", m.experiments.size(),
-                 all.size(), what, todo.size(), selected.size() - todo.size(), threads, threads == 1 ? "" : "s");
+  spdlog::info("sweep: {} experiments, {} jobs; {}: {} to run, {} already done, on {} thread{}", m.experiments.size(),
+               all.size(), what, todo.size(), selected.size() - todo.size(), threads, threads == 1 ? "" : "s");
   Progress progress("sweep", todo.size(), episodes);
   const std::atomic<bool>* stop = install_stop_handlers();
-  const std::uint64_t steps0 = plant_steps_taken();
   const std::size_t finished = run_sweep_jobs(m.experiments, todo, dir, m.hash, ctx, threads, &progress, stop);
   progress.finish();
   if (finished < todo.size())
     throw Interrupted(fmt::format("sweep: interrupted; {} of {} jobs finished and kept in {}; the same command resumes",
                                   finished, todo.size(), (dir / "jobs").string()));
-  const double steps = static_cast<double>(plant_steps_taken() - steps0);
-  spdlog::info("sweep: {:.4g} plant steps in {:.1f} s, {:.3g} per second", steps, progress.elapsed_s(),
-               steps / std::max(progress.elapsed_s(), 1e-9));
-  if (!whole) {
-    spdlog::info("sweep: {} done; job files in {} ({:.1f} s); pgbench merge {} writes the results", what,
-                 (dir / "jobs").string(), progress.elapsed_s(), o.output);
-    return;
-  }
-  // the whole list: merge this folder's job files into the results
-  double job_seconds = 0.0;
-  const auto out = gather_sweep(m, {dir}, &job_seconds, threads, &log);
-  ctx.wall_time_s = progress.elapsed_s();
-  if (todo.size() < all.size()) {
-    // some jobs ran before, in another run: this run's time is not the sweep's, so the outputs
-    // give what `pgbench merge` gives, the sum of the jobs' wall times as on one thread
-    ctx.wall_time_s = job_seconds;
-    ctx.threads = 1;
-  }
-  write_sweep_outputs(dir, m, out, ctx);
-  spdlog::info("sweep: wrote {} result files, index.json, summary.md and summary.csv to {} ({:.1f} s)",
-               m.experiments.size(), o.output, progress.elapsed_s());
+  spdlog::info("sweep: {} done; job files in {} ({:.1f} s); pgbench merge {} writes the results", what,
+               (dir / "jobs").string(), progress.elapsed_s(), o.output);
 }
 
 }  // namespace

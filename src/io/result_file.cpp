@@ -65,30 +65,25 @@ std::set<std::string> forgive_legacy_init(Config& cfg) {
   return out;
 }
 
-// The echo of an earlier version as this version echoes what it ran: the updater `natural`, now
-// `fisher-step` (its section /updater/natural now /updater/fisher_step); a CMA-ES section from
-// before cmaes.evaluations and cmaes.uncertainty_handling, which ran one episode per candidate,
-// re-evaluated none, and whose population 0 meant protocol.episodes_per_update.
+// The echo of an earlier version as this version echoes what it ran, by the registry's rows: a
+// renamed updater (its former name and section) and every method's own upgrade.
 Json upgrade_echo(const Json& echo) {
   Json out = echo;
   if (out.contains("updater") && out["updater"].is_object()) {
     Json& u = out["updater"];
-    if (u.contains("name") && u["name"] == "natural") u["name"] = "fisher-step";
-    if (u.contains("natural") && !u.contains("fisher_step")) {
-      u["fisher_step"] = u["natural"];
-      u.erase("natural");
+    for (const UpdaterEntry& e : updater_table()) {
+      if (!e.former_name) continue;
+      if (u.contains("name") && u["name"] == e.former_name) u["name"] = e.name;
+      std::string former_section = e.former_name;
+      std::replace(former_section.begin(), former_section.end(), '-', '_');
+      if (e.section && u.contains(former_section) && !u.contains(e.section)) {
+        u[e.section] = u[former_section];
+        u.erase(former_section);
+      }
     }
   }
-  const Json::json_pointer cmaes("/estimator/cmaes"), per_update("/protocol/episodes_per_update");
-  if (out.contains(cmaes) && out[cmaes].is_object()) {
-    Json& c = out[cmaes];
-    if (!c.contains("evaluations") && !c.contains("uncertainty_handling")) {
-      c["evaluations"] = 1;
-      c["uncertainty_handling"] = false;
-      if (c.contains("population") && c["population"] == 0 && out.contains(per_update))
-        c["population"] = out[per_update];
-    }
-  }
+  for (const MethodEntry& m : method_table())
+    if (m.upgrade_echo) m.upgrade_echo(out);
   return out;
 }
 }  // namespace

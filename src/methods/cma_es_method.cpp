@@ -141,4 +141,14 @@ void validate_cma_es(const CoreConfig& core, const CmaEsMethodConfig& c, const P
     throw ConfigError("/estimator/cmaes/population: CMA-ES needs at least 2 candidates per generation, got 1");
 }
 
+void upgrade_cma_es_echo(Json& echo) {
+  const Json::json_pointer section("/estimator/cmaes"), per_update("/protocol/episodes_per_update");
+  if (!echo.contains(section) || !echo[section].is_object()) return;
+  Json& c = echo[section];
+  if (c.contains("evaluations") || c.contains("uncertainty_handling")) return;
+  c["evaluations"] = 1;
+  c["uncertainty_handling"] = false;
+  if (c.contains("population") && c["population"] == 0 && echo.contains(per_update)) c["population"] = echo[per_update];
+}
+
 }  // namespace pgbench

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "config/core_config.hpp"
+#include "core/json.hpp"
 #include "methods/method.hpp"
 #include "policy/linear_policy.hpp"
 
@@ -60,5 +61,11 @@ std::unique_ptr<Method> make_cma_es_method(const CoreConfig& core, const CmaEsMe
 double cma_es_state_bytes(const CoreConfig& core, const CmaEsMethodConfig& c, const ParamLayout& layout);
 // Checks: lambda >= 2 (ConfigError naming the field).
 void validate_cma_es(const CoreConfig& core, const CmaEsMethodConfig& c, const ParamLayout& layout);
+
+// An echo (a config a result file holds) from before cmaes.evaluations and
+// cmaes.uncertainty_handling, rewritten as this version echoes what it ran: one episode per
+// candidate, none re-evaluated, and a population of 0, which then meant
+// protocol.episodes_per_update. Leaves any other echo as it is.
+void upgrade_cma_es_echo(Json& echo);
 
 }  // namespace pgbench

@@ -191,7 +191,8 @@ constexpr std::array kMethods{
         .state_bytes =
             [](const Config& c, const ParamLayout& l) {
               return cma_es_state_bytes(c, c.section<CmaEsMethodConfig>("cmaes"), l);
-            }},
+            },
+        .upgrade_echo = upgrade_cma_es_echo},
     MethodEntry{
         .name = "snes",
         .description = "SNES (Wierstra et al. 2014): separable natural evolution strategies, one episode per candidate",
@@ -274,7 +275,8 @@ constexpr std::array kUpdaters{
                      [](const Config& c, const ParamLayout& l) {
                        return make_fisher_step_updater(c.section<FisherStepConfig>("fisher_step"), l);
                      },
-                 .validate = validate_needs_scores},
+                 .validate = validate_needs_scores,
+                 .former_name = "natural"},  // until it was found to be a natural step only with eNAC
 };
 // ----------------------------------------------------------------------------------------------
 
@@ -290,6 +292,16 @@ template <class Table>
 const auto& find(const Table& t, const std::string& name, const char* pointer) {
   for (const auto& e : t)
     if (name == e.name) return e;
+  if constexpr (requires { t[0].former_name; }) {
+    for (const auto& e : t)
+      if (e.former_name && name == e.former_name)
+        throw ConfigError(std::string(pointer) + ": \"" + name + "\" is now \"" + e.name + "\"" +
+                          (e.section
+                               ? " (its settings " + std::string(pointer).substr(0, std::string(pointer).rfind('/')) +
+                                     "/" + e.section + ")"
+                               : std::string()) +
+                          ": " + e.description);
+  }
   const auto all = names(t);
   throw ConfigError(std::string(pointer) + ": unknown value \"" + name + "\"" + did_you_mean_suffix(name, all) +
                     "; choose one of: " + join_names(all));
@@ -320,13 +332,7 @@ bool is_gradient_method(const Config& cfg) { return find_method(cfg.estimator.me
 std::string method_label(const Config& cfg) {
   return is_gradient_method(cfg) ? cfg.estimator.method + "-" + cfg.updater.name : cfg.estimator.method;
 }
-const UpdaterEntry& find_updater(const std::string& name) {
-  if (name == "natural")  // its name until it was found to be one only with eNAC
-    throw ConfigError(
-        "/updater/name: \"natural\" is now \"fisher-step\" (its settings /updater/fisher_step): a step of fixed "
-        "length in the Fisher metric, which is a natural gradient step only along eNAC's estimate");
-  return find(kUpdaters, name, "/updater/name");
-}
+const UpdaterEntry& find_updater(const std::string& name) { return find(kUpdaters, name, "/updater/name"); }
 
 std::vector<std::string> plant_names() { return names(kPlants); }
 std::vector<std::string> updater_names() { return names(kUpdaters); }

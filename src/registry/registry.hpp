@@ -41,6 +41,10 @@ struct UpdaterEntry {
   bool uses_lr;  // whether updater.lr applies (the sweep's lr column, train's --lr warning)
   std::unique_ptr<Updater> (*make)(const Config&, const ParamLayout&);
   void (*validate)(const Config&);  // nullptr: none
+  // Its name in an earlier version, if it was renamed: read in result files (the echo is
+  // upgraded, its settings then at /updater/<former name with '_' for '-'>), refused with a
+  // hint in a new config.
+  const char* former_name = nullptr;
 };
 
 // What kind of method a row is: the command line and the tables ask (an updater applies or
@@ -79,6 +83,10 @@ struct MethodEntry {
   // estimate exceeds kMaxMethodBytes before it runs; nullptr: small (a few vectors of the gains' size)
   std::unique_ptr<Method> (*make)(const Config&, const ParamLayout&) = nullptr;
   double (*state_bytes)(const Config&, const ParamLayout&) = nullptr;
+  // An echo of an earlier version whose settings of this method meant something else, rewritten
+  // as this version echoes what it ran (io/result_file reads every echo through every row's);
+  // nullptr: its section never changed meaning.
+  void (*upgrade_echo)(Json& echo) = nullptr;
 
   bool uses_updater() const { return kind == MethodKind::kGradient; }
   // "gradient" or "direct search", for lists

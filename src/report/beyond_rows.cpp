@@ -1,6 +1,7 @@
 #include "report/beyond_rows.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "config/load.hpp"
 
@@ -11,13 +12,15 @@ Row make_row(const Experiment& x, bool tuning) {
   r.x = &x;
   r.config = echo_json(x.file.config);  // what ran, whatever the file's version
   const std::string& n = x.name;
-  if (tuning)
-    r.method = n.substr(0, n.rfind('-'));
+  if (tuning)  // "snes-4.0" (a sweep file's), or "snes@4_0.3" (pgbench tune's)
+    r.method = n.substr(0, n.find('@') != std::string::npos ? n.find('@') : n.rfind('-'));
   else
     r.method = n.size() > 6 && n.ends_with("-noisy") ? n.substr(0, n.size() - 6) : n;
   r.noise = r.config.at("plant").value("noise_level", 0.0);
-  for (const auto& run : x.file.doc.at("runs")) {
-    r.finals.push_back(run.at("curve").at("cost").get<std::vector<double>>().back());
+  // the typed runs: a non-finite final cost (null in the file: a diverged LQR) is the worst there is
+  for (const auto& run : x.file.runs) {
+    const double c = run.run.eval_costs.back();
+    r.finals.push_back(std::isfinite(c) ? c : -INFINITY);
   }
   return r;
 }

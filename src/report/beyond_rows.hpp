@@ -17,7 +17,7 @@ struct Row {
   std::string method;  // the experiment's name without its task (or tuned value): "vpg-rprop", "pgpe", ...
   double noise = 0.0;  // plant.noise_level: the task
   Json config;
-  std::vector<double> finals;    // per repeat: the last test cost
+  std::vector<double> finals;    // per repeat: the last test cost (-inf: not finite)
   std::optional<Gaps> gaps;      // per repeat: the distance from the best linear controller
   std::optional<Scores> scores;  // per repeat: the score normalised by the optimum
 };

@@ -38,6 +38,17 @@ bool same_task(const Json& a, const Json& b) {
 }
 }  // namespace
 
+namespace {
+// the optimum file that holds the experiment's task: the same plant, initial controllers and test
+// set, with an optimum for each of its repeats
+const Optimum* optimum_for(const Experiment& x, const std::vector<Optimum>& optima) {
+  const Json& cfg = x.file.doc.at("config");
+  for (const auto& o : optima)
+    if (same_task(cfg, o.config) && o.costs.size() >= x.file.runs.size()) return &o;
+  return nullptr;
+}
+}  // namespace
+
 std::optional<Gaps> repeat_gaps(const Experiment& x, const std::vector<Optimum>& optima) {
   const auto& runs = x.file.runs;
   if (!runs.empty() && runs.front().optimality_gap.has_value()) {
@@ -49,43 +60,35 @@ std::optional<Gaps> repeat_gaps(const Experiment& x, const std::vector<Optimum>&
     }
     return g;
   }
-  const Json& cfg = x.file.doc.at("config");
-  for (const auto& o : optima) {
-    if (!same_task(cfg, o.config) || o.costs.size() < runs.size()) continue;
-    Gaps g{{}, std::filesystem::path(o.file).filename().string()};
-    for (const auto& r : runs) {
-      const auto k = static_cast<std::size_t>(r.run.repeat);
-      if (k >= o.costs.size()) return std::nullopt;
-      const double opt = o.costs[k];
-      const double final_cost = r.run.eval_costs.back();
-      g.per_repeat.push_back((opt - final_cost) / std::abs(opt));
-    }
-    return g;
+  const Optimum* o = optimum_for(x, optima);
+  if (!o) return std::nullopt;
+  Gaps g{{}, std::filesystem::path(o->file).filename().string()};
+  // runs[k].run.repeat == k (the result file's reader checks it), and o->costs covers them
+  for (const auto& r : runs) {
+    const double opt = o->costs[static_cast<std::size_t>(r.run.repeat)];
+    g.per_repeat.push_back((opt - r.run.eval_costs.back()) / std::abs(opt));
   }
-  return std::nullopt;
+  return g;
 }
-
-namespace {
-// the optimum file that holds the experiment's task (as repeat_gaps looks for it)
-const Optimum* optimum_for(const Experiment& x, const std::vector<Optimum>& optima) {
-  const Json& cfg = x.file.doc.at("config");
-  for (const auto& o : optima)
-    if (same_task(cfg, o.config) && o.costs.size() >= x.file.runs.size()) return &o;
-  return nullptr;
-}
-}  // namespace
 
 std::optional<Scores> repeat_scores(const Experiment& x, const std::vector<Optimum>& optima) {
   const auto& runs = x.file.runs;
   if (runs.empty()) return std::nullopt;
   Scores s;
-  const auto score = [&](const ResultRun& r, double ret, double initial, double best) -> std::optional<double> {
-    if (!(best > initial))
-      throw ConfigError(x.file.source + ": repeat " + std::to_string(r.run.repeat) + ": the optimum's return " +
-                        std::to_string(best) + " is not above the initial controller's " + std::to_string(initial) +
-                        ", so it is no optimum of this task (" + s.source + ")");
-    if (r.run.diverged || !std::isfinite(ret)) return std::nullopt;
-    return (ret - initial) / (best - initial);
+  // one repeat's score, or none when the sampled initial return is already at the optimum's
+  const auto add = [&](const ResultRun& r, double ret, double initial, double best, bool exact) {
+    if (!(best > initial)) {
+      if (exact)
+        throw ConfigError(x.file.source + ": repeat " + std::to_string(r.run.repeat) + ": the optimum's return " +
+                          std::to_string(best) + " is not above the initial controller's " + std::to_string(initial) +
+                          ", so it is no optimum of this task (" + s.source + ")");
+      ++s.unscored;
+      return;
+    }
+    if (r.run.diverged || !std::isfinite(ret))
+      s.per_repeat.push_back(std::nullopt);
+    else
+      s.per_repeat.push_back((ret - initial) / (best - initial));
   };
   if (runs.front().optimality_gap.has_value() && x.file.summary.optimum_cost) {
     s.source = "exact J(K)";
@@ -98,7 +101,7 @@ std::optional<Scores> repeat_scores(const Experiment& x, const std::vector<Optim
       if (!initial || !std::isfinite(*initial))
         throw ConfigError(x.file.source + ": repeat " + std::to_string(r.run.repeat) +
                           ": the initial controller has no finite exact cost, so no score is normalised by it");
-      s.per_repeat.push_back(score(r, r.final_exact_cost.value_or(NAN), *initial, best));
+      add(r, r.final_exact_cost.value_or(NAN), *initial, best, true);
     }
     return s;
   }
@@ -107,16 +110,14 @@ std::optional<Scores> repeat_scores(const Experiment& x, const std::vector<Optim
     // its test costs, estimates of the same expected returns, against the exact best
     s.source = "test costs against exact J*";
     for (const auto& r : runs)
-      s.per_repeat.push_back(score(r, r.run.eval_costs.back(), r.run.eval_costs.front(), *x.file.summary.optimum_cost));
+      add(r, r.run.eval_costs.back(), r.run.eval_costs.front(), *x.file.summary.optimum_cost, false);
     return s;
   }
   const Optimum* o = optimum_for(x, optima);
   if (!o) return std::nullopt;
   s.source = std::filesystem::path(o->file).filename().string();
-  for (const auto& r : runs) {
-    const auto k = static_cast<std::size_t>(r.run.repeat);
-    s.per_repeat.push_back(score(r, r.run.eval_costs.back(), r.run.eval_costs.front(), o->costs[k]));
-  }
+  for (const auto& r : runs)
+    add(r, r.run.eval_costs.back(), r.run.eval_costs.front(), o->costs[static_cast<std::size_t>(r.run.repeat)], false);
   return s;
 }
 

@@ -40,11 +40,14 @@ std::optional<Gaps> repeat_gaps(const Experiment& x, const std::vector<Optimum>&
 // initial controller, below 0: worse). All three are exact J(K) where the result file has exact
 // gaps (the LQR; R0 is the plant's closed form at the initial gains); the test costs against the
 // exact optimum for a controller with no exact J(K) on such a plant (an affine one); else test
-// costs against the optimum file's per-repeat best (the same test set). A diverged run (its status, or a non-finite
-// value) has no score here: the page gives it its task's worst score. ConfigError when the
-// optimum is not above a repeat's initial controller (then it is no optimum of this task).
+// costs against the optimum file's per-repeat best (the same test set). A diverged run (its
+// status, or a non-finite value) has no score here: the page gives it its task's worst score.
+// Where R0 >= R* on a sampled path (a test estimate of R0 against the optimum), the repeat has
+// no scale to be scored on: it is left out and counted in `unscored`. ConfigError when that
+// happens on the exact path (then the optimum is no optimum of this task).
 struct Scores {
-  std::vector<std::optional<double>> per_repeat;  // in repeat order; nullopt: diverged
+  std::vector<std::optional<double>> per_repeat;  // the scored repeats in repeat order; nullopt: diverged
+  int unscored = 0;                               // repeats left out: R0 >= R* on a sampled path
   std::string source;                             // as Gaps::source
 };
 std::optional<Scores> repeat_scores(const Experiment& x, const std::vector<Optimum>& optima);

@@ -80,7 +80,7 @@ void split_sets(const std::vector<std::string>& sets, std::vector<std::string>& 
 std::vector<SweepExperiment> expand_sweep(const std::string& sweep_path, const std::string& base_preset,
                                           const std::vector<std::string>& sets, const std::vector<SweepAxis>& cli_axes,
                                           const std::function<void(Config&)>& apply_flags,
-                                          std::vector<std::string>* warnings) {
+                                          std::vector<std::string>* warnings, const Json* doc) {
   std::vector<Definition> defs;
   std::vector<SweepAxis> axes;
   std::vector<Json> base;
@@ -88,7 +88,7 @@ std::vector<SweepExperiment> expand_sweep(const std::string& sweep_path, const s
   if (!base_preset.empty()) base.push_back(read_json_file(base_preset));
 
   if (!sweep_path.empty()) {
-    const Json j = read_json_file(sweep_path);
+    const Json j = doc ? *doc : read_json_file(sweep_path);
     const std::filesystem::path dir = std::filesystem::path(sweep_path).parent_path();
     auto fail = [&](const std::string& ptr, const std::string& msg) {
       throw ConfigError(sweep_path + ": " + ptr + ": " + msg);

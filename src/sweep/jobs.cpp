@@ -162,7 +162,8 @@ SweepManifest read_sweep_manifest(const fs::path& dir) {
     e.name = x.at("name").string();
     if (const std::string why = experiment_name_problem(e.name); !why.empty()) x.at("name").fail(why);
     if (const auto d = x.find("description")) e.description = d->string();
-    e.config = config_from_echo(x.at("config"));
+    // a record of what the sweep ran, readable whatever checks new runs have gained since
+    e.config = config_from_echo(x.at("config"), Use::kRecord);
     jobs += static_cast<std::size_t>(e.config.protocol.repeats);
     m.experiments.push_back(e);
   }

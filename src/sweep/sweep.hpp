@@ -37,12 +37,13 @@ struct SweepAxis {
 // Reads a sweep file (empty path: a single experiment from `base_preset`), adds `axes` and the
 // plain overrides `sets`, and returns the experiments in definition order. `apply_flags` runs
 // on every config after the file and the overrides (dedicated flags). Deprecation warnings (keys
-// read at their old places) are appended to `warnings` when given, once per experiment. Throws
-// ConfigError.
+// read at their old places) are appended to `warnings` when given, once per experiment. `doc`:
+// the sweep file's content, already at hand (`sweep_path` then only names it and the folder of
+// its presets). Throws ConfigError.
 std::vector<SweepExperiment> expand_sweep(const std::string& sweep_path, const std::string& base_preset,
                                           const std::vector<std::string>& sets, const std::vector<SweepAxis>& axes,
                                           const std::function<void(Config&)>& apply_flags,
-                                          std::vector<std::string>* warnings = nullptr);
+                                          std::vector<std::string>* warnings = nullptr, const Json* doc = nullptr);
 
 // Splits command-line `--set` values into plain overrides and axes (`k=v1,v2`; a value that
 // starts with '[' or '{' is never split).

@@ -1,0 +1,98 @@
+#include "cli/sweep_run.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <memory>
+#include <optional>
+
+#include "cli/progress.hpp"
+#include "core/error.hpp"
+#include "io/folder.hpp"
+#include "io/jobfile.hpp"
+#include "io/output.hpp"
+#include "rollout/rollout.hpp"
+#include "runner/signals.hpp"
+
+namespace pgbench::cli {
+
+std::vector<TrainOutput> run_whole_sweep(const SweepManifest& m, const std::filesystem::path& dir, RunContext ctx,
+                                         const WholeSweepOptions& o) {
+  const std::string& cmd = o.command;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) throw OutputError("cannot create the output folder " + dir.string());
+  // one writer per folder: the whole list writes results
+  std::optional<FolderLock> lock;
+  if (o.lock) lock.emplace(dir, FolderLock::Mode::kExclusive, cmd);
+  check_writable((dir / "index.json").string());
+  // every result file must be writable before hours of work go into it
+  for (const auto& e : m.experiments) check_writable((dir / (e.name + ".json")).string());
+  // no stale results: another sweep's files would sit beside this one's index
+  if (const auto old = other_sweep_in(dir, m)) {
+    const std::string held = old->sweep.empty() ? std::string("a sweep") : "the sweep " + old->sweep;
+    const bool own = !o.own_sweep.empty() && old->sweep == o.own_sweep;
+    if (!o.replace_other && !own)
+      throw OutputError(cmd + ": " + dir.string() + " holds the results of another sweep (" + held + ", definition " +
+                        (old->hash.empty() ? std::string("unreadable") : old->hash) +
+                        "); choose another -o folder, or add --force to replace that sweep's files");
+    std::vector<std::string> left;
+    const std::size_t removed = remove_sweep_files(dir, *old, m, &left);
+    if (own)
+      spdlog::info("{}: replaced the results of its previous round ({} files; job files of its configurations kept)",
+                   cmd, removed);
+    else
+      spdlog::warn("{}: --force: removed {} files of {} from {}", cmd, removed, held, dir.string());
+    if (!left.empty()) {
+      std::string list;
+      for (std::size_t i = 0; i < left.size() && i < 20; ++i) list += (i ? ", " : "") + left[i];
+      if (left.size() > 20) list += fmt::format(" and {} more", left.size() - 20);
+      spdlog::warn("{}: left {} file{} that pgbench did not write or that changed since: {}", cmd, left.size(),
+                   left.size() == 1 ? "" : "s", list);
+    }
+  }
+  // the results may not overwrite a file that is not pgbench's: refused now, not after the run
+  FolderFiles(dir).check_writable(sweep_output_names(m), cmd);
+  LogObserver log;
+  write_sweep_manifest(dir, m, &log);
+  if (const auto n = remove_stale_temporaries(dir, std::chrono::seconds(60)))
+    spdlog::info("{}: removed {} temporary files left by a killed run", cmd, n);
+
+  const auto all = sweep_jobs(m.experiments);
+  const auto todo = pending_jobs(m.experiments, all, dir, &log);
+  std::int64_t episodes = 0;
+  for (const auto& j : todo) episodes += m.experiments[j.experiment].config.protocol.episodes;
+  if (todo.size() == all.size())
+    spdlog::info("{}: {} experiments, {} jobs on {} thread{}", cmd, m.experiments.size(), all.size(), o.threads,
+                 o.threads == 1 ? "" : "s");
+  else
+    spdlog::info("{}: {} experiments, {} jobs: {} to run, {} already done, on {} thread{}", cmd, m.experiments.size(),
+                 all.size(), todo.size(), all.size() - todo.size(), o.threads, o.threads == 1 ? "" : "s");
+  Progress progress(cmd, todo.size(), episodes);
+  const std::atomic<bool>* stop = install_stop_handlers();
+  const std::uint64_t steps0 = plant_steps_taken();
+  const std::size_t finished = run_sweep_jobs(m.experiments, todo, dir, m.hash, ctx, o.threads, &progress, stop);
+  progress.finish();
+  if (finished < todo.size())
+    throw Interrupted(fmt::format("{}: interrupted; {} of {} jobs finished and kept in {}; the same command resumes",
+                                  cmd, finished, todo.size(), (dir / "jobs").string()));
+  const double steps = static_cast<double>(plant_steps_taken() - steps0);
+  spdlog::info("{}: {:.4g} plant steps in {:.1f} s, {:.3g} per second", cmd, steps, progress.elapsed_s(),
+               steps / std::max(progress.elapsed_s(), 1e-9));
+  // merge this folder's job files into the results
+  double job_seconds = 0.0;
+  auto out = gather_sweep(m, {dir}, &job_seconds, o.threads, &log);
+  ctx.wall_time_s = progress.elapsed_s();
+  if (todo.size() < all.size()) {
+    // some jobs ran before, in another run: this run's time is not the sweep's, so the outputs
+    // give what `pgbench merge` gives, the sum of the jobs' wall times as on one thread
+    ctx.wall_time_s = job_seconds;
+    ctx.threads = 1;
+  }
+  write_sweep_outputs(dir, m, out, ctx);
+  spdlog::info("{}: wrote {} result files, index.json, summary.md and summary.csv to {} ({:.1f} s)", cmd,
+               m.experiments.size(), dir.string(), progress.elapsed_s());
+  return out;
+}
+
+}  // namespace pgbench::cli
