@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli/common.hpp"
 #include "config/load.hpp"
 #include "registry/registry.hpp"
 #include "test_support.hpp"
@@ -22,6 +23,8 @@ TEST_CASE("docs: the README mentions every registered component and subcommand",
     CHECK(readme.find(std::string("`") + e.name + "`") != std::string::npos);
   for (const auto& e : pgbench::updater_table())
     CHECK(readme.find(std::string("`") + e.name + "`") != std::string::npos);
-  for (const char* c : {"simulate", "evaluate", "train", "estimate", "sweep", "report", "optimum", "validate", "list"})
-    CHECK(readme.find(std::string("pgbench ") + c) != std::string::npos);
+  for (const auto& c : pgbench::cli::commands()) {
+    INFO(c.name);
+    CHECK(readme.find(std::string("pgbench ") + c.name) != std::string::npos);
+  }
 }

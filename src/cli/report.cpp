@@ -112,7 +112,11 @@ void setup_report(CLI::App& sub) {
                  "folder for SVG figures with their data and gnuplot scripts (default RESULTS/figures)");
   sub.add_option("--command", o->command,
                  "the regenerating command quoted in the report (default: `pgbench report RESULTS`)");
-  sub.add_option("--notes", o->notes_file, "hand-written Markdown appended to the report (the discussion)");
+  sub.add_option("--notes", o->notes_file,
+                 "hand-written Markdown appended to the report (the discussion); with --beyond its {{names}} are "
+                 "filled with the page's values");
+  auto values = std::make_shared<std::string>();
+  sub.add_option("--values", *values, "with --beyond: write every value a --notes file may quote to FILE (JSON)");
   sub.add_flag("--no-gnuplot", *no_gnuplot, "write data and scripts but do not call gnuplot");
   sub.add_flag("--beyond", *beyond,
                "the 'Beyond the paper' page instead (every method beside the paper's best, rliable's aggregates)");
@@ -126,7 +130,7 @@ void setup_report(CLI::App& sub) {
   sub.add_option("--optimum", *optima,
                  "a `pgbench optimum` result for the same plant, initial controllers and test: adds each method's "
                  "optimality gap, paired by repeat (repeatable)");
-  sub.callback([o, no_gnuplot, beyond, tuning, title, prefix, levels, optima, &sub] {
+  sub.callback([o, no_gnuplot, beyond, tuning, title, prefix, levels, optima, values, &sub] {
     if (!*no_gnuplot) o->render = run_gnuplot;
     // the report goes next to the sweep unless it is named
     const std::filesystem::path dir(o->results_dir);
@@ -141,6 +145,7 @@ void setup_report(CLI::App& sub) {
       b.command = sub.count("--command") ? o->command : "pgbench report " + o->results_dir + " --beyond";
       b.render = o->render;
       b.notes_file = o->notes_file;
+      b.values_output = *values;
       b.title = *title;
       b.figure_prefix = *prefix;
       if (!levels->empty()) b.levels = *levels;
@@ -151,7 +156,7 @@ void setup_report(CLI::App& sub) {
                    b.figures_dir);
       return;
     }
-    for (const char* flag : {"--tuning", "--title", "--figure-prefix"})
+    for (const char* flag : {"--tuning", "--title", "--figure-prefix", "--values"})
       if (sub.count(flag)) throw pgbench::UsageError(std::string(flag) + " needs --beyond");
     if (!sub.count("--output")) o->output = (dir / "report.md").string();
     o->optima = *optima;

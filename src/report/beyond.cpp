@@ -15,6 +15,7 @@
 #include "registry/registry.hpp"
 #include "report/beyond_rows.hpp"
 #include "report/beyond_tuning.hpp"
+#include "report/findings.hpp"
 #include "report/optimality.hpp"
 #include "stats/aggregate.hpp"
 #include "stats/stats.hpp"
@@ -65,7 +66,13 @@ class Beyond {
     profile(md);
     curves(md);
     tuning(md);
-    if (!o_.notes_file.empty()) md << read_input_file(o_.notes_file);
+    const NamedValues values = named_values();
+    if (!o_.values_output.empty()) {
+      Json j = Json::object();
+      for (const auto& [k, v] : values) j[k] = v;
+      write_output(o_.values_output, j.dump(2) + "\n");
+    }
+    if (!o_.notes_file.empty()) md << fill_findings(read_input_file(o_.notes_file), values, o_.notes_file);
     write_output(o_.output, md.str());
     return figures_;
   }
@@ -128,6 +135,143 @@ class Beyond {
       if (r.scores && scored(r.method))
         for (const auto& v : r.scores->per_repeat) n += v ? 0 : 1;
     return n;
+  }
+
+  // A task's name in a findings file: "noise-free", "noisy" (with its level when there are
+  // several noisy tasks, "noisy-0.05"), or "plant" for a plant without a noise level.
+  std::string task_id(double noise) const {
+    if (!rows_.front().config.at("plant").contains("noise_level")) return "plant";
+    if (noise == 0.0) return "noise-free";
+    const auto noisy = std::count_if(tasks_.begin(), tasks_.end(), [](double t) { return t > 0.0; });
+    return noisy > 1 ? "noisy-" + format_double(noise) : std::string("noisy");
+  }
+  static std::string percent(double gap) {
+    if (!std::isfinite(gap)) return gap_text(gap);
+    char b[32];
+    // "0.03%" for a gap under 0.1% (the double integrator's), "8.1%" under 10%, "331%" above
+    std::snprintf(b, sizeof b,
+                  std::abs(gap) < 0.001 ? "%.2f%%"
+                  : std::abs(gap) < 0.1 ? "%.1f%%"
+                                        : "%.0f%%",
+                  100.0 * gap);
+    return b;
+  }
+
+  // Every value a findings file may quote (report/findings.hpp), formatted as the tables print
+  // it: <method>.<task>.<quantity> for each table cell, <method>.pooled.* for the aggregates,
+  // <method>.tuning.* for the tuning, and best.<task>.<quantity> and worst.<task>.<quantity>
+  // for the methods that lead and trail a column.
+  NamedValues named_values() const {
+    NamedValues v;
+    const Row* base_row = nullptr;
+    for (const double t : tasks_) {
+      const std::string tid = task_id(t);
+      const Row* base = find(o_.baseline, t);
+      // the leaders of the columns: higher is better for costs and scores, lower for gaps and episodes
+      // (ties: every leader, "cmaes, cmaes-crn and snes")
+      struct Leaders {
+        double key = 0.0;
+        std::vector<std::string> methods;
+        std::string value;  // as the table prints it
+      };
+      std::map<std::string, Leaders> best, worst;
+      const auto record = [](auto& table, const std::string& q, double key, const std::string& m,
+                             const std::string& text) {
+        auto it = table.find(q);
+        if (it == table.end() || key > it->second.key)
+          table[q] = {key, {m}, text};
+        else if (key == it->second.key)
+          it->second.methods.push_back(m);
+      };
+      const auto lead = [&](const std::string& q, double x, const std::string& m, bool higher,
+                            const std::string& text) {
+        if (!std::isfinite(x)) return;
+        record(best, q, higher ? x : -x, m, text);
+        record(worst, q, higher ? -x : x, m, text);
+      };
+      for (const auto& m : methods_) {
+        const Row* r = find(m, t);
+        if (!r) continue;
+        base_row = base_row ? base_row : r;
+        const Experiment& x = *r->x;
+        const std::string p = m + "." + tid + ".";
+        const double iqm = interquartile_mean(r->finals);
+        v[p + "initial"] = cost_text(x.initial);
+        v[p + "best"] = cost_text(x.best);
+        v[p + "final"] = cost_text(x.final_cost);
+        v[p + "iqm_final"] = cost_text(iqm);
+        v[p + "diverged"] = std::to_string(x.diverged) + "/" + std::to_string(x.repeats);
+        v[p + "setting"] = setting(*r);
+        lead("iqm_final", iqm, m, true, v[p + "iqm_final"]);
+        lead("final", x.final_cost, m, true, v[p + "final"]);
+        for (const auto& l : levels_) {
+          const auto e = x.reach(l.value);
+          v[p + "reach" + format_double(l.value)] = episodes_text(e);
+          if (e) lead("reach" + format_double(l.value), *e, m, false, episodes_text(e));
+        }
+        if (base && m != o_.baseline)
+          v[p + "p_better"] = f2(probability_of_improvement(TaskScores{r->finals}, TaskScores{base->finals}));
+        if (r->gaps && !r->gaps->per_repeat.empty()) {
+          std::vector<double> g = r->gaps->per_repeat;
+          std::sort(g.begin(), g.end());
+          const double gi = interquartile_mean(g);
+          v[p + "iqm_gap"] = gap_text(gi);
+          v[p + "iqm_gap%"] = percent(gi);
+          v[p + "best_gap%"] = percent(g.front());
+          v[p + "worst_gap%"] = percent(g.back());
+          lead("iqm_gap", gi, m, false, v[p + "iqm_gap"]);
+        }
+        if (r->scores && !r->scores->per_repeat.empty()) {
+          const double sc = interquartile_mean(task_scores(*r));
+          v[p + "iqm_score"] = f3(sc);
+          lead("iqm_score", sc, m, true, v[p + "iqm_score"]);
+        }
+      }
+      const auto names = [](const std::vector<std::string>& n) {
+        std::string s;
+        for (std::size_t i = 0; i < n.size(); ++i) s += (i == 0 ? "" : i + 1 == n.size() ? " and " : ", ") + n[i];
+        return s;
+      };
+      // with .value, the leaders' value (for the episodes to a level: of the methods that reach it)
+      for (const auto& [q, b] : best) {
+        v["best." + tid + "." + q] = names(b.methods);
+        v["best." + tid + "." + q + ".value"] = b.value;
+      }
+      for (const auto& [q, w] : worst) {
+        v["worst." + tid + "." + q] = names(w.methods);
+        v["worst." + tid + "." + q + ".value"] = w.value;
+      }
+    }
+    if (base_row) v["initial"] = cost_text(base_row->x->initial);
+    if (scored()) {
+      const bool base_scored = scored(o_.baseline);
+      const TaskScores base = base_scored ? scores(o_.baseline) : TaskScores{};
+      std::pair<double, std::string> best{-INFINITY, ""};
+      for (const auto& m : methods_) {
+        if (!scored(m)) continue;
+        const TaskScores fin = scores(m);
+        const double iqm = interquartile_mean(fin);
+        v[m + ".pooled.iqm_score"] = f3(iqm);
+        if (base_scored && m != o_.baseline) v[m + ".pooled.p_better"] = f2(probability_of_improvement(fin, base));
+        if (iqm > best.first) best = {iqm, m};
+      }
+      if (!best.second.empty()) {
+        v["best.pooled.iqm_score"] = best.second;
+        v["best.pooled.iqm_score.value"] = f3(best.first);
+      }
+    }
+    if (!rows_.empty() && rows_.front().x->file.summary.optimum_cost)
+      v["optimum"] = significant(*rows_.front().x->file.summary.optimum_cost, 10);
+    for (const auto& o : optima_) {
+      const double noise = o.config.at("plant").value("noise_level", 0.0);
+      v[task_id(noise) + ".optimum_mean"] = f2(mean(std::vector<double>(o.costs.begin(), o.costs.end())));
+    }
+    for (const auto& t : tuning_) {
+      const std::string p = t.method + ".tuning.";
+      const std::string key = t.x->name;
+      v[p + key.substr(t.method.size() + 1)] = cost_text(interquartile_mean(t.finals));
+    }
+    return v;
   }
 
   void figure_md(std::ostringstream& md, bool rendered, const std::string& id, const std::string& title) {

@@ -19,7 +19,8 @@ struct BeyondOptions {
   std::string output;                  // Markdown file
   std::string figures_dir;             // SVG, .dat and .gp files
   std::string command;                 // the command that regenerates the page, quoted in it
-  std::string notes_file;              // optional hand-written discussion, appended verbatim
+  std::string notes_file;              // optional hand-written findings, {{names}} filled (report/findings.hpp)
+  std::string values_output;           // optional: every named value a findings file may quote, as JSON
   std::string baseline = "vpg-rprop";  // the method the probability of improvement compares with
   // The page's title; empty: the cart-pole's "Beyond the paper" title.
   std::string title;

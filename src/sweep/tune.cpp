@@ -39,7 +39,7 @@ double step_from(const TuneKey& k, bool up) {
   }
   const double per_decade = 1.0 / std::log10(step);
   const double m = std::round(per_decade);
-  if (m >= 1.0 && std::abs(per_decade - m) < 0.01 && v.size() >= static_cast<std::size_t>(m)) {
+  if (m >= 1.0 && std::abs(per_decade - m) < 0.05 && v.size() >= static_cast<std::size_t>(m)) {
     const auto steps = static_cast<std::size_t>(m);
     return twelve_digits(up ? v[v.size() - steps] * 10.0 : v[steps - 1] / 10.0);
   }
