@@ -11,6 +11,7 @@ set linetype 8 lc rgb '#999999' dashtype 1
 set linetype 9 lc rgb '#0072B2' dashtype 2
 set linetype 10 lc rgb '#D55E00' dashtype 2
 set linetype 11 lc rgb '#009E73' dashtype 2
+set linetype 12 lc rgb '#CC79A7' dashtype 2
 set title 'Performance profile of the final score'
 set xlabel 'tau (score normalised by the optimum, (R - R0)/(R* - R0))'
 set ylabel 'fraction of repeats above tau'
@@ -26,4 +27,5 @@ plot 'docs/figures/plants/dean-profile.dat' index 0 using 1:2 with lines lw 2 lt
      'docs/figures/plants/dean-profile.dat' index 7 using 1:2 with lines lw 2 lt 8 title 'pgpe', \
      'docs/figures/plants/dean-profile.dat' index 8 using 1:2 with lines lw 2 lt 9 title 'ars-v1', \
      'docs/figures/plants/dean-profile.dat' index 9 using 1:2 with lines lw 2 lt 10 title 'ars-v2t', \
-     'docs/figures/plants/dean-profile.dat' index 10 using 1:2 with lines lw 2 lt 11 title 'cmaes'
+     'docs/figures/plants/dean-profile.dat' index 10 using 1:2 with lines lw 2 lt 11 title 'cmaes', \
+     'docs/figures/plants/dean-profile.dat' index 11 using 1:2 with lines lw 2 lt 12 title 'cmaes-uh'

@@ -1,4 +1,4 @@
-set terminal svg size 900,740 dynamic noenhanced font 'sans,12'
+set terminal svg size 900,760 dynamic noenhanced font 'sans,12'
 set output 'docs/figures/plants/doublepole-curves.svg'
 set linetype 1 lc rgb '#0072B2' dashtype 1
 set linetype 2 lc rgb '#D55E00' dashtype 1
@@ -11,6 +11,7 @@ set linetype 8 lc rgb '#999999' dashtype 1
 set linetype 9 lc rgb '#0072B2' dashtype 2
 set linetype 10 lc rgb '#D55E00' dashtype 2
 set linetype 11 lc rgb '#009E73' dashtype 2
+set linetype 12 lc rgb '#CC79A7' dashtype 2
 set title 'Every method on the noise-free plant'
 set xlabel 'training episodes'
 set ylabel 'mean test cost'
@@ -27,4 +28,5 @@ plot 'docs/figures/plants/doublepole-curves.dat' index 0 using 1:3:4 with filled
      'docs/figures/plants/doublepole-curves.dat' index 7 using 1:3:4 with filledcurves lt 8 notitle, 'docs/figures/plants/doublepole-curves.dat' index 7 using 1:2 with lines lw 2 lt 8 title 'pgpe', \
      'docs/figures/plants/doublepole-curves.dat' index 8 using 1:3:4 with filledcurves lt 9 notitle, 'docs/figures/plants/doublepole-curves.dat' index 8 using 1:2 with lines lw 2 lt 9 title 'ars-v1', \
      'docs/figures/plants/doublepole-curves.dat' index 9 using 1:3:4 with filledcurves lt 10 notitle, 'docs/figures/plants/doublepole-curves.dat' index 9 using 1:2 with lines lw 2 lt 10 title 'ars-v2t', \
-     'docs/figures/plants/doublepole-curves.dat' index 10 using 1:3:4 with filledcurves lt 11 notitle, 'docs/figures/plants/doublepole-curves.dat' index 10 using 1:2 with lines lw 2 lt 11 title 'cmaes'
+     'docs/figures/plants/doublepole-curves.dat' index 10 using 1:3:4 with filledcurves lt 11 notitle, 'docs/figures/plants/doublepole-curves.dat' index 10 using 1:2 with lines lw 2 lt 11 title 'cmaes', \
+     'docs/figures/plants/doublepole-curves.dat' index 11 using 1:3:4 with filledcurves lt 12 notitle, 'docs/figures/plants/doublepole-curves.dat' index 11 using 1:2 with lines lw 2 lt 12 title 'cmaes-uh'
