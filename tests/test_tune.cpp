@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 
 #include "config/load.hpp"
 #include "core/error.hpp"
@@ -246,6 +247,8 @@ TEST_CASE("tune: a whole tuning extends the grids at their edges, records them, 
   const auto again = run_shell(cmd, d);
   REQUIRE(again.code == 0);
   CHECK_THAT(again.err, Catch::Contains("0 to run"));
+  // in every round: the job files of the extensions survive the first round's sweep
+  CHECK_FALSE(std::regex_search(again.err, std::regex("[1-9][0-9]* to run")));
   CHECK(read_text(d / "out" / "picks.json") == before);
   // a user's file named picks.json is never overwritten
   const fs::path other = d / "other";

@@ -37,7 +37,15 @@ std::vector<TrainOutput> run_whole_sweep(const SweepManifest& m, const std::file
                         (old->hash.empty() ? std::string("unreadable") : old->hash) +
                         "); choose another -o folder, or add --force to replace that sweep's files");
     std::vector<std::string> left;
-    const std::size_t removed = remove_sweep_files(dir, *old, m, &left);
+    // tune's own earlier round (or a later one, when a tuning is run again): its job files stay,
+    // since a later round may run those configurations again; its result files go
+    SweepManifest keep = m;
+    if (own)
+      for (const auto& e : old->experiments)
+        if (std::none_of(m.experiments.begin(), m.experiments.end(),
+                         [&](const SweepExperiment& x) { return x.name == e.name; }))
+          keep.experiments.push_back(e);
+    const std::size_t removed = remove_sweep_files(dir, *old, keep, &left);
     if (own)
       spdlog::info("{}: replaced the results of its previous round ({} files; job files of its configurations kept)",
                    cmd, removed);

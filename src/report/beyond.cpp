@@ -43,6 +43,10 @@ class Beyond {
       rows_.back().scores = repeat_scores(*rows_.back().x, optima_);
     }
     if (!o_.tuning_dir.empty()) {
+      // the picks of `pgbench tune`, when the tuning folder is one
+      const std::string picks = (fs::path(o_.tuning_dir) / kTunePicksName).string();
+      std::error_code ec;
+      if (fs::exists(picks, ec)) picks_ = read_tune_picks(picks);
       tuning_ex_ = load_experiments(o_.tuning_dir, tuning_index_);
       for (const auto& e : tuning_index_.at("experiments"))
         tuning_.push_back(make_row(tuning_ex_.at(e.at("name").get<std::string>()), true));
@@ -148,9 +152,9 @@ class Beyond {
   static std::string percent(double gap) {
     if (!std::isfinite(gap)) return gap_text(gap);
     char b[32];
-    // "0.03%" for a gap under 0.1% (the double integrator's), "8.1%" under 10%, "331%" above
+    // "0.0031%" for a gap under 0.1% (the double integrator's), "8.1%" under 10%, "331%" above
     std::snprintf(b, sizeof b,
-                  std::abs(gap) < 0.001 ? "%.2f%%"
+                  std::abs(gap) < 0.001 ? "%.2g%%"
                   : std::abs(gap) < 0.1 ? "%.1f%%"
                                         : "%.0f%%",
                   100.0 * gap);
@@ -290,7 +294,9 @@ class Beyond {
       if (c == '/') c = '.';
     return s.empty() ? "defaults" : s;
   }
-  std::vector<std::string> tuned_keys(const std::string& method) const { return report::tuned_keys(tuning_, method); }
+  std::vector<std::string> tuned_keys(const std::string& method) const {
+    return report::tuned_keys(tuning_, method, picks_ ? &*picks_ : nullptr);
+  }
 
   // "the paper's cart-pole", or the plant's name and registry description
   std::string plant_text(const Json& cfg) const {
@@ -573,11 +579,7 @@ class Beyond {
     in.task = task(0.0);
     in.paper_plant = rows_.front().config.at("plant").at("name") == "cartpole";
     in.reported = [this](const std::string& method) { return find(method, 0.0); };
-    if (!o_.tuning_dir.empty()) {
-      const std::string picks = (fs::path(o_.tuning_dir) / kTunePicksName).string();
-      std::error_code ec;
-      if (fs::exists(picks, ec)) in.picks = read_tune_picks(picks);
-    }
+    in.picks = picks_;
     tuning_section(md, in);
   }
 
@@ -589,6 +591,7 @@ class Beyond {
   std::vector<std::string> methods_;
   std::vector<double> tasks_;
   std::vector<Optimum> optima_;
+  std::optional<TunePicks> picks_;
   int figures_ = 0;
 };
 

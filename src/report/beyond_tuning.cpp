@@ -118,9 +118,20 @@ void budgets(std::ostringstream& md, const TuningInputs& in) {
 
 }  // namespace
 
-std::vector<std::string> tuned_keys(const std::vector<Row>& tuning, const std::string& method) {
+std::vector<std::string> tuned_keys(const std::vector<Row>& tuning, const std::string& method, const TunePicks* picks) {
   const auto group = group_of(tuning, method);
   if (group.size() < 2) return {};
+  if (picks)
+    for (const auto& m : picks->methods)
+      if (m.name == method) {
+        std::vector<std::string> keys;
+        for (const auto& k : m.keys) {
+          std::string p = "/" + k.key;
+          std::replace(p.begin(), p.end(), '.', '/');
+          keys.push_back(p);
+        }
+        return keys;
+      }
   auto keys = differing_keys(group);
   keys.erase(std::remove_if(keys.begin(), keys.end(), [](const std::string& k) { return k == "/plant/noise_level"; }),
              keys.end());
@@ -161,7 +172,7 @@ void tuning_section(std::ostringstream& md, const TuningInputs& in) {
   for (const auto& t : tuning) {
     if (std::find(seen.begin(), seen.end(), t.method) != seen.end()) continue;
     seen.push_back(t.method);
-    const auto keys = tuned_keys(tuning, t.method);
+    const auto keys = tuned_keys(tuning, t.method, in.picks ? &*in.picks : nullptr);
     const auto group = group_of(tuning, t.method);
     std::size_t pick = 0;
     for (std::size_t i = 1; i < group.size(); ++i)

@@ -14,9 +14,12 @@
 
 namespace pgbench::report {
 
-// The settings a method's tuning configurations differ in (JSON pointers, sorted), the task's
-// noise level aside; none for a method tuned on fewer than two configurations.
-std::vector<std::string> tuned_keys(const std::vector<Row>& tuning, const std::string& method);
+// The settings a method's tuning varied (JSON pointers): with `pgbench tune`'s picks, the keys
+// it tuned for the method (not the keys tied to them), in its order; otherwise the settings its
+// configurations differ in, sorted, the task's noise level aside. None for a method tuned on
+// fewer than two configurations.
+std::vector<std::string> tuned_keys(const std::vector<Row>& tuning, const std::string& method,
+                                    const TunePicks* picks = nullptr);
 
 struct TuningInputs {
   const std::vector<Row>* rows = nullptr;  // the tuning sweep's experiments, in its order
