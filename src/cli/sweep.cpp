@@ -175,11 +175,7 @@ void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
   const FolderLock lock(dir, FolderLock::Mode::kShared, "sweep");
   check_writable((dir / "index.json").string());
   if (const auto old = other_sweep_in(dir, m)) {
-    const std::string held = old->sweep.empty() ? std::string("a sweep") : "the sweep " + old->sweep;
-    if (!o.force)
-      throw OutputError("sweep: " + o.output + " holds the results of another sweep (" + held + ", definition " +
-                        (old->hash.empty() ? std::string("unreadable") : old->hash) +
-                        "); choose another -o folder, or add --force to replace that sweep's files");
+    if (!o.force) throw other_sweep_error("sweep", dir, *old);
     throw UsageError("sweep: --force replaces another sweep's results: run the whole sweep, not a shard");
   }
   LogObserver log;
@@ -193,11 +189,13 @@ void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
                all.size(), what, todo.size(), selected.size() - todo.size(), threads, threads == 1 ? "" : "s");
   Progress progress("sweep", todo.size(), episodes);
   const std::atomic<bool>* stop = install_stop_handlers();
+  const std::uint64_t steps0 = plant_steps_taken();
   const std::size_t finished = run_sweep_jobs(m.experiments, todo, dir, m.hash, ctx, threads, &progress, stop);
   progress.finish();
   if (finished < todo.size())
     throw Interrupted(fmt::format("sweep: interrupted; {} of {} jobs finished and kept in {}; the same command resumes",
                                   finished, todo.size(), (dir / "jobs").string()));
+  log_plant_steps("sweep", steps0, progress.elapsed_s());
   spdlog::info("sweep: {} done; job files in {} ({:.1f} s); pgbench merge {} writes the results", what,
                (dir / "jobs").string(), progress.elapsed_s(), o.output);
 }

@@ -16,6 +16,19 @@
 
 namespace pgbench::cli {
 
+OutputError other_sweep_error(const std::string& command, const std::filesystem::path& dir, const SweepManifest& old) {
+  const std::string held = old.sweep.empty() ? std::string("a sweep") : "the sweep " + old.sweep;
+  return OutputError(command + ": " + dir.string() + " holds the results of another sweep (" + held + ", definition " +
+                     (old.hash.empty() ? std::string("unreadable") : old.hash) +
+                     "); choose another -o folder, or add --force to replace that sweep's files");
+}
+
+void log_plant_steps(const std::string& command, std::uint64_t steps0, double seconds) {
+  const double steps = static_cast<double>(plant_steps_taken() - steps0);
+  spdlog::info("{}: {:.4g} plant steps in {:.1f} s, {:.3g} per second", command, steps, seconds,
+               steps / std::max(seconds, 1e-9));
+}
+
 std::vector<TrainOutput> run_whole_sweep(const SweepManifest& m, const std::filesystem::path& dir, RunContext ctx,
                                          const WholeSweepOptions& o) {
   const std::string& cmd = o.command;
@@ -32,10 +45,7 @@ std::vector<TrainOutput> run_whole_sweep(const SweepManifest& m, const std::file
   if (const auto old = other_sweep_in(dir, m)) {
     const std::string held = old->sweep.empty() ? std::string("a sweep") : "the sweep " + old->sweep;
     const bool own = !o.own_sweep.empty() && old->sweep == o.own_sweep;
-    if (!o.replace_other && !own)
-      throw OutputError(cmd + ": " + dir.string() + " holds the results of another sweep (" + held + ", definition " +
-                        (old->hash.empty() ? std::string("unreadable") : old->hash) +
-                        "); choose another -o folder, or add --force to replace that sweep's files");
+    if (!o.replace_other && !own) throw other_sweep_error(cmd, dir, *old);
     std::vector<std::string> left;
     // tune's own earlier round (or a later one, when a tuning is run again): its job files stay,
     // since a later round may run those configurations again; its result files go
@@ -84,9 +94,7 @@ std::vector<TrainOutput> run_whole_sweep(const SweepManifest& m, const std::file
   if (finished < todo.size())
     throw Interrupted(fmt::format("{}: interrupted; {} of {} jobs finished and kept in {}; the same command resumes",
                                   cmd, finished, todo.size(), (dir / "jobs").string()));
-  const double steps = static_cast<double>(plant_steps_taken() - steps0);
-  spdlog::info("{}: {:.4g} plant steps in {:.1f} s, {:.3g} per second", cmd, steps, progress.elapsed_s(),
-               steps / std::max(progress.elapsed_s(), 1e-9));
+  log_plant_steps(cmd, steps0, progress.elapsed_s());
   // merge this folder's job files into the results
   double job_seconds = 0.0;
   auto out = gather_sweep(m, {dir}, &job_seconds, o.threads, &log);

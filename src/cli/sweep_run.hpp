@@ -1,10 +1,12 @@
 #pragma once
 // The whole job list of a sweep run into one folder: the path of `pgbench sweep` without
 // --shard or --job, shared with `pgbench tune`, whose rounds are sweeps into one folder.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "experiment/train.hpp"
 #include "io/context.hpp"
 #include "sweep/sweep.hpp"
@@ -20,6 +22,12 @@ struct WholeSweepOptions {
   bool lock = true;  // take the folder's lock (false: the caller holds it)
   std::string command = "sweep";
 };
+
+// The refusal of a folder that holds another sweep's results (`old`), naming it.
+OutputError other_sweep_error(const std::string& command, const std::filesystem::path& dir, const SweepManifest& old);
+
+// Logs "CMD: N plant steps in S s, R per second" for the steps taken since `steps0`.
+void log_plant_steps(const std::string& command, std::uint64_t steps0, double seconds);
 
 // Runs every job of `m` without a valid job file in `dir`, then writes the sweep's outputs there
 // and returns them (in experiment order). Interrupted when a signal stops it (finished jobs are
