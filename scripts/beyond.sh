@@ -1,17 +1,19 @@
 #!/usr/bin/env bash
-# Regenerates docs/beyond.md and docs/figures/beyond/ from scratch: the tuning sweep of the new
-# methods (presets/beyond/tuning.json, 10 repeats x 50,000 episodes under seed 1000), then every
-# method at its tuned setting beside the paper's best (presets/beyond/sweep.json, 20 repeats x
-# 50,000 episodes, noise-free and noisy), then the page. About 35 minutes on 2 cores after the
-# build (measured: the tuning 988 s, the sweep 1,014 s; docs/beyond.md gives the sweep's time). The tuned settings live in the method presets; the
-# page marks each tuning pick and says whether the reported experiment uses it. Rerunning
-# resumes from results/beyond-tuning/jobs and results/beyond/jobs (not committed).
+# Regenerates docs/beyond.md and docs/figures/beyond/ from scratch: the tuning of the new methods
+# by `pgbench tune` (presets/beyond/tune.json: each method over two keys on 9 configurations,
+# grids extended at an edge; 10 repeats x 50,000 episodes under seed 1000), every method at its
+# pick beside the paper's best (scripts/apply-picks.py writes the picks into
+# presets/beyond/sweep.json; 20 repeats x 50,000 episodes under seed 1, noise-free and noisy), the
+# best linear controller of each repeat's test set, then the page. The page marks a reported
+# setting that is not its tuning's pick; docs/beyond.md gives the sweep's time. Rerunning resumes
+# from results/beyond-tuning/jobs and results/beyond/jobs (not committed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh --report
 cmake --preset release >/dev/null
 cmake --build --preset release -j"$(nproc)"
-build/release/pgbench sweep presets/beyond/tuning.json -o results/beyond-tuning --force
+build/release/pgbench tune presets/beyond/tune.json -o results/beyond-tuning --force
+python3 scripts/apply-picks.py results/beyond-tuning/picks.json presets/beyond/sweep.json
 build/release/pgbench sweep presets/beyond/sweep.json -o results/beyond --force
 # the best linear controller of each repeat's test set on both tasks (shared with reproduce.sh)
 mkdir -p results/optimum

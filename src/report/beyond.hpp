@@ -15,7 +15,7 @@ namespace pgbench {
 
 struct BeyondOptions {
   std::string results_dir;             // the reported sweep (presets/beyond/sweep.json)
-  std::string tuning_dir;              // the tuning sweep (presets/beyond/tuning.json); empty: none
+  std::string tuning_dir;              // the tuning folder (pgbench tune or a sweep); empty: none
   std::string output;                  // Markdown file
   std::string figures_dir;             // SVG, .dat and .gp files
   std::string command;                 // the command that regenerates the page, quoted in it
