@@ -19,7 +19,7 @@ def number(v, integer):
 def main():
     picks_path, sweep_path = sys.argv[1:3]
     picks = json.load(open(picks_path))
-    if picks.get("format") != "pgbench-tune/1":
+    if picks.get("format") != "pgbench-tune/2":
         sys.exit(f"apply-picks: {picks_path} is not a picks file of pgbench tune")
     by_name = {m["name"]: m for m in picks["methods"]}
     text = open(sweep_path).read()

@@ -10,6 +10,7 @@
 #include "config/load.hpp"
 #include "core/error.hpp"
 #include "io/tune_picks.hpp"
+#include "stats/aggregate.hpp"
 #include "sweep/tune.hpp"
 #include "test_support.hpp"
 
@@ -179,6 +180,40 @@ TEST_CASE("tune: the pick is the highest IQM of the final test cost, ties to the
   CHECK_THROWS_AS(pick_of(m, ex, out), ConfigError);
 }
 
+TEST_CASE("tune: fewer diverged tuning repeats rank first, so a pick's tail counts", "[tune]") {
+  TuneMethod m;
+  m.name = "m";
+  m.keys = {key({1, 2, 3}, 0.1, 10)};
+  std::vector<SweepExperiment> ex(3);
+  std::vector<TrainOutput> out(3);
+  // 8 repeats: the IQM drops 2 at each end, so the one diverged repeat of m@2 and m@3 is not in it
+  const std::vector<std::vector<double>> finals{
+      {-5, -5, -5, -5, -5, -5, -5, -5}, {-3, -3, -3, -3, -3, -3, -3, -1e9}, {-2, -2, -2, -2, -2, -2, -2, -1e9}};
+  for (std::size_t i = 0; i < 3; ++i) {
+    ex[i].name = tune_experiment_name(m, {static_cast<double>(i + 1)});
+    for (const double f : finals[i]) {
+      RunResult r;
+      r.eval_costs = {-10.0, f};
+      r.diverged = f < -1e6;
+      out[i].runs.push_back(r);
+    }
+  }
+  TunePick p = pick_of(m, ex, out);
+  CHECK(p.experiment == "m@1");  // the only configuration that never diverged, at a worse IQM
+  CHECK(p.iqm_final == -5.0);
+  CHECK(p.diverged == 0);
+  // once every configuration diverged in one repeat, the IQM decides among them
+  out[0].runs[7].diverged = true;
+  p = pick_of(m, ex, out);
+  CHECK(p.experiment == "m@3");
+  CHECK(p.diverged == 1);
+  // the rule itself: the count first, then the IQM; a NaN final counts as -inf
+  CHECK(ranks_above({0, -100.0}, {1, -1.0}));
+  CHECK_FALSE(ranks_above({1, -1.0}, {1, -1.0}));
+  const std::vector<double> nan_finals{NAN, NAN, NAN, NAN};
+  CHECK(tuning_score(nan_finals, 0).iqm_final == -INFINITY);
+}
+
 TEST_CASE("tune: the picks file reads back, and a pick off its grid or under another name is refused", "[tune]") {
   TunePicks p;
   p.spec = "tune.json";
@@ -211,7 +246,8 @@ TEST_CASE("tune: the picks file reads back, and a pick off its grid or under ano
   CHECK_THAT(error("/methods/0/configurations", 9), Catch::Contains("/methods/0/configurations"));
   CHECK_THAT(error("/methods/0/keys/0/extended_low", 4), Catch::Contains("extended_low"));
   CHECK_THAT(error("/methods/0/keys/0/edge", "outside"), Catch::Contains("/methods/0/keys/0/edge"));
-  CHECK_THAT(error("/format", "pgbench-tune/0"), Catch::Contains("/format"));
+  CHECK_THAT(error("/format", "pgbench-tune/1"), Catch::Contains("/format"));  // picked by the IQM alone
+  CHECK_THAT(error("/methods/0/pick/diverged", -1), Catch::Contains("/methods/0/pick/diverged"));
   CHECK_THAT(error("/methods/0/keys/0/values/1", 0.05), Catch::Contains("ascending"));
 }
 

@@ -1,6 +1,7 @@
 #include "io/tune_picks.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <set>
 
@@ -136,7 +137,8 @@ Json to_json(const TunePicks& p) {
                        {"pick",
                         {{"experiment", m.pick.experiment},
                          {"values", values},
-                         {"iqm_final", std::isfinite(m.pick.iqm_final) ? Json(m.pick.iqm_final) : Json(nullptr)}}}});
+                         {"iqm_final", std::isfinite(m.pick.iqm_final) ? Json(m.pick.iqm_final) : Json(nullptr)},
+                         {"diverged", m.pick.diverged}}}});
   }
   return {{"format", kTunePicksFormat},         {"spec", p.spec},
           {"description", p.description},       {"configurations", p.configurations},
@@ -173,7 +175,7 @@ TunePicks parse_tune_picks(const Json& doc, const std::string& source) {
     if (static_cast<std::size_t>(m.configurations) != grid_size(m.keys))
       at.at("configurations").fail("is not the size of the keys' grid, " + std::to_string(grid_size(m.keys)));
     const JsonIn pick = at.at("pick");
-    pick.object({"experiment", "values", "iqm_final"});
+    pick.object({"experiment", "values", "iqm_final", "diverged"});
     const JsonIn values = pick.at("values");
     values.array(nk);
     for (std::size_t j = 0; j < nk; ++j) {
@@ -184,6 +186,7 @@ TunePicks parse_tune_picks(const Json& doc, const std::string& source) {
     }
     const double iqm = pick.at("iqm_final").number_or_null();
     m.pick.iqm_final = std::isnan(iqm) ? -INFINITY : iqm;
+    m.pick.diverged = pick.at("diverged").int_in(0, INT_MAX);
     m.pick.experiment = pick.at("experiment").string();
     const std::string name = tune_experiment_name(m.name, m.keys, m.pick.values);
     if (m.pick.experiment != name) pick.at("experiment").fail("is not the name of the picked values, " + name);

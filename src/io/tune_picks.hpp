@@ -12,8 +12,8 @@
 
 namespace pgbench {
 
-inline constexpr const char* kTunePicksFormat = "pgbench-tune/1";
-inline constexpr const char* kTunePicksName = "picks.json";  // in the tuning's output folder
+inline constexpr const char* kTunePicksFormat = "pgbench-tune/2";  // 2: pick.diverged, the rule that counts them
+inline constexpr const char* kTunePicksName = "picks.json";        // in the tuning's output folder
 inline constexpr int kMaxTuneKeys = 3;
 
 // Where a key's grid ended.
@@ -54,6 +54,7 @@ struct TunePick {
   std::string experiment;
   std::vector<double> values;  // one per key
   double iqm_final = 0.0;      // -inf when the IQM reaches a non-finite final cost
+  int diverged = 0;            // its tuning repeats that diverged
 };
 
 struct TunePicks {

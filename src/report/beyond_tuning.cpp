@@ -156,8 +156,10 @@ void tuning_section(std::ostringstream& md, const TuningInputs& in) {
     md << who << " was tuned by `pgbench tune` over at most three of its main keys (named in "
        << "[methods.md](methods.md#tuned-keys)), on a log grid of the same " << in.picks->configurations
        << " configurations for every method, " << protocol
-       << ". **The rule:** the configuration with the highest interquartile mean of the final test cost over the "
-          "tuning repeats (ties: the first in grid order). A pick at an edge of a key's grid extended that key by one "
+       << ". **The rule:** the configuration with the fewest diverged tuning repeats and, among those, the highest "
+          "interquartile mean of the final test cost over the tuning repeats (ties: the first in grid order); the IQM "
+          "alone would not see a step size that diverges in a quarter of the repeats. A pick at an edge of a key's "
+          "grid extended that key by one "
           "step of its own log grid, round after round, until the pick was interior, the key's bound was reached or "
        << in.picks->max_extensions
        << " steps had been added on that side; the extensions are extra configurations, counted in the budgets "
@@ -165,8 +167,9 @@ void tuning_section(std::ostringstream& md, const TuningInputs& in) {
   else
     md << who << "'s main step size or exploration scale was tuned on a log grid of " << grid_sizes_text(tuning) << ", "
        << protocol
-       << ". **The rule:** the value with the highest interquartile mean of the final test cost over the tuning "
-          "repeats (ties: the first in grid order). The chosen value is marked; the reported experiments use it on "
+       << ". **The rule:** the value with the fewest diverged tuning repeats and, among those, the highest "
+          "interquartile mean of the final test cost over the tuning repeats (ties: the first in grid order). The "
+          "chosen value is marked; the reported experiments use it on "
           "every task.\n\n";
   std::vector<std::string> seen;
   for (const auto& t : tuning) {
@@ -174,9 +177,11 @@ void tuning_section(std::ostringstream& md, const TuningInputs& in) {
     seen.push_back(t.method);
     const auto keys = tuned_keys(tuning, t.method, in.picks ? &*in.picks : nullptr);
     const auto group = group_of(tuning, t.method);
+    // the rule of pgbench tune (stats/aggregate.hpp): fewest diverged repeats, then the highest IQM
+    const auto score = [&](std::size_t i) { return tuning_score(group[i]->finals, group[i]->x->diverged); };
     std::size_t pick = 0;
     for (std::size_t i = 1; i < group.size(); ++i)
-      if (interquartile_mean(group[i]->finals) > interquartile_mean(group[pick]->finals)) pick = i;
+      if (ranks_above(score(i), score(pick))) pick = i;
     std::string names;
     for (const auto& k : keys) names += (names.empty() ? "" : "`, `") + dotted(k);
     md << "**" << t.method << "**, `" << (keys.empty() ? std::string("(none)") : names) << "`:";
@@ -185,8 +190,11 @@ void tuning_section(std::ostringstream& md, const TuningInputs& in) {
       for (const auto& k : keys)
         values += (values.empty() ? "" : ", ") + group[i]->config.at(Json::json_pointer(k)).dump();
       if (keys.size() > 1) values = "(" + values + ")";
+      const int diverged = group[i]->x->diverged;
       const std::string cell =
-          (keys.empty() ? std::string("-") : values) + " → " + cost_text(interquartile_mean(group[i]->finals));
+          (keys.empty() ? std::string("-") : values) + " → " + cost_text(score(i).iqm_final) +
+          (diverged > 0 ? " (" + std::to_string(diverged) + "/" + std::to_string(group[i]->x->repeats) + " diverged)"
+                        : std::string());
       md << (i ? "," : "") << " " << (i == pick ? "**" + cell + "**" : cell);
     }
     // the reported experiments must use the pick, in every tuned key

@@ -154,4 +154,16 @@ std::vector<double> expected_best_of(std::span<const double> scores, int max_n) 
   return out;
 }
 
+TuningScore tuning_score(std::span<const double> finals, int diverged) {
+  std::vector<double> f;
+  for (const double c : finals) f.push_back(std::isnan(c) ? -INFINITY : c);
+  const double iqm = f.empty() ? -INFINITY : interquartile_mean(f);
+  return {diverged, std::isnan(iqm) ? -INFINITY : iqm};
+}
+
+bool ranks_above(const TuningScore& a, const TuningScore& b) {
+  if (a.diverged != b.diverged) return a.diverged < b.diverged;
+  return a.iqm_final > b.iqm_final;
+}
+
 }  // namespace pgbench

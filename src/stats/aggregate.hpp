@@ -8,6 +8,7 @@
 // Preconditions (std::invalid_argument otherwise): at least one task, at least one run in every
 // task, finite scores (+-inf rank as extremes but make a mean meaningless), and for the
 // intervals 0 < level < 1 and resamples >= 1.
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -57,5 +58,18 @@ std::vector<double> profile_thresholds(double lo, double hi, int n);
 // n = 1 .. max_n: the mean of the scores at n = 1, rising to the best as n grows. scores must be
 // non-empty.
 std::vector<double> expected_best_of(std::span<const double> scores, int max_n);
+
+// The rule that picks a tuning's configuration (`pgbench tune` and the report's tuning section,
+// docs/usage.md#tuning): fewer diverged tuning repeats rank first, then the higher interquartile
+// mean of the final test costs (higher is better; a non-finite final cost counts as -inf, and so
+// does an IQM that is not a number). The IQM alone ignores a quarter of the repeats at each end,
+// where a step size that diverges now and then hides; the count of diverged repeats sees them.
+struct TuningScore {
+  int diverged = 0;              // tuning repeats that diverged
+  double iqm_final = -INFINITY;  // the IQM of the final test costs
+};
+TuningScore tuning_score(std::span<const double> finals, int diverged);
+// Whether `a` ranks strictly above `b` (equal scores: neither; the first in grid order wins).
+bool ranks_above(const TuningScore& a, const TuningScore& b);
 
 }  // namespace pgbench

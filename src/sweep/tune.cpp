@@ -192,13 +192,15 @@ TunePick pick_of(const TuneMethod& m, const std::vector<SweepExperiment>& experi
     if (it == index.end() || it->second >= outputs.size())
       throw ConfigError("tune: the sweep has no experiment " + name);
     std::vector<double> finals;
+    int diverged = 0;
     for (const auto& r : outputs[it->second].runs) {
       const double c = r.eval_costs.back();
-      finals.push_back(std::isfinite(c) ? c : -INFINITY);  // a diverged run is the worst there is
+      finals.push_back(std::isfinite(c) ? c : -INFINITY);  // a non-finite final cost is the worst there is
+      diverged += r.diverged ? 1 : 0;
     }
-    const double iqm = finals.empty() ? -INFINITY : interquartile_mean(finals);
-    const double score = std::isnan(iqm) ? -INFINITY : iqm;
-    if (first || score > best.iqm_final) best = {name, values, score};
+    const TuningScore score = tuning_score(finals, diverged);
+    if (first || ranks_above(score, {best.diverged, best.iqm_final}))
+      best = {name, values, score.iqm_final, score.diverged};
     first = false;
   }
   return best;

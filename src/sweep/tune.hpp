@@ -3,8 +3,9 @@
 // method, a preset and at most three keys, each with a log grid and bounds; every method's grid
 // has the same number of configurations (the file's `configurations`), so no method wins by more
 // tries. The grids run as one sweep (the sweep machinery: job files, resume, the folder's
-// rules). The pick of a method is the configuration with the highest interquartile mean of the
-// final test cost over the repeats (ties: the first in grid order). A pick at an edge of a key's
+// rules). The pick of a method is the configuration with the fewest diverged repeats and, among
+// those, the highest interquartile mean of the final test cost (stats/aggregate.hpp's
+// ranks_above; ties: the first in grid order). A pick at an edge of a key's
 // grid extends that key by one log step, and the new configurations run, round after round,
 // until every pick is interior to its grids or stopped at a key's bound or at the extension cap.
 // What was extended, and where each key stopped, is recorded in DIR/picks.json (its reader
