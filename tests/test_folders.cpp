@@ -12,7 +12,9 @@
 #include <fstream>
 
 #include "core/error.hpp"
+#include "core/input.hpp"
 #include "io/folder.hpp"
+#include "io/jobfile.hpp"
 #include "test_support.hpp"
 
 using namespace pgbench;
@@ -174,6 +176,39 @@ TEST_CASE("folders: the manifest reader refuses paths outside the folder and bad
   CHECK_THROWS_AS(FolderFiles(d), ConfigError);
   CHECK(is_job_file_text("{\n  \"format\": \"pgbench-job/1\",\n  \"id\""));
   CHECK_FALSE(is_job_file_text("{\"mine\": 1}"));
+  fs::remove_all(d);
+}
+
+TEST_CASE("folders: a file it wrote larger than any input it reads (a tuning's curves.csv) is still its own",
+          "[folders]") {
+  const fs::path d = fresh_temp_dir("pgbench-folders-large");
+  // a sparse file past the 256 MiB an input may have: hashed in pieces, as the manifest's
+  // whole-text hash of the same content
+  const auto size = static_cast<off_t>(kMaxInputBytes + (std::size_t{3} << 20) + 17);
+  {
+    const int fd = ::open((d / "curves.csv").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    REQUIRE(fd >= 0);
+    REQUIRE(::ftruncate(fd, size) == 0);
+    REQUIRE(::pwrite(fd, "x", 1, size - 1) == 1);
+    ::close(fd);
+  }
+  {
+    FolderFiles f(d);
+    f.record({"curves.csv"});
+  }
+  FolderFiles f(d);
+  REQUIRE(f.listed() == std::vector<std::string>{"curves.csv"});
+  CHECK(f.ours("curves.csv"));
+  CHECK(f.remove_ours({"curves.csv"}) == 1);
+  CHECK_FALSE(fs::exists(d / "curves.csv"));
+  // the hash in pieces is the hash of the whole text: a file written (hashed whole) across
+  // several 1 MiB pieces is its own when read back (hashed in pieces)
+  const std::string text = "a,b\n1,2\n";
+  CHECK(fnv1a64(text.substr(4), fnv1a64(text.substr(0, 4))) == fnv1a64(text));
+  std::string varied;
+  for (int i = 0; varied.size() < (std::size_t{5} << 19) + 3; ++i) varied += std::to_string(i * 7919) + ",";
+  f.write({{"varied.csv", varied}}, "test");
+  CHECK(FolderFiles(d).ours("varied.csv"));
   fs::remove_all(d);
 }
 

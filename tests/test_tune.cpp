@@ -222,7 +222,7 @@ TEST_CASE("tune: the picks file reads back, and a pick off its grid or under ano
   TuneKey k = key({0.1, 0.316, 1, 3.16}, 0.01, 10);
   k.extended_low = 1;
   k.tied = {{"updater.rprop.delta_min", 0.1}};
-  p.methods.push_back({"vpg-gd", "vpg-gd.json", 4, {k}, {"vpg-gd@0.1", {0.1}, -INFINITY}});
+  p.methods.push_back({"vpg-gd", "vpg-gd.json", 4, {k}, {"vpg-gd@0.1", {0.1}, -INFINITY, 2}});
   const Json j = to_json(p);
   const TunePicks back = parse_tune_picks(j, "picks.json");
   REQUIRE(back.methods.size() == 1);
@@ -230,6 +230,7 @@ TEST_CASE("tune: the picks file reads back, and a pick off its grid or under ano
   CHECK(back.methods[0].keys[0].extended_low == 1);
   CHECK(back.methods[0].keys[0].tied == k.tied);
   CHECK(back.methods[0].pick.iqm_final == -INFINITY);  // written null
+  CHECK(back.methods[0].pick.diverged == 2);
   CHECK(to_json(back) == j);
   const auto error = [&](const char* pointer, const Json& v) {
     Json bad = j;

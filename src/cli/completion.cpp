@@ -4,6 +4,7 @@
 #include <set>
 
 #include "config/load.hpp"
+#include "core/config_key.hpp"
 #include "registry/registry.hpp"
 
 namespace pgbench::cli {
@@ -34,11 +35,7 @@ std::string values_of(const std::string& flag) {
     for (const auto& p : plant_table()) {
       Config cfg;
       cfg.select_plant(p.name);
-      for (std::string k : config_keys(cfg)) {
-        k = k.substr(1);
-        std::replace(k.begin(), k.end(), '/', '.');
-        keys.insert(k + "=");
-      }
+      for (const std::string& k : config_keys(cfg)) keys.insert(key_dotted(k) + "=");
     }
     return join({keys.begin(), keys.end()});
   }

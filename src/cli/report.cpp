@@ -38,14 +38,7 @@ std::map<std::string, std::string> snapshot(const fs::path& base, const fs::path
   std::map<std::string, std::string> out;
   std::error_code ec;
   for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
-    if (it->is_regular_file(ec)) {
-      std::string text;
-      try {
-        text = read_input_file(it->path().string());
-      } catch (const std::exception&) {
-      }
-      out[it->path().lexically_relative(base).string()] = hex64(fnv1a64(text));
-    }
+    if (it->is_regular_file(ec)) out[it->path().lexically_relative(base).string()] = file_hash(it->path());
   return out;
 }
 

@@ -78,7 +78,7 @@ void run_tune_command(const TuneOptions& o) {
   std::string text;
   for (const auto& m : result.methods) {
     text += m.name + "\t" + m.pick.experiment + "\tIQM final " + format_double(m.pick.iqm_final) + "\t" +
-            std::to_string(m.configurations) + " configurations";
+            std::to_string(m.pick.diverged) + " diverged\t" + std::to_string(m.configurations) + " configurations";
     for (const auto& k : m.keys)
       if (k.edge != KeyEdge::kInterior) text += "\t" + k.key + ": at its " + key_edge_name(k.edge);
     text += "\n";

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "config/load.hpp"
+#include "core/config_key.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "io/result_file.hpp"
@@ -37,16 +38,9 @@ void flatten(const Json& j, const std::string& pointer, std::map<std::string, Js
   }
 }
 
-std::string as_pointer(const std::string& key) {
-  if (!key.empty() && key[0] == '/') return key;
-  std::string p = "/" + key;
-  std::replace(p.begin(), p.end(), '.', '/');
-  return p;
-}
-
 bool allowed(const std::string& pointer, const std::vector<std::string>& allow) {
   for (const auto& a : allow) {
-    const std::string k = as_pointer(a);
+    const std::string k = key_pointer(a);
     if (pointer == k || (pointer.size() > k.size() && pointer.compare(0, k.size(), k) == 0 && pointer[k.size()] == '/'))
       return true;
   }

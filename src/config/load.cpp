@@ -7,6 +7,7 @@
 #include <span>
 
 #include "config/visitors.hpp"
+#include "core/config_key.hpp"
 #include "core/error.hpp"
 #include "core/input.hpp"
 
@@ -267,8 +268,7 @@ void apply_set(const std::string& assignment, ConfigBase& cfg, std::vector<std::
   if (eq == std::string::npos || eq == 0) throw ConfigError(source + ": expected key=value");
   std::string key = assignment.substr(0, eq);
   const std::string value = assignment.substr(eq + 1);
-  std::string ptr = key[0] == '/' ? key : "/" + key;
-  if (key[0] != '/') std::replace(ptr.begin(), ptr.end(), '.', '/');
+  std::string ptr = key_pointer(key);
   const KeyAlias* alias = nullptr;
   if (const auto now = renamed(ptr, cfg.aliases(), &alias)) {
     if (warnings)

@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
 
 #include "config/load.hpp"
 #include "core/error.hpp"
@@ -68,15 +69,25 @@ FolderLock::~FolderLock() {
 namespace {
 std::string content_hash(const std::string& text) { return hex64(fnv1a64(text)); }
 
-// the hash of a file's content, or "" when it cannot be read
-std::string file_hash(const fs::path& p) {
-  try {
-    return content_hash(read_input_file(p.string()));
-  } catch (const std::exception&) {
-    return "";
-  }
-}
 }  // namespace
+
+// the hash of a file's content, or "" when it cannot be read (or is not a regular file). Read in
+// pieces, without the size limit of an input: a file pgbench wrote may be larger than any file
+// it reads back (a tuning's curves.csv passes 256 MiB), and it must still be known as its own.
+std::string file_hash(const fs::path& p) {
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec)) return "";
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return "";
+  std::uint64_t h = kFnv1a64Offset;
+  std::string buf(std::size_t{1} << 20, '\0');
+  while (in) {
+    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+    h = fnv1a64(std::string_view(buf.data(), static_cast<std::size_t>(in.gcount())), h);
+  }
+  if (in.bad()) return "";
+  return hex64(h);
+}
 
 FolderFiles::FolderFiles(fs::path dir) : dir_(std::move(dir)) {
   const fs::path p = dir_ / kFolderManifestName;

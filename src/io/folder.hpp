@@ -37,6 +37,10 @@ class FolderLock {
   int fd_ = -1;
 };
 
+// The hash a manifest lists for a file (FNV-1a 64 of its content, read in pieces, with no size
+// limit), or "" when it is not a regular file or cannot be read.
+std::string file_hash(const std::filesystem::path& p);
+
 // The manifest of the files pgbench wrote into one folder, by path relative to it.
 class FolderFiles {
  public:

@@ -31,8 +31,7 @@ Vec vec_from(const JsonIn& a) {
 
 }  // namespace
 
-std::uint64_t fnv1a64(std::string_view text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
+std::uint64_t fnv1a64(std::string_view text, std::uint64_t h) {
   for (const char ch : text) {
     h ^= static_cast<unsigned char>(ch);
     h *= 0x100000001b3ULL;

@@ -21,8 +21,10 @@ namespace pgbench {
 
 inline constexpr const char* kJobFormat = "pgbench-job/1";
 
-// FNV-1a, 64 bits, and its 16 lower-case hex digits.
-std::uint64_t fnv1a64(std::string_view text);
+// FNV-1a, 64 bits, and its 16 lower-case hex digits. `h` continues a hash over text that came
+// before (a file read in pieces): fnv1a64(b, fnv1a64(a)) == fnv1a64(a + b).
+inline constexpr std::uint64_t kFnv1a64Offset = 0xcbf29ce484222325ULL;
+std::uint64_t fnv1a64(std::string_view text, std::uint64_t h = kFnv1a64Offset);
 std::string hex64(std::uint64_t h);
 
 // The hash of one job: the format version, the canonical dump of the resolved config and the

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "config/load.hpp"
+#include "core/config_key.hpp"
 #include "core/error.hpp"
 #include "core/input.hpp"
 #include "io/output.hpp"
@@ -274,7 +275,14 @@ class Beyond {
       const std::string p = t.method + ".tuning.";
       const std::string key = t.x->name;
       v[p + key.substr(t.method.size() + 1)] = cost_text(interquartile_mean(t.finals));
+      v[p + key.substr(t.method.size() + 1) + ".diverged"] = std::to_string(t.x->diverged);
     }
+    // each tuned method's pick: its experiment and its diverged tuning repeats (the rule's first criterion)
+    if (picks_)
+      for (const auto& m : picks_->methods) {
+        v[m.name + ".tuning.pick"] = m.pick.experiment;
+        v[m.name + ".tuning.pick.diverged"] = std::to_string(m.pick.diverged);
+      }
     return v;
   }
 
@@ -288,10 +296,8 @@ class Beyond {
     std::string s;
     for (const auto& k : tuned_keys(r.method)) {
       const Json& v = r.config.at(Json::json_pointer(k));
-      s += (s.empty() ? "" : ", ") + k.substr(1) + " = " + v.dump();
+      s += (s.empty() ? "" : ", ") + key_dotted(k) + " = " + v.dump();
     }
-    for (char& c : s)
-      if (c == '/') c = '.';
     return s.empty() ? "defaults" : s;
   }
   std::vector<std::string> tuned_keys(const std::string& method) const {

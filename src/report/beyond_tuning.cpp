@@ -5,18 +5,12 @@
 #include <map>
 #include <set>
 
+#include "core/config_key.hpp"
 #include "report/experiments.hpp"
 #include "stats/aggregate.hpp"
 
 namespace pgbench::report {
 namespace {
-
-// "updater.rprop.delta0" from "/updater/rprop/delta0"
-std::string dotted(const std::string& pointer) {
-  std::string s = pointer.substr(1);
-  std::replace(s.begin(), s.end(), '/', '.');
-  return s;
-}
 
 std::vector<const Row*> group_of(const std::vector<Row>& tuning, const std::string& method) {
   std::vector<const Row*> g;
@@ -125,11 +119,7 @@ std::vector<std::string> tuned_keys(const std::vector<Row>& tuning, const std::s
     for (const auto& m : picks->methods)
       if (m.name == method) {
         std::vector<std::string> keys;
-        for (const auto& k : m.keys) {
-          std::string p = "/" + k.key;
-          std::replace(p.begin(), p.end(), '.', '/');
-          keys.push_back(p);
-        }
+        for (const auto& k : m.keys) keys.push_back(key_pointer(k.key));
         return keys;
       }
   auto keys = differing_keys(group);
@@ -183,7 +173,7 @@ void tuning_section(std::ostringstream& md, const TuningInputs& in) {
     for (std::size_t i = 1; i < group.size(); ++i)
       if (ranks_above(score(i), score(pick))) pick = i;
     std::string names;
-    for (const auto& k : keys) names += (names.empty() ? "" : "`, `") + dotted(k);
+    for (const auto& k : keys) names += (names.empty() ? "" : "`, `") + key_dotted(k);
     md << "**" << t.method << "**, `" << (keys.empty() ? std::string("(none)") : names) << "`:";
     for (std::size_t i = 0; i < group.size(); ++i) {
       std::string values;

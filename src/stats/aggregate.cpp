@@ -156,7 +156,7 @@ std::vector<double> expected_best_of(std::span<const double> scores, int max_n) 
 
 TuningScore tuning_score(std::span<const double> finals, int diverged) {
   std::vector<double> f;
-  for (const double c : finals) f.push_back(std::isnan(c) ? -INFINITY : c);
+  for (const double c : finals) f.push_back(std::isfinite(c) ? c : -INFINITY);
   const double iqm = f.empty() ? -INFINITY : interquartile_mean(f);
   return {diverged, std::isnan(iqm) ? -INFINITY : iqm};
 }

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "core/config_key.hpp"
 #include "core/error.hpp"
 #include "core/input.hpp"
 #include "io/jobfile.hpp"
@@ -17,19 +18,13 @@ namespace {
 // JSON value -> the text that would follow `--set key=`
 std::string value_text(const Json& v) { return v.is_string() ? v.get<std::string>() : compact_json(v); }
 
-// "updater.lr" (or "/updater/lr") -> "updater.lr"
-std::string dotted(const std::string& key) {
-  std::string k = key[0] == '/' ? key.substr(1) : key;
-  std::replace(k.begin(), k.end(), '/', '.');
-  return k;
-}
 // The short name of an axis in experiment names: the key's last part ("lr", "noise_level",
 // "method"), its section for a name ("updater.name" -> "updater"); the whole dotted key where two
 // axes would share a short name.
 std::vector<std::string> axis_names(const std::vector<SweepAxis>& axes) {
   std::vector<std::string> out;
   for (const auto& a : axes) {
-    const std::string k = dotted(a.key);
+    const std::string k = key_dotted(a.key);
     const auto dot = k.rfind('.');
     std::string last = dot == std::string::npos ? k : k.substr(dot + 1);
     if (last == "name" && dot != std::string::npos) {
@@ -42,9 +37,9 @@ std::vector<std::string> axis_names(const std::vector<SweepAxis>& axes) {
   for (std::size_t i = 0; i < out.size(); ++i)
     if (std::count(out.begin(), out.end(), out[i]) > 1)
       for (std::size_t j = 0; j < out.size(); ++j)
-        if (j != i && out[j] == out[i]) out[j] = dotted(axes[j].key);
+        if (j != i && out[j] == out[i]) out[j] = key_dotted(axes[j].key);
   for (std::size_t i = 0; i < out.size(); ++i)
-    if (std::count(out.begin(), out.end(), out[i]) > 1) out[i] = dotted(axes[i].key);
+    if (std::count(out.begin(), out.end(), out[i]) > 1) out[i] = key_dotted(axes[i].key);
   return out;
 }
 
