@@ -1,4 +1,4 @@
-set terminal svg size 1096,880 dynamic noenhanced font 'sans,12'
+set terminal svg size 1096,900 dynamic noenhanced font 'sans,12'
 set output 'docs/figures/beyond/beyond-curves.svg'
 set linetype 1 lc rgb '#0072B2' dashtype 1
 set linetype 2 lc rgb '#D55E00' dashtype 1
@@ -18,6 +18,7 @@ set linetype 15 lc rgb '#000000' dashtype 2
 set linetype 16 lc rgb '#999999' dashtype 2
 set linetype 17 lc rgb '#0072B2' dashtype 3
 set linetype 18 lc rgb '#D55E00' dashtype 3
+set linetype 19 lc rgb '#009E73' dashtype 3
 set title 'Every method on the noise-free plant'
 set xlabel 'training episodes'
 set ylabel 'mean test cost'
@@ -33,12 +34,13 @@ plot 'docs/figures/beyond/beyond-curves.dat' index 0 using 1:3:4 with filledcurv
      'docs/figures/beyond/beyond-curves.dat' index 6 using 1:3:4 with filledcurves lt 7 notitle, 'docs/figures/beyond/beyond-curves.dat' index 6 using 1:2 with lines lw 2 lt 7 title 'VPG''s vanilla gradient taken at a fixed length in the Fisher metric ...', \
      'docs/figures/beyond/beyond-curves.dat' index 7 using 1:3:4 with filledcurves lt 8 notitle, 'docs/figures/beyond/beyond-curves.dat' index 7 using 1:2 with lines lw 2 lt 8 title 'eNAC with the normalised natural step size: a step of fixed Fisher length along the ...', \
      'docs/figures/beyond/beyond-curves.dat' index 8 using 1:3:4 with filledcurves lt 9 notitle, 'docs/figures/beyond/beyond-curves.dat' index 8 using 1:2 with lines lw 2 lt 9 title 'PGPE (Sehnke et al. 2010), symmetric sampling with the paper''s reward normalisation ...', \
-     'docs/figures/beyond/beyond-curves.dat' index 9 using 1:3:4 with filledcurves lt 10 notitle, 'docs/figures/beyond/beyond-curves.dat' index 9 using 1:2 with lines lw 2 lt 10 title 'ARS V1 (Mania et al. 2018), nu tuned (ars.noise = 1.0: the pick of ...', \
-     'docs/figures/beyond/beyond-curves.dat' index 10 using 1:3:4 with filledcurves lt 11 notitle, 'docs/figures/beyond/beyond-curves.dat' index 10 using 1:2 with lines lw 2 lt 11 title 'ARS V1-t, the top 3 of 5 directions, nu tuned (ars.noise = 3.0: the pick of ...', \
+     'docs/figures/beyond/beyond-curves.dat' index 9 using 1:3:4 with filledcurves lt 10 notitle, 'docs/figures/beyond/beyond-curves.dat' index 9 using 1:2 with lines lw 2 lt 10 title 'ARS V1 (Mania et al. 2018), nu tuned at the ARS code''s step size 0.02 ...', \
+     'docs/figures/beyond/beyond-curves.dat' index 10 using 1:3:4 with filledcurves lt 11 notitle, 'docs/figures/beyond/beyond-curves.dat' index 10 using 1:2 with lines lw 2 lt 11 title 'ARS V1-t, the top 3 of 5 directions, nu tuned (ars.noise = 3.0 here; ...', \
      'docs/figures/beyond/beyond-curves.dat' index 11 using 1:3:4 with filledcurves lt 12 notitle, 'docs/figures/beyond/beyond-curves.dat' index 11 using 1:2 with lines lw 2 lt 12 title 'ARS V2, on states normalised by their running mean and std, nu tuned ...', \
      'docs/figures/beyond/beyond-curves.dat' index 12 using 1:3:4 with filledcurves lt 13 notitle, 'docs/figures/beyond/beyond-curves.dat' index 12 using 1:2 with lines lw 2 lt 13 title 'ARS V2, on states normalised by their running mean and std ...', \
      'docs/figures/beyond/beyond-curves.dat' index 13 using 1:3:4 with filledcurves lt 14 notitle, 'docs/figures/beyond/beyond-curves.dat' index 13 using 1:2 with lines lw 2 lt 14 title 'ARS V2-t, normalised states and the top 3 of 5 directions, nu tuned ...', \
      'docs/figures/beyond/beyond-curves.dat' index 14 using 1:3:4 with filledcurves lt 15 notitle, 'docs/figures/beyond/beyond-curves.dat' index 14 using 1:2 with lines lw 2 lt 15 title 'ARS V2-t, normalised states and the top 3 of 5 directions ...', \
      'docs/figures/beyond/beyond-curves.dat' index 15 using 1:3:4 with filledcurves lt 16 notitle, 'docs/figures/beyond/beyond-curves.dat' index 15 using 1:2 with lines lw 2 lt 16 title 'CMA-ES (Hansen''s tutorial), lambda = 10 candidates per generation ...', \
      'docs/figures/beyond/beyond-curves.dat' index 16 using 1:3:4 with filledcurves lt 17 notitle, 'docs/figures/beyond/beyond-curves.dat' index 16 using 1:2 with lines lw 2 lt 17 title 'CMA-ES with common random numbers: all 10 candidates of a generation share the start state ...', \
-     'docs/figures/beyond/beyond-curves.dat' index 17 using 1:3:4 with filledcurves lt 18 notitle, 'docs/figures/beyond/beyond-curves.dat' index 17 using 1:2 with lines lw 2 lt 18 title 'SNES (Wierstra et al. 2014) with the paper''s defaults: lambda = 4 + floor(3 ln 4) = 8 ...'
+     'docs/figures/beyond/beyond-curves.dat' index 17 using 1:3:4 with filledcurves lt 18 notitle, 'docs/figures/beyond/beyond-curves.dat' index 17 using 1:2 with lines lw 2 lt 18 title 'UH-CMA-ES (Hansen, Niederberger, Guzzella & Koumoutsakos 2009): CMA-ES whose first max(2 ...', \
+     'docs/figures/beyond/beyond-curves.dat' index 18 using 1:3:4 with filledcurves lt 19 notitle, 'docs/figures/beyond/beyond-curves.dat' index 18 using 1:2 with lines lw 2 lt 19 title 'SNES (Wierstra et al. 2014) with the paper''s defaults: lambda = 4 + floor(3 ln 4) = 8 ...'

@@ -18,6 +18,7 @@ set linetype 15 lc rgb '#000000' dashtype 2
 set linetype 16 lc rgb '#999999' dashtype 2
 set linetype 17 lc rgb '#0072B2' dashtype 3
 set linetype 18 lc rgb '#D55E00' dashtype 3
+set linetype 19 lc rgb '#009E73' dashtype 3
 set title 'Performance profile of the final score'
 set xlabel 'tau (score normalised by the optimum, (R - R0)/(R* - R0))'
 set ylabel 'fraction of repeats above tau'
@@ -40,4 +41,5 @@ plot 'docs/figures/beyond/beyond-profile.dat' index 0 using 1:2 with lines lw 2 
      'docs/figures/beyond/beyond-profile.dat' index 14 using 1:2 with lines lw 2 lt 15 title 'ars-v2t-hold', \
      'docs/figures/beyond/beyond-profile.dat' index 15 using 1:2 with lines lw 2 lt 16 title 'cmaes', \
      'docs/figures/beyond/beyond-profile.dat' index 16 using 1:2 with lines lw 2 lt 17 title 'cmaes-crn', \
-     'docs/figures/beyond/beyond-profile.dat' index 17 using 1:2 with lines lw 2 lt 18 title 'snes'
+     'docs/figures/beyond/beyond-profile.dat' index 17 using 1:2 with lines lw 2 lt 18 title 'cmaes-uh', \
+     'docs/figures/beyond/beyond-profile.dat' index 18 using 1:2 with lines lw 2 lt 19 title 'snes'
