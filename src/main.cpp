@@ -88,10 +88,12 @@ int main(int argc, char** argv) {
   }
 
   CLI::App app{"pgbench: policy-gradient methods on the cart-pole benchmark (Riedmiller, Peters, Schaal 2007)"};
-  app.set_version_flag("--version", "pgbench (policy search benchmark; not PostgreSQL's pgbench) " +
-                                        std::string(build::kVersion) + " (" + build::kGitCommit + "), SIMD code path " +
-                                        simd_code_path());
+  app.set_version_flag("-V,--version", "pgbench (policy search benchmark; not PostgreSQL's pgbench) " +
+                                           std::string(build::kVersion) + " (" + build::kGitCommit +
+                                           "), SIMD code path " + simd_code_path());
   app.require_subcommand(1);
+  // completion is answered before CLI11 parses (below), so --help would not list it otherwise
+  app.footer("\nAlso: pgbench completion bash   print a bash completion script\n");
   // the global flags are also accepted after the subcommand (pgbench train -q ...)
   app.fallthrough();
   bool quiet = false, verbose = false;
@@ -121,6 +123,12 @@ int main(int argc, char** argv) {
 
   // `pgbench completion bash`: the completion script, generated from the definition above
   if (std::string(args[1]) == "completion") {
+    if (args.size() == 3 && (std::string(args[2]) == "--help" || std::string(args[2]) == "-h")) {
+      std::cout << "print a bash completion script\nUsage: pgbench completion bash\n\nExamples:\n"
+                   "  source <(pgbench completion bash)\n"
+                   "  pgbench completion bash > ~/.local/share/bash-completion/completions/pgbench\n";
+      return kExitOk;
+    }
     if (args.size() != 3 || std::string(args[2]) != "bash") {
       std::cerr << "usage: pgbench completion bash (the only shell it knows)\n";
       return kExitUsage;

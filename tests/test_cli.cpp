@@ -12,11 +12,13 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "cli/common.hpp"
 #include "io/output.hpp"
 #include "registry/registry.hpp"
 #include "test_support.hpp"
@@ -886,7 +888,7 @@ TEST_CASE("cli: the conventions a new user expects (listing, help, typos, global
   // `pgbench help CMD` is CMD's --help, with defaults and examples
   const Result ht = run_ok(dir, {"help", "train"});
   CHECK(ht.out == run_ok(dir, {"train", "--help"}).out);
-  CHECK(ht.out.find("--episodes INT=50000") != std::string::npos);
+  CHECK(ht.out.find("--episodes INT=the preset's") != std::string::npos);  // set only when given
   CHECK(ht.out.find("Examples:\n  pgbench train ") != std::string::npos);
   // a mistyped flag gets the nearest of the command's own flags
   const Result typo = run(dir, {"train", "--episode", "500"});
@@ -948,6 +950,49 @@ TEST_CASE("cli: compare --help's examples give the new result first, as its posi
   CHECK(r.out.find("pgbench compare results/ci tests/golden/ci-sweep") != std::string::npos);
   CHECK(r.out.find("compare tests/golden/ci-sweep results/ci") == std::string::npos);
   CHECK(r.out.find("compare old.json new.json") == std::string::npos);
+}
+
+TEST_CASE("cli: every flag of every --help example is one of its command's own, and the shown defaults are real",
+          "[cli]") {
+  TempDir d;
+  for (const auto& c : pgbench::cli::commands()) {
+    const std::string name = c.name;
+    const Result h = run(d, {name, "--help"});
+    REQUIRE(h.code == 0);
+    // the command's flags, as its --help lists them, and the global ones
+    std::set<std::string> flags{"-q", "--quiet", "-v", "--verbose", "-h", "--help"};
+    const std::regex flag_re(R"((?:^|[ ,])(--?[A-Za-z][A-Za-z0-9-]*))");
+    std::istringstream lines(h.out.substr(0, h.out.find("\nExamples:")));
+    for (std::string line; std::getline(lines, line);) {
+      if (line.rfind("  -", 0) != 0) continue;
+      const std::string column = line.substr(0, line.find("  ", 2));  // "  -o,--output TEXT=-"
+      for (std::sregex_iterator it(column.begin(), column.end(), flag_re), end; it != end; ++it) flags.insert((*it)[1]);
+    }
+    // every example, as the help prints it
+    std::istringstream ex(c.examples);
+    for (std::string line; std::getline(ex, line);) {
+      INFO(line);
+      CHECK(line.rfind("pgbench " + name, 0) == 0);
+      line = line.substr(0, line.find('#'));
+      std::istringstream words(line);
+      for (std::string w; words >> w;) {
+        if (w.size() < 2 || w[0] != '-' || std::isdigit(static_cast<unsigned char>(w[1])) || w[1] == '.') continue;
+        w = w.substr(0, w.find('='));  // --gains=-0.68,...
+        CHECK(flags.count(w) == 1);
+      }
+    }
+  }
+  // a flag that sets its key only when given shows the preset's value as its default, not a
+  // sentinel (optimum searched 20 test sets while --help said 1)
+  CHECK(run(d, {"optimum", "--help"}).out.find("--repeats INT=the preset's") != std::string::npos);
+  CHECK(run(d, {"simulate", "--help"}).out.find("=-1") == std::string::npos);
+  CHECK(run(d, {"sweep", "--help"}).out.find("--seeds INT=the preset's") != std::string::npos);
+  // -V is --version; completion is listed in pgbench --help and has a help of its own
+  CHECK(run_ok(d, {"-V"}).out == run_ok(d, {"--version"}).out);
+  CHECK(run_ok(d, {"--help"}).out.find("pgbench completion bash") != std::string::npos);
+  const Result ch = run(d, {"completion", "--help"});
+  CHECK(ch.code == 0);
+  CHECK(ch.out.find("Usage: pgbench completion bash") != std::string::npos);
 }
 
 TEST_CASE("cli: completion bash completes subcommands, their flags and the registry's names", "[cli]") {

@@ -28,7 +28,7 @@ constexpr std::array kCommands{
             "pgbench evaluate --gains 66.38,17.2,10.0,11.11 --episodes 4000 --steps 5000\n"
             "pgbench evaluate --set plant.name=doublepole --gains=-0.68,-1.72,-45.0,-11.9,38.2,3.21"},
     Command{"simulate", "run one episode of a fixed controller and print its trajectory", setup_simulate,
-            "pgbench simulate --gains 30.6,7.77,0.45,1.72 --state 0.1,0,0,0 --csv trajectory.csv"},
+            "pgbench simulate --gains 30.6,7.77,0.45,1.72 --state 0.1,0,0,0 -o trajectory.csv"},
     Command{"optimum",
             "the best linear controller for the test: exact for the LQR, a CMA-ES search of the test cost otherwise",
             setup_optimum,

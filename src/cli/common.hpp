@@ -21,6 +21,11 @@ struct ConfigOptions {
   Json base;  // applied before the preset: the config of a result (`--from`); null: none
 };
 
+// The default a dedicated flag shows in --help when it sets its config key only when given
+// (`sub.count`): the value then comes from the preset, or the config's own default, so the
+// variable's initial value would be a false default to show.
+inline constexpr const char* kPresetDefault = "the preset's";
+
 // --preset FILE and --set key=value (repeatable).
 void add_config_options(CLI::App& app, ConfigOptions& o);
 

@@ -128,9 +128,10 @@ void setup_estimate(CLI::App& sub) {
   sub.add_option("--gains", o->gains, "the controller at which to estimate")->required();
   sub.add_option("--repeats", o->repeats, "number of independent estimates (default 100)")
       ->check(CLI::Range(1, 100000000));
-  sub.add_option("--episodes-per-estimate", o->episodes, "episodes per estimate (protocol.episodes_per_update)");
-  sub.add_option("--seed", o->seed, "root seed (protocol.seed)");
-  sub.add_option("--noise", o->noise, "plant noise level (plant.noise_level)");
+  sub.add_option("--episodes-per-estimate", o->episodes, "episodes per estimate (protocol.episodes_per_update)")
+      ->default_str(kPresetDefault);
+  sub.add_option("--seed", o->seed, "root seed (protocol.seed)")->default_str(kPresetDefault);
+  sub.add_option("--noise", o->noise, "plant noise level (plant.noise_level)")->default_str(kPresetDefault);
   sub.add_option("-o,--output", o->output, "output JSON, - for stdout");
   sub.add_option("--dump", o->dump, "write every rollout of every estimate to this JSON file");
   add_config_options(sub, o->config);

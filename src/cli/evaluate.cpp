@@ -118,12 +118,15 @@ void setup_evaluate(CLI::App& sub) {
   sub.add_option("--offset", o->offset,
                  "constant action term u0 of an affine controller u = K x + u0, one per action component (ARS V2's "
                  "final_offset)");
-  sub.add_option("--episodes", o->episodes, "test episodes M (protocol.test_episodes, default 50)");
-  sub.add_option("--steps", o->steps, "steps per episode N (protocol.test_steps, default 500)");
-  sub.add_option("--seed", o->seed, "root seed of the test set (protocol.seed; repeat 0's test set of train)");
+  sub.add_option("--episodes", o->episodes, "test episodes M (protocol.test_episodes, default 50)")
+      ->default_str(kPresetDefault);
+  sub.add_option("--steps", o->steps, "steps per episode N (protocol.test_steps, default 500)")
+      ->default_str(kPresetDefault);
+  sub.add_option("--seed", o->seed, "root seed of the test set (protocol.seed; repeat 0's test set of train)")
+      ->default_str(kPresetDefault);
   sub.add_option("--starts", o->starts_file,
                  "CSV of start states: a header of the plant's state names, comma-separated, in `pgbench list` order");
-  sub.add_option("--noise", o->noise, "plant noise level (plant.noise_level)");
+  sub.add_option("--noise", o->noise, "plant noise level (plant.noise_level)")->default_str(kPresetDefault);
   sub.add_flag("--no-clip", o->no_clip, "unbounded force (plant.clip_force = false)");
   sub.add_option("--format", o->format, "json or csv")->check(CLI::IsMember({"json", "csv"}));
   sub.add_option("-o,--output", o->output, "output file, - for stdout");

@@ -104,7 +104,8 @@ void setup_optimum(CLI::App& sub) {
   auto o = std::make_shared<OptimumOptions>();
   add_config_options(sub, o->config);
   sub.add_option("--repeats", o->repeats,
-                 "test sets searched: those of repeats 0 .. N-1, as train draws them (protocol.repeats, default 20)");
+                 "test sets searched: those of repeats 0 .. N-1, as train draws them (protocol.repeats, default 20)")
+      ->default_str(kPresetDefault);
   sub.add_option("--restarts", o->budget.restarts,
                  "CMA-ES runs per test set: the first from the linearisation's LQR gain, the others from the repeats' "
                  "initial controllers")

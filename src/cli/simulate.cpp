@@ -121,9 +121,11 @@ void setup_simulate(CLI::App& sub) {
   sub.add_option("--state", o->state,
                  "start state, one number per state component in `pgbench list` order (default: first test start of "
                  "--seed)");
-  sub.add_option("--steps", o->steps, "episode length N (protocol.test_steps, default 500)");
-  sub.add_option("--noise", o->noise, "plant noise level (plant.noise_level)");
-  sub.add_option("--seed", o->seed, "root seed (protocol.seed): default start state and plant noise");
+  sub.add_option("--steps", o->steps, "episode length N (protocol.test_steps, default 500)")
+      ->default_str(kPresetDefault);
+  sub.add_option("--noise", o->noise, "plant noise level (plant.noise_level)")->default_str(kPresetDefault);
+  sub.add_option("--seed", o->seed, "root seed (protocol.seed): default start state and plant noise")
+      ->default_str(kPresetDefault);
   sub.add_flag("--no-clip", o->no_clip, "unbounded force (plant.clip_force = false)");
   sub.add_option("--format", o->format, "csv or json")->check(CLI::IsMember({"csv", "json"}));
   sub.add_option("-o,--output", o->output, "output file, - for stdout");

@@ -209,9 +209,10 @@ void setup_sweep(CLI::App& sub) {
   sub.add_option("--set", o->sets, "override for every experiment; k=v1,v2,... adds an axis (repeatable)")
       ->take_all()
       ->expected(1);
-  sub.add_option("--seeds", o->seeds, "repeats of every experiment (protocol.repeats)");
-  sub.add_option("--episodes", o->episodes, "training episodes of every experiment (protocol.episodes)");
-  sub.add_option("--seed", o->seed, "root seed of every experiment (protocol.seed)");
+  sub.add_option("--seeds", o->seeds, "repeats of every experiment (protocol.repeats)")->default_str(kPresetDefault);
+  sub.add_option("--episodes", o->episodes, "training episodes of every experiment (protocol.episodes)")
+      ->default_str(kPresetDefault);
+  sub.add_option("--seed", o->seed, "root seed of every experiment (protocol.seed)")->default_str(kPresetDefault);
   sub.add_option("--threads", o->threads, "worker threads (0, the default: all cores); results do not depend on it");
   sub.add_option("-o,--output", o->output, "output folder (default ./sweep)");
   sub.add_flag("--list", o->list, "print the job list (index, id, config hash, command) and run nothing");

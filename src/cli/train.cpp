@@ -84,12 +84,14 @@ void setup_train(CLI::App& sub) {
                  "method (estimator.method): " + methods_with_kinds() +
                      "; a gradient method takes --update, a direct-search method has its own rule");
   sub.add_option("--update", o->update, "update rule: " + names_or(updater_names()) + " (updater.name)");
-  sub.add_option("--seeds", o->seeds, "independent repeats (protocol.repeats, default 20)");
-  sub.add_option("--episodes", o->episodes, "training episodes per repeat (protocol.episodes, default 50000)");
-  sub.add_option("--seed", o->seed, "root seed (protocol.seed, default 1)");
+  sub.add_option("--seeds", o->seeds, "independent repeats (protocol.repeats, default 20)")
+      ->default_str(kPresetDefault);
+  sub.add_option("--episodes", o->episodes, "training episodes per repeat (protocol.episodes, default 50000)")
+      ->default_str(kPresetDefault);
+  sub.add_option("--seed", o->seed, "root seed (protocol.seed, default 1)")->default_str(kPresetDefault);
   sub.add_option("--lr", o->lr, "gd learning rate (updater.lr; default: the paper's rate for the method)")
       ->default_str("the paper's");
-  sub.add_option("--noise", o->noise, "plant noise level (plant.noise_level)");
+  sub.add_option("--noise", o->noise, "plant noise level (plant.noise_level)")->default_str(kPresetDefault);
   sub.add_flag("--no-clip", o->no_clip, "unbounded force (plant.clip_force = false)");
   sub.add_option("--threads", o->threads, "worker threads (0, the default: all cores); results do not depend on it");
   sub.add_option("-o,--output", o->output, "result JSON file, - for stdout (default results.json)");
