@@ -995,6 +995,71 @@ TEST_CASE("cli: every flag of every --help example is one of its command's own, 
   CHECK(ch.out.find("Usage: pgbench completion bash") != std::string::npos);
 }
 
+// Every example of every command's --help runs as printed (issue 28: an example that reversed
+// compare's arguments let a regression pass). The folder holds copies of presets/ and
+// tests/golden, and the few inputs that an example names but no earlier example writes; the
+// examples run in --help order, so the sweep's results/ci is there for compare. The commands
+// that train (train, sweep, optimum) get a smaller budget as --set, which an example's own flags
+// still override; a tune file is shrunk the same way in the copy. presets/ci-sweep.json runs as
+// it is: compare checks its results against the golden ones, exactly.
+TEST_CASE("cli: every --help example runs as printed, in a folder with the files it names", "[cli][slow]") {
+  TempDir d;
+  fs::copy(PGBENCH_PRESETS_DIR, d / "presets", fs::copy_options::recursive);
+  fs::create_directories(d / "tests");
+  fs::copy(fs::path(PGBENCH_TESTS_DIR) / "golden", d / "tests" / "golden", fs::copy_options::recursive);
+  fs::create_directories(d / "docs");  // report's example writes docs/reproduction.md
+  const std::vector<std::string> budget{"--set", "protocol.repeats=2",      "--set", "protocol.episodes=450",
+                                        "--set", "protocol.test_episodes=5"};
+  const auto with_budget = [&](std::vector<std::string> args) {
+    args.insert(args.end(), budget.begin(), budget.end());
+    return args;
+  };
+  const auto shrink_tune_file = [&](const std::string& path) {
+    json spec = parse(d.read(path));
+    spec["set"]["protocol.repeats"] = 2;
+    spec["set"]["protocol.episodes"] = 400;
+    d.write(path, spec.dump(1));
+  };
+  for (const char* spec : {"presets/lqr/tune-double-integrator.json", "presets/beyond/tune.json"})
+    shrink_tune_file(spec);
+  // what the examples read and no example before them writes
+  run_ok(d, with_budget({"train", "--preset", "presets/quick.json", "-o", "new.json"}));
+  run_ok(d, with_budget({"train", "--preset", "presets/quick.json", "-o", "old.json"}));
+  run_ok(d, with_budget({"sweep", "--preset", "presets/quick.json", "-o", "my-sweep"}));
+  for (const char* shard : {"1/4", "2/4", "3/4"})  // the example runs shard 0/4, merge the four
+    run_ok(d, with_budget({"sweep", "presets/paper/sweep.json", "--shard", shard, "-o", "results/paper"}));
+  run_ok(d, {"tune", "presets/beyond/tune.json", "-o", "results/beyond-tuning"});
+  run_ok(d, with_budget({"sweep", "presets/beyond/sweep.json", "-o", "results/beyond"}));
+
+  std::size_t examples = 0;
+  for (const auto& c : pgbench::cli::commands()) {
+    std::istringstream ex(c.examples);
+    for (std::string line; std::getline(ex, line);) {
+      std::istringstream words(line.substr(0, line.find('#')));
+      std::vector<std::string> args;
+      for (std::string w; words >> w;) args.push_back(w);
+      REQUIRE(args.size() >= 2);
+      REQUIRE(args[0] == "pgbench");
+      args.erase(args.begin());
+      const std::string& name = args[0];
+      const bool trains = name == "train" || name == "sweep" || name == "optimum";
+      if (trains && line.find("presets/ci-sweep.json") == std::string::npos) args = with_budget(args);
+      const Result r = run(d, args);
+      INFO(line << "\nran: " << r.cmd << "\nstderr:\n" << r.err);
+      CHECK(r.code == 0);
+      ++examples;
+    }
+  }
+  CHECK(examples >= pgbench::cli::commands().size());
+  // the examples wrote what they say
+  for (const char* f : {"vpg.json", "curves.csv", "trajectory.csv", "optimum.json", "results/ci/index.json",
+                        "results/pair/index.json", "results/paper/index.json", "results/tune-di/picks.json",
+                        "my-sweep/report.md", "docs/reproduction.md", "results/beyond/beyond.md"}) {
+    INFO(f);
+    CHECK(d.exists(f));
+  }
+}
+
 TEST_CASE("cli: completion bash completes subcommands, their flags and the registry's names", "[cli]") {
   TempDir d;
   const Result r = run_ok(d, {"completion", "bash"});

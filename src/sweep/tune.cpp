@@ -194,8 +194,8 @@ TunePick pick_of(const TuneMethod& m, const std::vector<SweepExperiment>& experi
     std::vector<double> finals;
     int diverged = 0;
     for (const auto& r : outputs[it->second].runs) {
-      const double c = r.eval_costs.back();
-      finals.push_back(std::isfinite(c) ? c : -INFINITY);  // a non-finite final cost is the worst there is
+      if (r.eval_costs.empty()) throw ConfigError("tune: experiment " + name + " has a run without test costs");
+      finals.push_back(r.eval_costs.back());  // tuning_score counts a non-finite one as the worst there is
       diverged += r.diverged ? 1 : 0;
     }
     const TuningScore score = tuning_score(finals, diverged);
