@@ -12,6 +12,7 @@
 
 #include "cli/common.hpp"
 #include "cli/completion.hpp"
+#include "cli/usage_error.hpp"
 #include "config/load.hpp"
 #include "core/error.hpp"
 #include "core/simd.hpp"
@@ -30,31 +31,6 @@ void print_commands(std::ostream& out) {
   out << "  completion" << std::string(width + 3 > 10 ? width + 3 - 10 : 1, ' ')
       << "print a bash completion script (pgbench completion bash)\n";
   out << "\n'pgbench help <command>' or 'pgbench <command> --help' shows a command's options, defaults and examples.\n";
-}
-
-// An unexpected argument of a subcommand: a mistyped flag gets the nearest of the command's own
-// flags (CLI11 lists the leftovers only, in reverse order).
-std::string extras_message(const CLI::App& app) {
-  const auto subs = app.get_subcommands();
-  if (subs.empty()) return "";
-  const CLI::App* sub = subs.front();
-  std::vector<std::string> flags;
-  for (const CLI::App* a : {sub, &app})
-    for (const CLI::Option* o : a->get_options())
-      for (const auto& n : o->get_lnames()) flags.push_back("--" + n);
-  const std::string name = sub->get_name();
-  std::vector<std::string> rest = app.remaining(true);
-  for (const auto& a : rest) {
-    if (a.rfind("--", 0) != 0) continue;
-    const std::string flag = a.substr(0, a.find('='));
-    const std::string hint = pgbench::did_you_mean(flag, flags);
-    return "pgbench " + name + ": unknown option " + flag + (hint.empty() ? "" : " (did you mean " + hint + "?)") +
-           "; 'pgbench help " + name + "' lists its options";
-  }
-  if (!rest.empty())
-    return "pgbench " + name + ": unexpected argument \"" + rest.front() + "\"; 'pgbench help " + name +
-           "' lists its options";
-  return "";
 }
 
 }  // namespace
@@ -97,8 +73,8 @@ int main(int argc, char** argv) {
   // the global flags are also accepted after the subcommand (pgbench train -q ...)
   app.fallthrough();
   bool quiet = false, verbose = false;
-  app.add_flag("-q,--quiet", quiet, "only warnings and errors on stderr");
-  app.add_flag("-v,--verbose", verbose, "debug messages on stderr too");
+  CLI::Option* quiet_flag = app.add_flag("-q,--quiet", quiet, "only warnings and errors on stderr, no progress line");
+  app.add_flag("-v,--verbose", verbose, "debug messages on stderr too")->excludes(quiet_flag);
   app.parse_complete_callback([&quiet, &verbose] {
     if (quiet) spdlog::set_level(spdlog::level::warn);
     if (verbose) spdlog::set_level(spdlog::level::debug);
@@ -119,6 +95,9 @@ int main(int argc, char** argv) {
     // one check for every real-valued flag: a finite number (nan, inf and 1e999 are refused)
     for (CLI::Option* opt : sub.get_options())
       if (opt->get_type_name().find("FLOAT") != std::string::npos) opt->check(cli::finite_number());
+    // and for every unsigned one (the seeds) a whole number: "-1" would wrap to 2^64 - 1
+    for (CLI::Option* opt : sub.get_options())
+      if (opt->get_type_name().rfind("UINT", 0) == 0) opt->check(cli::unsigned_integer());
   }
 
   // `pgbench completion bash`: the completion script, generated from the definition above
@@ -137,16 +116,20 @@ int main(int argc, char** argv) {
     return kExitOk;
   }
 
-  // an unknown subcommand: name it and suggest the nearest (CLI11 only says one is required)
+  // the command, and an unknown one named with the nearest (CLI11 only says one is required)
+  std::string command;
   for (std::size_t i = 1; i < args.size(); ++i) {
     const std::string a = args[i];
     if (a.empty() || a[0] == '-') continue;
     std::vector<std::string> names;
     for (const auto& c : cli::commands()) names.emplace_back(c.name);
-    if (std::find(names.begin(), names.end(), a) != names.end()) break;
+    if (std::find(names.begin(), names.end(), a) != names.end()) {
+      command = a;
+      break;
+    }
     const std::string hint = did_you_mean(a, names);
-    std::cerr << "unknown subcommand \"" << a << "\"" << (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)")
-              << "\nRun 'pgbench help' for the list of subcommands.\n";
+    std::cerr << "pgbench: unknown command \"" << a << "\"" << (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)")
+              << "; 'pgbench help' lists the commands\n";
     return kExitUsage;
   }
 
@@ -159,20 +142,17 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ExtrasError& e) {
-    const std::string m = extras_message(app);
-    if (m.empty())
-      app.exit(e);
-    else
-      std::cerr << m << "\n";
+    const std::string m = cli::extras_line(app);
+    std::cerr << (m.empty() ? cli::usage_error_line(e, app, command) : m) << "\n";
     return kExitUsage;
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    std::cerr << cli::usage_error_line(e, app, command) << "\n";
     return kExitUsage;
   } catch (const RegressionFound& e) {
     spdlog::warn("{}", e.what());
     return kExitFailure;
   } catch (const UsageError& e) {
-    spdlog::error("{}", e.what());
+    std::cerr << cli::usage_error_line(e.what(), command) << "\n";
     return kExitUsage;
   } catch (const ConfigError& e) {
     spdlog::error("{}", e.what());

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -82,13 +83,14 @@ TEST_CASE("bad_inputs: every case of the corpus is rejected cleanly", "[bad_inpu
       INFO(cmd << "\nstderr:\n" << err << "stdout:\n" << out);
       CHECK(code == c.at("code").get<int>());
       for (const auto& m : c.at("message")) CHECK(err.find(m.get<std::string>()) != std::string::npos);
-      // one line naming the problem: one logged error, or CLI11's message and its --help hint
+      // one line naming the problem: one logged error, or a usage error's "pgbench CMD: ..." line
       const auto ls = lines_of(err);
       const auto errors = std::count_if(ls.begin(), ls.end(),
                                         [](const std::string& l) { return l.find("] error ") != std::string::npos; });
       if (errors == 0) {
         CHECK(code == 2);
-        CHECK(ls.size() <= 2);
+        REQUIRE(ls.size() == 1);
+        CHECK(std::regex_search(ls[0], std::regex("^pgbench( [a-z]+)?: ")));
       } else {
         CHECK(errors == 1);
       }

@@ -835,6 +835,41 @@ TEST_CASE("cli: command-line errors exit 2", "[cli]") {
   run_rejected(dir, {"list", "--bogus"}, 2);
 }
 
+TEST_CASE("cli: every usage error is one line in the house style, exit 2", "[cli]") {
+  TempDir d;
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+      {{"train", "--seeds", "many"}, "pgbench train: --seeds: \"many\" is not an integer"},
+      {{"train", "--seeds", "1.5"}, "pgbench train: --seeds: \"1.5\" is not an integer"},
+      {{"train", "--episodes", "1000000000000"},
+       "pgbench train: --episodes: 1000000000000 is too large (at most 2147483647)"},
+      {{"train", "--noise", "x"}, "pgbench train: --noise: \"x\" is not a number"},
+      {{"train", "--lr", "nan"}, "pgbench train: --lr: \"nan\" is not a finite number"},
+      {{"train", "--seed", "-1"}, "pgbench train: --seed: \"-1\" is not a whole number >= 0"},
+      {{"train", "--threads", "5000"}, "pgbench train: --threads: \"5000\" is out of range (must be in [0, 1024])"},
+      {{"optimum", "--sigma0", "0"}, "pgbench optimum: --sigma0: \"0\" is not > 0"},
+      {{"optimum", "--evaluations", "5"},
+       "pgbench optimum: --evaluations: \"5\" is out of range (must be in [10, 100000000])"},
+      {{"compare", "--mode", "foo", "a", "b"}, "pgbench compare: --mode: \"foo\" is not one of exact, stat"},
+      {{"train", "--seeds"}, "pgbench train: --seeds needs an integer"},
+      {{"train", "--method", "vpg", "--method", "enac"}, "pgbench train: --method is given 2 times; give it once"},
+      {{"estimate"}, "pgbench estimate: --gains is required; 'pgbench help estimate' lists its options"},
+      {{"compare", "a"}, "pgbench compare: REFERENCE is required; 'pgbench help compare' lists its options"},
+      {{"compare", "a", "b", "c"},
+       "pgbench compare: unexpected argument \"c\"; 'pgbench help compare' lists its options"},
+      {{"train", "--episode", "5"},
+       "pgbench train: unknown option --episode (did you mean --episodes?); 'pgbench help train' lists its options"},
+      {{"trian"}, "pgbench: unknown command \"trian\" (did you mean \"train\"?); 'pgbench help' lists the commands"},
+      {{"-q"}, "pgbench: a command is required; 'pgbench help' lists the commands"},
+      {{"train", "-q", "-v"}, "pgbench train: --quiet and --verbose exclude each other"},
+      {{"sweep", "--shard", "0/2", "--job", "x/1"}, "pgbench sweep: --shard and --job exclude each other"},
+  };
+  for (const auto& [args, line] : cases) {
+    const Result r = run_rejected(d, args, 2);
+    CHECK(r.err == line + "\n");
+    CHECK(r.out.empty());
+  }
+}
+
 TEST_CASE("cli: unknown component names exit 65 with a suggestion", "[cli]") {
   TempDir dir;
   SECTION("train --method") {

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "cli/common.hpp"
+#include "cli/usage_error.hpp"
 #include "core/error.hpp"
 #include "io/context.hpp"
 #include "io/output.hpp"
@@ -114,7 +115,7 @@ void setup_optimum(CLI::App& sub) {
   sub.add_flag("--no-lqr-start", *no_lqr, "start every run from a repeat's initial controller");
   sub.add_option("--evaluations", o->budget.evaluations, "test-set evaluations per run")
       ->check(CLI::Range(10, 100000000));
-  sub.add_option("--sigma0", o->budget.sigma0, "initial step size of each run, gain units")->check(CLI::PositiveNumber);
+  sub.add_option("--sigma0", o->budget.sigma0, "initial step size of each run, gain units")->check(positive_number());
   sub.add_option("--threads", o->threads, "worker threads (0, the default: all cores)");
   sub.add_option("-o,--output", o->output, "JSON output file, - for stdout");
   sub.callback([o, no_lqr, &sub] {

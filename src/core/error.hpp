@@ -19,6 +19,23 @@ enum ExitCode : int {
   kExitInterrupted = 130  // stopped by SIGINT or SIGTERM; finished work is kept
 };
 
+// Every exit code with the name docs/cli.md#exit-codes gives it (a test checks that table).
+struct ExitCodeName {
+  int code;
+  const char* name;
+};
+inline constexpr ExitCodeName kExitCodeNames[] = {
+    {kExitOk, "ok"},
+    {kExitFailure, "failure"},
+    {kExitUsage, "usage"},
+    {kExitDataErr, "invalid data"},
+    {kExitNoInput, "no input"},
+    {kExitSoftware, "internal"},
+    {kExitCantCreate, "cannot create"},
+    {kExitTempFail, "folder busy"},
+    {kExitInterrupted, "interrupted"},
+};
+
 // Invalid content: exit code 65.
 class ConfigError : public std::runtime_error {
  public:
