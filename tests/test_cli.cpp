@@ -870,6 +870,32 @@ TEST_CASE("cli: every usage error is one line in the house style, exit 2", "[cli
   }
 }
 
+TEST_CASE("cli: -q draws no progress line on a terminal, -v adds debug lines", "[cli]") {
+  TempDir d;
+  // on a terminal (script(1) gives the run a pseudo-terminal): the progress line is drawn with
+  // \r and a clear-line escape, unless -q asks for warnings and errors only
+  const auto on_terminal = [&](const std::string& flags) {
+    const std::string inner = shell_quote(PGBENCH_EXE) + flags + " train --seeds 2 --episodes 2000 -o t.json";
+    const std::string cmd =
+        "cd " + shell_quote(d.work().string()) + " && script -qec " + shell_quote(inner) + " /dev/null > tty.txt 2>&1";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    return d.read("tty.txt");
+  };
+  const std::string plain = on_terminal("");
+  CHECK(contains(plain, "\r\033[K"));
+  CHECK(contains(plain, "info"));
+  const std::string quiet = on_terminal(" -q");
+  CHECK_FALSE(contains(quiet, "\r\033[K"));
+  CHECK_FALSE(contains(quiet, "info"));
+  // -v: the resolved config and the run's context as debug lines; none without it
+  const Result v = run_ok(d, {"-v", "train", "--seeds", "1", "--episodes", "10", "-o", "v.json"});
+  CHECK(contains(v.err, "] debug config: defaults"));
+  CHECK(contains(v.err, "] debug run: pgbench "));
+  CHECK(contains(v.err, "1 repeat x 10 episodes"));
+  const Result n = run_ok(d, {"train", "--seeds", "1", "--episodes", "10", "-o", "n.json"});
+  CHECK_FALSE(contains(n.err, "debug"));
+}
+
 TEST_CASE("cli: unknown component names exit 65 with a suggestion", "[cli]") {
   TempDir dir;
   SECTION("train --method") {

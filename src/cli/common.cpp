@@ -12,7 +12,10 @@
 #include "config/load.hpp"
 #include "core/error.hpp"
 #include "core/input.hpp"
+#include "core/simd.hpp"
+#include "core/text.hpp"
 #include "io/result_file.hpp"
+#include "pgbench/build_info.hpp"
 
 namespace pgbench::cli {
 namespace {
@@ -81,6 +84,9 @@ Config build_config(const ConfigOptions& o, const std::function<void(Config&)>& 
   if (apply_flags) apply_flags(cfg);
   resolve(cfg);
   validate(cfg, use);
+  spdlog::debug("config: defaults{}{}{}{}, then the command's flags; resolved: {}", o.base.is_null() ? "" : " < --from",
+                o.preset.empty() ? "" : " < " + o.preset, o.sets.empty() ? "" : " < --set ",
+                join_names(o.sets, " --set "), echo_json(cfg).dump());
   return cfg;
 }
 
@@ -229,6 +235,8 @@ RunContext make_context(int threads) {
   c.argv = g_argv;
   c.threads = threads;
   c.started_utc = utc_now_iso8601();
+  spdlog::debug("run: pgbench {} ({}), SIMD code path {}, {} thread{}, started {}", build::kVersion, build::kGitCommit,
+                simd_code_path(), threads, threads == 1 ? "" : "s", c.started_utc);
   return c;
 }
 

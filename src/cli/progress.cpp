@@ -14,7 +14,8 @@ Progress::Progress(std::string label, std::size_t jobs, std::int64_t episodes)
       jobs_(jobs),
       total_episodes_(episodes),
       start_(std::chrono::steady_clock::now()),
-      enabled_(stderr_is_terminal()) {}
+      // -q (warnings and errors only) draws no progress line either
+      enabled_(stderr_is_terminal() && spdlog::should_log(spdlog::level::info)) {}
 
 double Progress::elapsed_s() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();

@@ -52,8 +52,8 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
   const int threads = o.threads > 0 ? o.threads : hardware_threads();
   RunContext ctx = make_context(threads);
 
-  spdlog::info("train: {}, {} repeats x {} episodes on {} thread{}", method_label(cfg), cfg.protocol.repeats,
-               cfg.protocol.episodes, threads, threads == 1 ? "" : "s");
+  spdlog::info("train: {}, {} repeat{} x {} episodes on {} thread{}", method_label(cfg), cfg.protocol.repeats,
+               cfg.protocol.repeats == 1 ? "" : "s", cfg.protocol.episodes, threads, threads == 1 ? "" : "s");
   Progress progress("train", static_cast<std::size_t>(cfg.protocol.repeats),
                     static_cast<std::int64_t>(cfg.protocol.repeats) * cfg.protocol.episodes);
   // SIGINT/SIGTERM: stop at the next update or evaluation point and write nothing (a partial result

@@ -15,8 +15,7 @@ namespace {
 std::string prefix(const std::string& command) { return command.empty() ? "pgbench: " : "pgbench " + command + ": "; }
 
 std::string help_hint(const std::string& command) {
-  return command.empty() ? "'pgbench help' lists the commands"
-                         : "'pgbench help " + command + "' lists its options";
+  return command.empty() ? "'pgbench help' lists the commands" : "'pgbench help " + command + "' lists its options";
 }
 
 const CLI::App* subcommand(const CLI::App& app, const std::string& command) {
@@ -104,8 +103,10 @@ std::string usage_error_line(const CLI::ParseError& e, const CLI::App& app, cons
     const CLI::Option* o = find_option(app, sub, m[1]);
     const std::string text = m[2];
     const std::string kind = expected_kind(o);
-    const bool whole = !text.empty() && text.find_first_not_of("0123456789", text[0] == '-' ? 1 : 0) == std::string::npos;
-    if (whole && kind == "an integer") return head + shown_name(o, m[1]) + ": " + text + " is too large (at most 2147483647)";
+    const bool whole =
+        !text.empty() && text.find_first_not_of("0123456789", text[0] == '-' ? 1 : 0) == std::string::npos;
+    if (whole && kind == "an integer")
+      return head + shown_name(o, m[1]) + ": " + text + " is too large (at most 2147483647)";
     return head + shown_name(o, m[1]) + ": \"" + text + "\" is not " + kind;
   }
   if (std::regex_match(what, m, excludes)) return head + m[1].str() + " and " + m[2].str() + " exclude each other";
