@@ -896,6 +896,46 @@ TEST_CASE("cli: -q draws no progress line on a terminal, -v adds debug lines", "
   CHECK_FALSE(contains(n.err, "debug"));
 }
 
+TEST_CASE("cli: a file of another kind is refused with what it is, and --preset - reads standard input", "[cli]") {
+  TempDir d;
+  const std::string quick = std::string(PGBENCH_PRESETS_DIR) + "/quick.json";
+  const std::string sweep = std::string(PGBENCH_PRESETS_DIR) + "/ci-sweep.json";
+  const std::string tune = std::string(PGBENCH_PRESETS_DIR) + "/lqr/tune-dean.json";
+  run_ok(d, {"train", "--preset", quick, "--seeds", "1", "--episodes", "50", "-o", "r.json"});
+  // a result, a sweep file and a tune file as --preset: what it is and the command that reads it
+  CHECK(contains(run_rejected(d, {"train", "--preset", "r.json"}, 65).err,
+                 "r.json: this is a result file, not a preset: 'pgbench evaluate --from r.json' tests its controller"));
+  CHECK(contains(run_rejected(d, {"evaluate", "--preset", sweep, "--gains", kGains}, 65).err,
+                 "this is a sweep file, not a preset: 'pgbench sweep " + sweep + "' runs it"));
+  CHECK(contains(run_rejected(d, {"config", "--preset", tune}, 65).err,
+                 "this is a tune file, not a preset: 'pgbench tune " + tune + "' runs it"));
+  // a preset as the sweep file, and a result as the sweep's base preset
+  CHECK(contains(run_rejected(d, {"sweep", quick, "-o", "s"}, 65).err,
+                 "this is a preset, not a sweep file: 'pgbench sweep --preset " + quick + "' sweeps it"));
+  CHECK(contains(run_rejected(d, {"sweep", "--preset", "r.json", "--set", "policy.sigma=1,2", "-o", "s"}, 65).err,
+                 "r.json: this is a result file, not a preset"));
+  // validate takes --preset like every other command, or the file as its argument, or stdin
+  CHECK(run_ok(d, {"validate", "--preset", quick}).out == quick + ": ok\n");
+  CHECK(run_ok(d, {"validate", quick}).out == quick + ": ok\n");
+  d.write("p.json", R"({"protocol": {"episodes": 50, "repeats": 1}})");
+  const auto piped = [&](const std::string& args) {
+    const std::string cmd = "cd " + shell_quote(d.work().string()) + " && " + shell_quote(PGBENCH_EXE) + " " + args +
+                            " < p.json > piped.txt 2>&1";
+    const int status = std::system(cmd.c_str());
+    return std::make_pair(WIFEXITED(status) ? WEXITSTATUS(status) : -1, d.read("piped.txt"));
+  };
+  CHECK(piped("validate -") == std::make_pair(0, std::string("stdin: ok\n")));
+  CHECK(piped("validate --preset -").first == 0);
+  CHECK(piped("-q train --preset - -o piped.json").first == 0);
+  CHECK(parse(d.read("piped.json")).at("config").at("protocol").at("episodes") == 50);
+  // a list of values on a command that runs one: the name of the sweep that takes it
+  CHECK(contains(run_rejected(d, {"train", "--set", "updater.name=gd,rprop"}, 65).err,
+                 "is an axis of `pgbench sweep --set`, while this command runs one value"));
+  // report names a missing or wrong results folder as an input (66), not as an output it cannot write
+  CHECK(contains(run_rejected(d, {"report", "missing"}, 66).err, "cannot read missing: no such folder"));
+  CHECK(contains(run_rejected(d, {"report", "r.json"}, 66).err, "cannot read r.json: not a folder of sweep results"));
+}
+
 TEST_CASE("cli: unknown component names exit 65 with a suggestion", "[cli]") {
   TempDir dir;
   SECTION("train --method") {

@@ -12,6 +12,7 @@
 
 #include "config/load.hpp"
 #include "core/error.hpp"
+#include "core/file_kind.hpp"
 #include "estimators/enac.hpp"
 #include "estimators/fd.hpp"
 #include "estimators/vpg.hpp"
@@ -593,4 +594,30 @@ TEST_CASE("config: a result echoes what ran: the chosen components' sections onl
   pgbench::apply_json(cj, back, "echo");
   pgbench::resolve(back);
   CHECK(pgbench::echo_json(back) == cj);
+}
+
+TEST_CASE("config: file_kind knows every section of a preset and tells the other kinds of file apart", "[config]") {
+  using pgbench::file_kind;
+  using pgbench::FileKind;
+  // each top-level section of a resolved config, alone, is a preset
+  const Json echo = pgbench::echo_json(Config{});
+  for (auto it = echo.begin(); it != echo.end(); ++it) {
+    INFO(it.key());
+    CHECK(file_kind(Json{{it.key(), it.value()}}) == FileKind::kPreset);
+  }
+  CHECK(file_kind(echo) == FileKind::kPreset);
+  CHECK(file_kind(Json::parse(R"({"experiments": [], "description": "d"})")) == FileKind::kSweepFile);
+  CHECK(file_kind(Json::parse(R"({"configurations": 9, "methods": []})")) == FileKind::kTuneFile);
+  CHECK(file_kind(Json::parse(R"({"format": "pgbench-tune/2", "configurations": 9, "methods": []})")) ==
+        FileKind::kTunePicks);
+  CHECK(file_kind(Json::parse(R"({"format": "x", "context": {}, "config": {}, "runs": []})")) == FileKind::kResult);
+  CHECK(file_kind(Json::parse(R"({"context": {}, "sweep": "s.json", "experiments": []})")) == FileKind::kSweepIndex);
+  CHECK(file_kind(Json::parse(R"({"sweep_hash": "0", "jobs": [], "experiments": []})")) == FileKind::kJobList);
+  CHECK(file_kind(Json::parse(R"({"sweep_hash": "0", "run": {}})")) == FileKind::kJobFile);
+  CHECK(file_kind(Json::parse(R"({"exact": true, "budget": {}})")) == FileKind::kOptimum);
+  // a typo is no kind: the expected kind's reader names the key (with its "did you mean")
+  CHECK(file_kind(Json::parse(R"({"experiment": []})")) == FileKind::kUnknown);
+  CHECK(pgbench::wrong_kind_text(Json::parse(R"({"experiment": []})"), FileKind::kSweepFile, "s.json").empty());
+  CHECK(pgbench::wrong_kind_text(echo, FileKind::kSweepFile, "p.json") ==
+        "this is a preset, not a sweep file: 'pgbench sweep --preset p.json' sweeps it with --set axes");
 }

@@ -7,10 +7,13 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "config/load.hpp"
+#include "core/config_key.hpp"
 #include "core/error.hpp"
+#include "core/file_kind.hpp"
 #include "core/input.hpp"
 #include "core/simd.hpp"
 #include "core/text.hpp"
@@ -68,22 +71,50 @@ constexpr std::array kCommands{
 std::span<const Command> commands() { return kCommands; }
 
 void add_config_options(CLI::App& app, ConfigOptions& o) {
-  app.add_option("--preset", o.preset, "JSON preset file (keys: docs/presets.md)");
+  app.add_option("--preset", o.preset, "JSON preset file (keys: docs/presets.md); - reads standard input");
   app.add_option("--set", o.sets, "override a key, e.g. --set plant.noise_level=0.05 (repeatable)")
       ->take_all()
       ->expected(1);
+}
+
+Json read_preset(const std::string& path) {
+  // standard input is read once: a second read (validate's look at the file, then its check)
+  // gets the same text
+  static std::optional<std::string> stdin_text;
+  if (path == "-" && !stdin_text) stdin_text = read_input_file("/dev/stdin");
+  const Json j = path == "-" ? parse_json_text(*stdin_text, "stdin") : read_json_file(path);
+  const std::string wrong = wrong_kind_text(j, FileKind::kPreset, path == "-" ? "FILE" : path);
+  if (!wrong.empty()) throw ConfigError((path == "-" ? "stdin" : path) + ": " + wrong);
+  return j;
 }
 
 Config build_config(const ConfigOptions& o, const std::function<void(Config&)>& apply_flags, Use use) {
   std::vector<std::string> warnings;
   Config cfg;
   if (!o.base.is_null()) apply_json(o.base, cfg, "--from", &warnings);
-  if (!o.preset.empty()) apply_json(read_json_file(o.preset), cfg, o.preset, &warnings);
-  for (const auto& s : o.sets) apply_set(s, cfg, &warnings);
-  for (const auto& w : warnings) spdlog::warn("{}", w);
-  if (apply_flags) apply_flags(cfg);
-  resolve(cfg);
-  validate(cfg, use);
+  if (!o.preset.empty()) apply_json(read_preset(o.preset), cfg, o.preset == "-" ? "stdin" : o.preset, &warnings);
+  try {
+    for (const auto& s : o.sets) apply_set(s, cfg, &warnings);
+    for (const auto& w : warnings) spdlog::warn("{}", w);
+    if (apply_flags) apply_flags(cfg);
+    resolve(cfg);
+    validate(cfg, use);
+  } catch (const ConfigError& e) {
+    // --set k=v1,v2 is an axis of a sweep, and a single run takes one value: a key that is not a
+    // number (updater.name=gd,rprop) is refused only here, after apply_set (which says so for a
+    // number)
+    const std::string what = e.what();
+    if (what.find("`pgbench sweep --set`") != std::string::npos) throw;
+    for (const auto& s : o.sets) {
+      const auto eq = s.find('=');
+      if (eq == std::string::npos || s.find(',', eq) == std::string::npos) continue;
+      if (what.find(key_pointer(s.substr(0, eq))) != std::string::npos)
+        throw ConfigError("--set " + s + ": " + what +
+                          "; a list of values (key=v1,v2,...) is an axis of `pgbench sweep --set`, while this "
+                          "command runs one value");
+    }
+    throw;
+  }
   spdlog::debug("config: defaults{}{}{}{}, then the command's flags; resolved: {}", o.base.is_null() ? "" : " < --from",
                 o.preset.empty() ? "" : " < " + o.preset, o.sets.empty() ? "" : " < --set ",
                 join_names(o.sets, " --set "), echo_json(cfg).dump());

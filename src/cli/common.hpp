@@ -16,10 +16,14 @@
 namespace pgbench::cli {
 
 struct ConfigOptions {
-  std::string preset;
+  std::string preset;  // a file, or "-": standard input
   std::vector<std::string> sets;
   Json base;  // applied before the preset: the config of a result (`--from`); null: none
 };
+
+// The preset `path` names ("-": standard input, read once), refused with what it is when it is
+// another kind of pgbench file (a result, a sweep or tune file: core/file_kind.hpp).
+Json read_preset(const std::string& path);
 
 // The default a dedicated flag shows in --help when it sets its config key only when given
 // (`sub.count`): the value then comes from the preset, or the config's own default, so the

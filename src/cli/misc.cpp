@@ -14,9 +14,21 @@ namespace pgbench::cli {
 
 void setup_validate(CLI::App& sub) {
   auto o = std::make_shared<ConfigOptions>();
-  sub.add_option("preset", o->preset, "preset file to check")->required();
-  sub.add_option("--set", o->sets, "override a key (repeatable)")->take_all()->expected(1);
-  sub.callback([o] {
+  auto file = std::make_shared<std::string>();
+  sub.add_option("file", *file, "preset, sweep or tune file to check (- reads a preset from standard input)");
+  // --preset FILE and --set as every other command has them
+  add_config_options(sub, *o);
+  sub.callback([o, file] {
+    if (!file->empty() && !o->preset.empty())
+      throw UsageError("validate: give the file once, as FILE or as --preset FILE");
+    if (file->empty() && o->preset.empty())
+      throw UsageError("validate: give the file to check (FILE or --preset FILE)");
+    if (!file->empty()) o->preset = *file;
+    if (o->preset == "-") {  // standard input holds a preset (a sweep file's presets are relative to its path)
+      build_config(*o, {});
+      std::cout << "stdin: ok\n";
+      return;
+    }
     // a sweep file (base / set / experiments / axes) is checked by expanding every experiment
     const Json j = read_json_file(o->preset);
     // a tune file (configurations / methods): its first round's sweep

@@ -17,6 +17,7 @@
 #include "core/input.hpp"
 #include "io/folder.hpp"
 #include "io/jobfile.hpp"
+#include "io/sweep_index.hpp"
 #include "report/beyond.hpp"
 
 extern char** environ;
@@ -49,7 +50,7 @@ int in_results_folder(const std::string& results, const std::string& output, con
                       const std::function<int()>& write) {
   const fs::path dir(results);
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) return write();  // the reader names the problem
+  if (!fs::is_directory(dir, ec)) read_sweep_index(dir);  // the reader names the problem (exit 66)
   const FolderLock lock(dir, FolderLock::Mode::kExclusive, "report");
   FolderFiles folder(dir);
   const std::string md = inside(dir, output);

@@ -89,7 +89,9 @@ SweepIndex parse_sweep_index(Json doc, const std::string& source) {
 
 SweepIndex read_sweep_index(const fs::path& dir) {
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw InputError("cannot read " + dir.string() + ": not a folder of sweep results");
+  if (!fs::exists(dir, ec)) throw InputError("cannot read " + dir.string() + ": no such folder");
+  if (!fs::is_directory(dir, ec))
+    throw InputError("cannot read " + dir.string() + ": not a folder of sweep results (a sweep's output folder)");
   const std::string p = (dir / "index.json").string();
   return parse_sweep_index(parse_json_text(read_input_file(p), p), p);
 }

@@ -16,6 +16,7 @@
 #include "core/input.hpp"
 #include "io/output.hpp"
 #include "io/paper_file.hpp"
+#include "io/sweep_index.hpp"
 #include "pgbench/paper_numbers.hpp"
 #include "registry/registry.hpp"
 #include "report/experiments.hpp"
@@ -65,8 +66,7 @@ class Report {
   void load() {
     // the results first: a wrong folder is the likeliest mistake
     std::error_code ec;
-    if (!fs::is_directory(o_.results_dir, ec))
-      throw InputError("cannot read " + o_.results_dir + ": not a folder of sweep results");
+    if (!fs::is_directory(o_.results_dir, ec)) read_sweep_index(o_.results_dir);  // it names the problem
     if (!o_.notes_file.empty()) notes_ = read_input_file(o_.notes_file);
     paper_ = o_.paper_file.empty() ? parse_paper_numbers(kPaperNumbersJson, "the compiled-in paper numbers")
                                    : read_paper_numbers(o_.paper_file);

@@ -4,6 +4,7 @@
 
 #include "core/config_key.hpp"
 #include "core/error.hpp"
+#include "core/file_kind.hpp"
 #include "core/input.hpp"
 #include "io/jobfile.hpp"
 #include "io/sweep_index.hpp"
@@ -80,10 +81,17 @@ std::vector<SweepExperiment> expand_sweep(const std::string& sweep_path, const s
   std::vector<SweepAxis> axes;
   std::vector<Json> base;
   std::vector<std::string> common_sets;
-  if (!base_preset.empty()) base.push_back(read_json_file(base_preset));
+  if (!base_preset.empty()) {
+    base.push_back(read_json_file(base_preset));
+    const std::string wrong = wrong_kind_text(base.back(), FileKind::kPreset, base_preset);
+    if (!wrong.empty()) throw ConfigError(base_preset + ": " + wrong);
+  }
 
   if (!sweep_path.empty()) {
     const Json j = doc ? *doc : read_json_file(sweep_path);
+    // another kind of file (a preset, a result): say what it is
+    if (const std::string wrong = wrong_kind_text(j, FileKind::kSweepFile, sweep_path); !wrong.empty())
+      throw ConfigError(sweep_path + ": " + wrong);
     const std::filesystem::path dir = std::filesystem::path(sweep_path).parent_path();
     auto fail = [&](const std::string& ptr, const std::string& msg) {
       throw ConfigError(sweep_path + ": " + ptr + ": " + msg);
