@@ -113,22 +113,58 @@ TEST_CASE("compare: configs that differ are refused unless each key is allowed",
   CHECK_THROWS_AS(pgbench::compare_results(single(b), single(a), o), pgbench::UsageError);
 }
 
-TEST_CASE("compare: a sweep and a single run, or sweeps of different experiments, are refused", "[compare]") {
+TEST_CASE("compare: a sweep and a single run are refused; sweeps compare the experiments they share", "[compare]") {
   const Json a = result_doc({{-240, -120}});
   const ResultSet sweep{true,
                         "s",
                         {ResultDoc{"e1", "e1.json", a, a.at("config"), levels()},
                          ResultDoc{"e2", "e2.json", a, a.at("config"), levels()}}};
   const ResultSet other{true, "t", {ResultDoc{"e1", "e1.json", a, a.at("config"), levels()}}};
+  const ResultSet apart{true, "u", {ResultDoc{"e3", "e3.json", a, a.at("config"), levels()}}};
   CompareOptions o;
   CHECK_THROWS_AS(pgbench::compare_results(single(a), sweep, o), pgbench::UsageError);
-  try {
-    pgbench::compare_results(other, sweep, o);
-    FAIL("expected a UsageError");
-  } catch (const pgbench::UsageError& e) {
-    CHECK(std::string(e.what()).find("e2 (only in s)") != std::string::npos);
-  }
+  // e1 is compared, e2 listed as only in the reference, and the verdict says it covers one
+  const auto r = pgbench::compare_results(other, sweep, o);
+  REQUIRE(r.experiments.size() == 1);
+  CHECK(r.experiments[0].name == "e1");
+  CHECK(r.only_ref == std::vector<std::string>{"e2"});
+  CHECK(r.only_new.empty());
+  const std::string text = pgbench::format_compare_report(r, o);
+  CHECK(text.find("not compared: e2 (only in s)") != std::string::npos);
+  CHECK(text.find("result: no regression in the 1 shared experiments; 1 of the reference's was not compared") !=
+        std::string::npos);
+  CHECK(pgbench::compare_results(sweep, other, o).only_new == std::vector<std::string>{"e2"});
+  // no experiment in common: nothing to compare
+  CHECK_THROWS_WITH(pgbench::compare_results(apart, other, o), Catch::Contains("share no experiment"));
   CHECK_FALSE(pgbench::compare_results(sweep, sweep, o).regression);
+}
+
+TEST_CASE("compare: an allowed seed is not a difference: stat takes two seeds, exact skips the runs' seeds",
+          "[compare]") {
+  Json a = result_doc({{-240, -120}, {-250, -130}});
+  Json b = a;
+  b["config"]["protocol"]["seed"] = 2;
+  for (std::size_t k = 0; k < 2; ++k) {
+    a["runs"][k]["seed"] = 100 + k;
+    a["runs"][k]["seed_text"] = std::to_string(100 + k);
+    b["runs"][k]["seed"] = 200 + k;
+    b["runs"][k]["seed_text"] = std::to_string(200 + k);
+  }
+  CompareOptions o;
+  CHECK_THROWS_WITH(pgbench::compare_results(single(b), single(a), o), Catch::Contains("/protocol/seed"));
+  o.allow_diff = {"protocol.seed"};
+  const auto r = pgbench::compare_results(single(b), single(a), o);
+  CHECK(r.experiments[0].values_differing == 0);  // the seeds each run echoes are not listed
+  CHECK_FALSE(r.regression);
+  b["runs"][0]["curve"]["cost"][1] = -121.0;  // a real difference still is
+  CHECK(pgbench::compare_results(single(b), single(a), o).experiments[0].listed.at(0).pointer ==
+        "/runs/0/curve/cost/1");
+  // stat: repeats are samples, so another root seed needs no --allow-diff
+  CompareOptions s;
+  s.mode = "stat";
+  Json c = learned(20, -60.0, 1), d = learned(20, -60.0, 2);
+  c["config"]["protocol"]["seed"] = 7;
+  CHECK_NOTHROW(pgbench::compare_results(single(c), single(d), s));
 }
 
 TEST_CASE("compare: stat mode flags a worse method, passes a better one and an equal one", "[compare]") {

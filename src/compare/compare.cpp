@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <regex>
 
 #include "config/load.hpp"
 #include "core/config_key.hpp"
@@ -67,8 +68,14 @@ std::vector<ConfigDifference> config_differences(const Json& a, const Json& b, c
 
 bool integral(const Json& j) { return j.is_number_integer() || j.is_number_unsigned(); }
 
+// /runs/K/seed and /runs/K/seed_text: a repeat's seed, derived from protocol.seed alone
+bool run_seed_key(const std::string& pointer, const std::string& key) {
+  static const std::regex run(R"(^/runs/\d+$)");
+  return (key == "seed" || key == "seed_text") && std::regex_match(pointer, run);
+}
+
 void diff_values(const Json& a, const Json& b, const std::string& pointer, const CompareOptions& o,
-                 ExperimentComparison& out) {
+                 ExperimentComparison& out, bool seed_allowed) {
   auto record = [&](double abs_diff) {
     ++out.values_differing;
     if (std::isfinite(abs_diff)) out.max_abs_diff = std::max(out.max_abs_diff, abs_diff);
@@ -77,6 +84,7 @@ void diff_values(const Json& a, const Json& b, const std::string& pointer, const
   if (a.is_object() && b.is_object()) {
     for (auto it = a.begin(); it != a.end(); ++it) {
       if (pointer.empty() && (it.key() == "context" || it.key() == "config")) continue;
+      if (seed_allowed && run_seed_key(pointer, it.key())) continue;
       const std::string p = pointer + "/" + escape_token(it.key());
       if (!b.contains(it.key())) {
         ++out.values_compared;
@@ -84,7 +92,7 @@ void diff_values(const Json& a, const Json& b, const std::string& pointer, const
         if (out.listed.size() < o.max_listed) out.listed.push_back({p, it.value(), Json(), std::nan("")});
         continue;
       }
-      diff_values(it.value(), b.at(it.key()), p, o, out);
+      diff_values(it.value(), b.at(it.key()), p, o, out, seed_allowed);
     }
     for (auto it = b.begin(); it != b.end(); ++it) {
       if (pointer.empty() && (it.key() == "context" || it.key() == "config")) continue;
@@ -102,7 +110,8 @@ void diff_values(const Json& a, const Json& b, const std::string& pointer, const
       record(std::nan(""));
       return;
     }
-    for (std::size_t i = 0; i < a.size(); ++i) diff_values(a[i], b[i], pointer + "/" + std::to_string(i), o, out);
+    for (std::size_t i = 0; i < a.size(); ++i)
+      diff_values(a[i], b[i], pointer + "/" + std::to_string(i), o, out, seed_allowed);
     return;
   }
   ++out.values_compared;
@@ -244,24 +253,28 @@ CompareReport compare_results(const ResultSet& news, const ResultSet& refs, cons
   for (const auto& e : refs.experiments)
     if (std::none_of(news.experiments.begin(), news.experiments.end(), [&](const auto& x) { return x.name == e.name; }))
       only_ref.push_back(e.name);
-  if (!only_new.empty() || !only_ref.empty()) {
-    std::string msg = "the sweeps hold different experiments:";
-    for (const auto& n : only_new) msg += " " + n + " (only in " + news.source + ")";
-    for (const auto& n : only_ref) msg += " " + n + " (only in " + refs.source + ")";
-    throw UsageError(msg);
-  }
+  if (only_new.size() == news.experiments.size())
+    throw UsageError(news.source + " and " + refs.source + " share no experiment");
+  r.only_new = only_new;
+  r.only_ref = only_ref;
+  // repeats are samples in stat mode, so the root seed may differ; exact values may not
+  std::vector<std::string> allow = o.allow_diff;
+  if (o.mode == "stat") allow.emplace_back("protocol.seed");
+  const bool seed_allowed = allowed("/protocol/seed", allow);
   std::string refused;
   for (const auto& e : news.experiments) {
-    const auto& ref = *std::find_if(refs.experiments.begin(), refs.experiments.end(),
-                                    [&](const auto& x) { return x.name == e.name; });
+    const auto it =
+        std::find_if(refs.experiments.begin(), refs.experiments.end(), [&](const auto& x) { return x.name == e.name; });
+    if (it == refs.experiments.end()) continue;  // listed in only_new
+    const auto& ref = *it;
     ExperimentComparison c;
     c.name = e.name;
-    c.config = config_differences(e.config, ref.config, o.allow_diff);
+    c.config = config_differences(e.config, ref.config, allow);
     for (const auto& d : c.config)
       if (!d.allowed && refused.size() < 2000)
         refused += std::string(refused.empty() ? "" : "; ") + e.name + " " + d.pointer + " (new " +
                    json_text(d.new_value) + ", reference " + json_text(d.ref_value) + ")";
-    if (o.mode == "exact") diff_values(e.doc, ref.doc, "", o, c);
+    if (o.mode == "exact") diff_values(e.doc, ref.doc, "", o, c, seed_allowed);
     if (o.mode == "exact" && c.values_differing > 0) r.regression = true;
     if (o.mode == "stat") {
       for (const auto& m : experiment_metrics(o.metrics, e)) {

@@ -98,15 +98,19 @@ struct MetricTest {
 
 struct CompareReport {
   std::string mode, new_source, ref_source;
-  std::vector<ExperimentComparison> experiments;
+  std::vector<ExperimentComparison> experiments;  // those on both sides, compared
+  std::vector<std::string> only_new, only_ref;    // experiments of one side only: listed, not compared
   std::vector<MetricTest> tests;
   std::vector<std::string> warnings;
   bool regression = false;
 };
 
-// Compares NEW against REFERENCE. Throws UsageError when they cannot be compared: different
-// kinds (run vs sweep), experiments missing on one side, or configs that differ outside
-// `allow_diff` (the message names each key).
+// Compares NEW against REFERENCE: the experiments both hold (the others are listed). Throws
+// UsageError when they cannot be compared: different kinds (run vs sweep), no experiment in
+// common, or configs that differ outside `allow_diff` (the message names each key). In stat mode
+// the root seed may differ too: repeats are samples, compared unpaired when the seeds differ.
+// A difference declared allowed is not counted as a difference, nor are the values it alone
+// determines (a run's seed under protocol.seed).
 CompareReport compare_results(const ResultSet& news, const ResultSet& refs, const CompareOptions& o);
 
 // A readable table of the comparison (stdout).

@@ -42,6 +42,8 @@ std::string table(const std::vector<std::vector<std::string>>& rows) {
 std::string format_compare_report(const CompareReport& r, const CompareOptions& o) {
   std::ostringstream os;
   os << "compare (" << r.mode << "): " << r.new_source << " against " << r.ref_source << "\n";
+  for (const auto& n : r.only_new) os << "  not compared: " << n << " (only in " << r.new_source << ")\n";
+  for (const auto& n : r.only_ref) os << "  not compared: " << n << " (only in " << r.ref_source << ")\n";
   for (const auto& e : r.experiments)
     for (const auto& d : e.config)
       if (d.allowed)
@@ -94,8 +96,12 @@ std::string format_compare_report(const CompareReport& r, const CompareOptions& 
        << " over " << r.tests.size() << " tests, min effect " << fmt(o.min_effect) << "\n";
   }
   for (const auto& w : r.warnings) os << "warning: " << w << "\n";
-  os << "result: " << (r.regression ? (r.mode == "exact" ? "DIFFERENT (regression)" : "REGRESSION") : "no regression")
-     << "\n";
+  os << "result: " << (r.regression ? (r.mode == "exact" ? "DIFFERENT (regression)" : "REGRESSION") : "no regression");
+  // a verdict on fewer experiments than the reference holds says so where it is read
+  if (!r.only_ref.empty())
+    os << " in the " << r.experiments.size() << " shared experiments; " << r.only_ref.size() << " of the reference's "
+       << (r.only_ref.size() == 1 ? "was" : "were") << " not compared";
+  os << "\n";
   return os.str();
 }
 
@@ -106,6 +112,8 @@ Json compare_report_json(const CompareReport& r, const CompareOptions& o) {
   j["reference"] = r.ref_source;
   j["regression"] = r.regression;
   j["warnings"] = r.warnings;
+  j["only_new"] = r.only_new;  // experiments listed, not compared
+  j["only_reference"] = r.only_ref;
   Json ex = Json::array();
   for (const auto& e : r.experiments) {
     Json x;
