@@ -936,6 +936,65 @@ TEST_CASE("cli: a file of another kind is refused with what it is, and --preset 
   CHECK(contains(run_rejected(d, {"report", "r.json"}, 66).err, "cannot read r.json: not a folder of sweep results"));
 }
 
+TEST_CASE("cli: a sweep's tables load without cleaning: updater none, one missing value, keys only where they apply",
+          "[cli]") {
+  TempDir d;
+  run_ok(d, {"sweep", "--set", "estimator.method=vpg,cmaes", "--set", "updater.lr=0.1", "--set",
+             "estimator.cmaes.sigma0=1,2", "--seeds", "1", "--episodes", "100", "-o", "s"});
+  const std::string summary = d.read("s/summary.csv"), curves = d.read("s/curves.csv");
+  for (const std::string* t : {&summary, &curves}) CHECK_FALSE(contains(*t, "null"));  // missing is empty
+  // a row, its quoted fields (the experiment names hold commas) unquoted
+  const auto fields = [](const std::string& line) {
+    std::vector<std::string> f(1);
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      if (line[i] == '"' && quoted && i + 1 < line.size() && line[i + 1] == '"') {
+        f.back() += '"';
+        ++i;
+      } else if (line[i] == '"') {
+        quoted = !quoted;
+      } else if (line[i] == ',' && !quoted) {
+        f.emplace_back();
+      } else {
+        f.back() += line[i];
+      }
+    }
+    return f;
+  };
+  Csv csv;
+  const auto ls = lines(summary);
+  REQUIRE(ls.size() == 5);
+  csv.header = ls[0];
+  for (std::size_t i = 1; i < ls.size(); ++i) csv.rows.push_back(fields(ls[i]));
+  const auto header = split(csv.header, ',');
+  const auto col = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    REQUIRE(it != header.end());
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  bool saw_cmaes = false, saw_vpg = false;
+  for (const auto& row : csv.rows) {
+    INFO(row[0]);
+    if (row[col("method")] == "cmaes") {
+      saw_cmaes = true;
+      CHECK(row[col("updater")] == "none");  // a direct-search method has no updater
+      CHECK(row[col("estimator.cmaes.sigma0")] != "");
+    } else {
+      saw_vpg = true;
+      CHECK(row[col("updater")] == "rprop");
+      CHECK(row[col("estimator.cmaes.sigma0")].empty());  // CMA-ES's key means nothing to VPG
+    }
+  }
+  CHECK((saw_cmaes && saw_vpg));
+  // index.json: null, not "", for the updater of a direct-search method and for a sweep without a file
+  const json index = parse(d.read("s/index.json"));
+  CHECK(index.at("sweep").is_null());
+  for (const auto& e : index.at("experiments")) CHECK(e.at("updater").is_null() == (e.at("method") == "cmaes"));
+  // train --csv says none too
+  run_ok(d, {"train", "--method", "cmaes", "--seeds", "1", "--episodes", "100", "-o", "c.json", "--csv", "c.csv"});
+  CHECK(split(lines(d.read("c.csv")).at(1), ',').at(2) == "none");
+}
+
 TEST_CASE("cli: unknown component names exit 65 with a suggestion", "[cli]") {
   TempDir dir;
   SECTION("train --method") {

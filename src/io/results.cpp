@@ -103,8 +103,7 @@ Json train_result_json(const Config& cfg, const TrainOutput& out, const RunConte
 
 std::string train_curves_csv(const Config& cfg, const TrainOutput& out, const std::string& name) {
   std::string s = "experiment,method,updater,repeat,seed,episode,cost,status\n";
-  const std::string id =
-      name + "," + cfg.estimator.method + "," + (is_gradient_method(cfg) ? cfg.updater.name : std::string()) + ",";
+  const std::string id = name + "," + cfg.estimator.method + "," + updater_column(cfg) + ",";
   for (const auto& r : out.runs)
     for (std::size_t p = 0; p < r.eval_episodes.size(); ++p)
       s += id + std::to_string(r.repeat) + "," + std::to_string(r.seed) + "," + std::to_string(r.eval_episodes[p]) +

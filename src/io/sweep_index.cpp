@@ -49,7 +49,8 @@ SweepIndex parse_sweep_index(Json doc, const std::string& source) {
   if (ix.doc.is_object() && ix.doc.contains("runs")) root.fail("a train result, not a sweep's index.json");
   root.object({"context", "sweep", "experiments"});
   check_context(root.at("context"));
-  ix.sweep = root.at("sweep").string();
+  // the sweep file; null (or, before, "") for a sweep of --preset / --set
+  if (const auto sw = root.at("sweep"); !sw.json().is_null()) ix.sweep = sw.string();
   const JsonIn list = root.at("experiments");
   const std::size_t n = list.array();
   if (n == 0) list.fail("a sweep has at least one experiment");
@@ -68,7 +69,8 @@ SweepIndex parse_sweep_index(Json doc, const std::string& source) {
       e.at("file").fail("expected \"" + x.name + ".json\" (each experiment's result file is named after it)");
     if (x.file == "index.json") e.at("file").fail("the index itself");
     x.method = e.at("method").string();
-    x.updater = e.at("updater").string();
+    // null for a direct-search method ("" before)
+    if (const auto u = e.at("updater"); !u.json().is_null()) x.updater = u.string();
     const JsonIn s = e.at("summary");
     s.object({"initial", "best", "best_episode", "episodes_to"});
     s.at("initial").number_or_null();

@@ -333,6 +333,29 @@ std::string method_label(const Config& cfg) {
   return is_gradient_method(cfg) ? cfg.estimator.method + "-" + cfg.updater.name : cfg.estimator.method;
 }
 const UpdaterEntry& find_updater(const std::string& name) { return find(kUpdaters, name, "/updater/name"); }
+std::string updater_column(const Config& cfg) { return is_gradient_method(cfg) ? cfg.updater.name : "none"; }
+bool key_applies(const Config& cfg, const std::string& dotted_key) {
+  const auto under = [&](const std::string& section, std::string* sub) {
+    if (dotted_key.rfind(section + ".", 0) != 0) return false;
+    const std::string rest = dotted_key.substr(section.size() + 1);
+    *sub = rest.find('.') == std::string::npos ? "" : rest.substr(0, rest.find('.'));
+    return true;
+  };
+  std::string sub;
+  if (under("estimator", &sub)) {
+    if (sub.empty()) return true;  // estimator.method, estimator.scale, ...: the estimator's own
+    const char* own = find_method(cfg.estimator.method).section;
+    return own != nullptr && sub == own;
+  }
+  if (under("updater", &sub)) {
+    if (dotted_key == "updater.name") return true;
+    if (!is_gradient_method(cfg)) return false;
+    const UpdaterEntry& u = find_updater(cfg.updater.name);
+    if (dotted_key == "updater.lr") return u.uses_lr;
+    return sub.empty() || (u.section != nullptr && sub == u.section);
+  }
+  return true;
+}
 
 std::vector<std::string> plant_names() { return names(kPlants); }
 std::vector<std::string> updater_names() { return names(kUpdaters); }

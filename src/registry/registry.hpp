@@ -111,6 +111,12 @@ const MethodEntry* find_search_method(const std::string& name);
 bool is_gradient_method(const Config& cfg);
 // "vpg-rprop" for a gradient estimator with its updater, the method's name otherwise.
 std::string method_label(const Config& cfg);
+// The updater column of a CSV: the updater's name, "none" for a direct-search method.
+std::string updater_column(const Config& cfg);
+// Whether the dotted key means something for this config's method: /estimator/<section>/...
+// only for a method of that section, /updater/... only for a gradient method (its own
+// section's keys, and updater.lr, only for an updater that has them). Other keys: true.
+bool key_applies(const Config& cfg, const std::string& dotted_key);
 const UpdaterEntry& find_updater(const std::string& name);
 
 // The names of a table, and "a, b or c" for help texts.

@@ -179,7 +179,9 @@ class Report {
       const Json& c = x->file.doc.at("config");
       const std::string method = c.at("estimator").at("method").get<std::string>();
       const Json& idx = index_entry(x->name);
-      const std::string updater = idx.value("updater", "");
+      // null for a direct-search method ("" in an index of an earlier version)
+      const auto u = idx.find("updater");
+      const std::string updater = u != idx.end() && u->is_string() ? u->get<std::string>() : "";
       md << "| " << (x->description.empty() ? "" : x->description + " ") << "`" << x->name << "` | " << method
          << (updater.empty() ? "" : "-" + updater) << " | " << x->repeats << " x "
          << episodes_text(c.at("protocol").at("episodes").get<int>()) << " |";

@@ -14,7 +14,7 @@ namespace pgbench {
 namespace fs = std::filesystem;
 
 namespace {
-// the updater column: empty for a direct-search method, which has none
+// the updater of summary.md: empty for a direct-search method, which has none
 std::string updater_text(const Config& c) { return is_gradient_method(c) ? c.updater.name : ""; }
 }  // namespace
 
@@ -32,7 +32,7 @@ void write_sweep_outputs(const fs::path& dir, const SweepManifest& m, const std:
   std::vector<std::pair<std::string, std::string>> files;
   Json index;
   index["context"] = context_json(ctx);
-  index["sweep"] = m.sweep;
+  index["sweep"] = m.sweep.empty() ? Json() : Json(m.sweep);  // null: the sweep came from --preset / --set
   Json list = Json::array();
   for (std::size_t i = 0; i < m.experiments.size(); ++i) {
     const std::string file = m.experiments[i].name + ".json";
@@ -42,7 +42,7 @@ void write_sweep_outputs(const fs::path& dir, const SweepManifest& m, const std:
     if (!m.experiments[i].description.empty()) e["description"] = m.experiments[i].description;
     e["file"] = file;
     e["method"] = m.experiments[i].config.estimator.method;
-    e["updater"] = updater_text(m.experiments[i].config);
+    e["updater"] = is_gradient_method(m.experiments[i].config) ? Json(m.experiments[i].config.updater.name) : Json();
     e["summary"] = summary_json(out[i].summary);
     list.push_back(e);
   }
@@ -103,13 +103,15 @@ SweptKeys swept_keys(const std::vector<SweepExperiment>& ex) {
   // the method and updater have their own columns
   for (const auto& k : differing_leaves(ptrs, "."))
     if (k != "estimator.method" && k != "updater.name") s.keys.push_back(k);
-  for (const auto& d : docs) {
+  for (std::size_t i = 0; i < docs.size(); ++i) {
     std::map<std::string, const Json*> leaf;
-    for (const auto& [path, v] : json_leaves(d, ".")) leaf.emplace(path, v);
+    for (const auto& [path, v] : json_leaves(docs[i], ".")) leaf.emplace(path, v);
     std::vector<std::string> row;
+    // empty: a key the config lacks, a null, or one that does not apply to the row's method
+    // (updater.lr for CMA-ES, estimator.pgpe.* for ARS)
     for (const auto& k : s.keys) {
       const auto it = leaf.find(k);
-      row.push_back(it == leaf.end()          ? std::string()
+      row.push_back(it == leaf.end() || it->second->is_null() || !key_applies(ex[i].config, k) ? std::string()
                     : it->second->is_string() ? it->second->get<std::string>()
                                               : it->second->dump());
     }
@@ -130,7 +132,7 @@ std::string sweep_summary_csv(const std::vector<SweepExperiment>& ex, const std:
   for (std::size_t i = 0; i < ex.size(); ++i) {
     const Config& c = ex[i].config;
     const CurveSummary& m = out[i].summary;
-    s += csv_field(ex[i].name) + "," + c.estimator.method + "," + updater_text(c);
+    s += csv_field(ex[i].name) + "," + c.estimator.method + "," + updater_column(c);
     for (const auto& v : swept.values[i]) s += "," + csv_field(v);
     s += "," + lr_text(c) + "," + std::to_string(c.protocol.repeats) + "," + std::to_string(c.protocol.episodes) + "," +
          format_double(m.initial);
@@ -149,7 +151,7 @@ std::string sweep_curves_csv(const std::vector<SweepExperiment>& ex, const std::
   s += ",repeat,seed,episode,cost,status\n";
   for (std::size_t i = 0; i < ex.size(); ++i) {
     const Config& c = ex[i].config;
-    std::string id = csv_field(ex[i].name) + "," + c.estimator.method + "," + updater_text(c);
+    std::string id = csv_field(ex[i].name) + "," + c.estimator.method + "," + updater_column(c);
     for (const auto& v : swept.values[i]) id += "," + csv_field(v);
     for (const auto& r : out[i].runs)
       for (std::size_t p = 0; p < r.eval_episodes.size(); ++p)
