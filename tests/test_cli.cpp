@@ -995,6 +995,26 @@ TEST_CASE("cli: a sweep's tables load without cleaning: updater none, one missin
   CHECK(split(lines(d.read("c.csv")).at(1), ',').at(2) == "none");
 }
 
+TEST_CASE("cli: the context names the machine: CPU model, cores and the SIMD code path that ran", "[cli]") {
+  TempDir d;
+  run_ok(d, {"train", "--seeds", "1", "--episodes", "10", "-o", "r.json"});
+  const json ctx = parse(d.read("r.json")).at("context");
+  CHECK(ctx.at("cpu").is_string());
+  CHECK(ctx.at("cores").get<int>() >= 1);
+  // the same path --version names
+  const std::string version = run_ok(d, {"--version"}).out;
+  CHECK(contains(version, "SIMD code path " + ctx.at("simd_path").get<std::string>()));
+  // a result of an earlier version, without them, still reads: evaluate --from takes its controller
+  json old = parse(d.read("r.json"));
+  for (const char* k : {"cpu", "cores", "simd_path"}) old["context"].erase(k);
+  d.write("old.json", old.dump());
+  run_ok(d, {"evaluate", "--from", "old.json"});
+  // and an unknown key in it is still refused
+  old["context"]["gpu"] = "none";
+  d.write("bad.json", old.dump());
+  CHECK(contains(run_rejected(d, {"evaluate", "--from", "bad.json"}, 65).err, "/context/gpu"));
+}
+
 TEST_CASE("cli: unknown component names exit 65 with a suggestion", "[cli]") {
   TempDir dir;
   SECTION("train --method") {

@@ -387,14 +387,32 @@ TEST_CASE("jobs: --list, --shard, --job, Slurm array variables and merge give th
     std::stringstream ss(lines[5]);
     for (std::string f; std::getline(ss, f, '\t');) fields.push_back(f);
   }
-  REQUIRE(fields.size() == 4);
+  REQUIRE(fields.size() == 5);  // no header: stdout is not a terminal
   CHECK(fields[0] == "5");
   CHECK(fields[1] == "vpg-gd/1");
   CHECK(fields[2].size() == 16);
   CHECK_THAT(fields[3], Catch::EndsWith("--job vpg-gd/1") && !Catch::Contains("--list"));
+  CHECK(fields[4] == "todo");
   CHECK_FALSE(fs::exists(d / "one" / "jobs"));  // --list runs nothing
   REQUIRE(sh(fields[3]) == 0);
   CHECK(count_job_files(d / "one") == 1);
+  // the job it ran is marked done, the others still todo
+  REQUIRE(sh(base + (d / "one").string() + " --list > " + (d / "list2.txt").string()) == 0);
+  const std::string again = pgbench::testing::read_text(d / "list2.txt");
+  CHECK(again.find("\tvpg-gd/1\t") != std::string::npos);
+  std::size_t done = 0, todo = 0;
+  for (std::size_t p = 0; (p = again.find('\n', p)) != std::string::npos; ++p) {
+    const std::size_t start = again.rfind('\n', p - 1) == std::string::npos ? 0 : again.rfind('\n', p - 1) + 1;
+    const std::string line = again.substr(start, p - start);
+    if (line.size() >= 5 && line.compare(line.size() - 5, 5, "\tdone") == 0) {
+      ++done;
+      CHECK(line.find("\tvpg-gd/1\t") != std::string::npos);
+    } else {
+      ++todo;
+    }
+  }
+  CHECK(done == 1);
+  CHECK(todo == 17);
   CHECK(fs::exists(d / "one" / "jobs" / "vpg-gd" / "1.json"));
   CHECK_FALSE(fs::exists(d / "one" / "index.json"));  // one job does not merge
   CHECK(sh(base + (d / "one").string() + " --job nope/3 2>/dev/null") == 2);

@@ -4,6 +4,7 @@
 #include "sweep/sweep.hpp"
 
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <charconv>
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <set>
 
 #include "cli/common.hpp"
 #include "cli/progress.hpp"
@@ -129,10 +131,21 @@ void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
   RunContext ctx = make_context(threads);
 
   if (o.list) {
-    // index, id, config hash, the command that runs the job alone (tab-separated)
-    std::string text;
+    // index, id, config hash, the command that runs the job alone, and whether the output
+    // folder holds its job file already (tab-separated; a header only on a terminal, so that
+    // `cut -f4` and `cut -f1` stay the commands and the ids)
+    std::vector<SweepJob> todo;
+    std::error_code ec;
+    if (std::filesystem::is_directory(o.output, ec))
+      todo = pending_jobs(m.experiments, all, o.output);
+    else
+      todo = all;
+    std::set<std::string> pending;
+    for (const auto& j : todo) pending.insert(j.id);
+    std::string text = isatty(fileno(stdout)) ? "index\tid\tconfig hash\tcommand\tstatus\n" : "";
     for (const auto& j : all)
-      text += std::to_string(j.index) + "\t" + j.id + "\t" + j.hash + "\t" + job_command(ctx.argv, j.id) + "\n";
+      text += std::to_string(j.index) + "\t" + j.id + "\t" + j.hash + "\t" + job_command(ctx.argv, j.id) + "\t" +
+              (pending.count(j.id) ? "todo" : "done") + "\n";
     write_output("-", text);
     return;
   }

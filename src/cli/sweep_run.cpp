@@ -106,7 +106,7 @@ std::vector<TrainOutput> run_whole_sweep(const SweepManifest& m, const std::file
     ctx.threads = 1;
   }
   write_sweep_outputs(dir, m, out, ctx);
-  spdlog::info("{}: wrote {} result files, index.json, summary.md and summary.csv to {} ({:.1f} s)", cmd,
+  spdlog::info("{}: wrote {} result files, index.json, summary.md, summary.csv and curves.csv to {} ({:.1f} s)", cmd,
                m.experiments.size(), dir.string(), progress.elapsed_s());
   return out;
 }

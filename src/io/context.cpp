@@ -3,7 +3,12 @@
 #include <unistd.h>
 
 #include <ctime>
+#include <fstream>
+#include <optional>
+#include <thread>
 
+#include "core/simd.hpp"
+#include "io/checked_json.hpp"
 #include "pgbench/build_info.hpp"
 
 namespace pgbench {
@@ -16,6 +21,21 @@ std::string utc_now_iso8601() {
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
   return buf;
 }
+
+namespace {
+// "AMD EPYC 7B13" from /proc/cpuinfo's first "model name" line; "" where there is none (arm64)
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("model name", 0) != 0) continue;
+    const auto colon = line.find(':');
+    if (colon == std::string::npos) break;
+    const auto start = line.find_first_not_of(" \t", colon + 1);
+    return start == std::string::npos ? "" : line.substr(start);
+  }
+  return "";
+}
+}  // namespace
 
 Json context_json(const RunContext& c) {
   char host[256] = {};
@@ -30,7 +50,30 @@ Json context_json(const RunContext& c) {
   j["threads"] = c.threads;
   j["argv"] = c.argv;
   j["wall_time_s"] = c.wall_time_s;
+  j["cpu"] = cpu_model();
+  j["cores"] = static_cast<int>(std::thread::hardware_concurrency());
+  j["simd_path"] = simd_code_path();
   return j;
+}
+
+void check_context(const JsonIn& at, bool complete) {
+  at.object({"pgbench_version", "git_commit", "compiler", "build_type", "date", "host", "threads", "argv",
+             "wall_time_s", "cpu", "cores", "simd_path"});
+  for (const char* k : {"pgbench_version", "git_commit", "compiler", "build_type", "date", "host"}) {
+    if (complete)
+      at.at(k).string();
+    else if (const auto v = at.find(k))
+      v->string();
+  }
+  for (const char* k : {"cpu", "simd_path"})
+    if (const auto v = at.find(k)) v->string();
+  if (const auto v = at.find("cores")) v->int_in(0, 1 << 20);
+  const auto threads = complete ? std::optional<JsonIn>(at.at("threads")) : at.find("threads");
+  if (threads) threads->int_in(0, 1 << 20);
+  const auto argv = complete ? std::optional<JsonIn>(at.at("argv")) : at.find("argv");
+  if (argv) argv->strings();
+  const auto wall = complete ? std::optional<JsonIn>(at.at("wall_time_s")) : at.find("wall_time_s");
+  if (wall && wall->number() < 0) wall->fail("expected a non-negative number");
 }
 
 }  // namespace pgbench

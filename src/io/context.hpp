@@ -16,6 +16,14 @@ struct RunContext {
 };
 
 std::string utc_now_iso8601();
+// The block, with the machine it ran on: its CPU model (/proc/cpuinfo; "" when unknown), its
+// cores and the SIMD code path the plants' kernels run (core/simd.hpp).
 Json context_json(const RunContext& c);
+
+class JsonIn;
+// The one check of a context block read back: known keys only, each of its type. `complete`:
+// the keys every version has written must be there (an index, an optimum result); a result or
+// job file of an earlier version may lack some. cpu, cores and simd_path are newer, optional.
+void check_context(const JsonIn& at, bool complete = true);
 
 }  // namespace pgbench

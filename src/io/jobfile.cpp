@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/input.hpp"
 #include "io/checked_json.hpp"
+#include "io/context.hpp"
 #include "io/result_file.hpp"
 #include "registry/registry.hpp"
 
@@ -140,8 +141,7 @@ std::optional<JobRecord> parse_job_text(const std::string& text, const std::stri
     r.config_hash = root.at("config_hash").string();
     r.sweep_hash = root.at("sweep_hash").string();
     const JsonIn ctx = root.at("context");
-    ctx.object(
-        {"pgbench_version", "git_commit", "compiler", "build_type", "date", "host", "threads", "argv", "wall_time_s"});
+    check_context(ctx, false);
     if (const auto w = ctx.find("wall_time_s")) r.wall_time_s = w->number();
     if (const auto g = ctx.find("git_commit")) r.git_commit = g->string();
     r.run = run_from_json(root.at("run"));

@@ -5,6 +5,7 @@
 #include "config/load.hpp"
 #include "core/error.hpp"
 #include "core/input.hpp"
+#include "io/context.hpp"
 #include "io/sweep_index.hpp"
 #include "registry/registry.hpp"
 

@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/input.hpp"
 #include "experiment/train.hpp"
+#include "io/context.hpp"
 #include "methods/method.hpp"
 #include "registry/registry.hpp"
 
@@ -191,13 +192,7 @@ ResultFile parse_result(Json doc, const std::string& source) {
     fmt->fail("format " + compact_json(fmt->json()) + " is not " + kResultFormat + " or " + kResultFormatV1 +
               " (a file of another pgbench version)");
   root.object({"format", "context", "config", "runs", "curve", "summary"});
-  root.at("context").object(
-      {"pgbench_version", "git_commit", "compiler", "build_type", "date", "host", "threads", "argv", "wall_time_s"});
-  for (const char* k : {"pgbench_version", "git_commit", "date", "host"})
-    if (const auto v = root.at("context").find(k)) v->string();
-  if (const auto v = root.at("context").find("threads")) v->int_in(0, 1 << 20);
-  if (const auto v = root.at("context").find("wall_time_s")) v->number();
-  if (const auto v = root.at("context").find("argv")) v->strings();
+  check_context(root.at("context"), false);
 
   // version 1 (or no format: older still) echoed every section of its time
   const auto fmt = root.find("format");

@@ -6,20 +6,12 @@
 #include "config/load.hpp"
 #include "core/error.hpp"
 #include "core/input.hpp"
+#include "io/context.hpp"
 #include "io/jobfile.hpp"
 #include "stats/level.hpp"
 
 namespace pgbench {
 namespace fs = std::filesystem;
-
-void check_context(const JsonIn& at) {
-  at.object(
-      {"pgbench_version", "git_commit", "compiler", "build_type", "date", "host", "threads", "argv", "wall_time_s"});
-  for (const char* k : {"pgbench_version", "git_commit", "compiler", "build_type", "date", "host"}) at.at(k).string();
-  at.at("threads").int_in(0, 1 << 20);
-  at.at("argv").strings();
-  if (at.at("wall_time_s").number() < 0) at.at("wall_time_s").fail("expected a non-negative number");
-}
 
 const std::vector<std::string>& reserved_experiment_names() {
   static const std::vector<std::string> names{"index", "summary", "curves", "jobs", "figures", "report", "beyond"};

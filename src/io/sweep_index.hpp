@@ -26,9 +26,6 @@ struct SweepIndex {
 SweepIndex read_sweep_index(const std::filesystem::path& dir);
 SweepIndex parse_sweep_index(Json doc, const std::string& source);
 
-// Checks a `context` block (io/context.hpp writes it): every key present, of its type.
-void check_context(const JsonIn& at);
-
 // The names a sweep's output folder uses for its own files and folders (index.json, summary.*,
 // curves.csv, jobs/, figures/, report.md, beyond.md, the manifest and the lock): an experiment
 // cannot be named one of them, in any case, since its result file is <name>.json.
