@@ -113,7 +113,7 @@ TEST_CASE("compare: configs that differ are refused unless each key is allowed",
   CHECK_THROWS_AS(pgbench::compare_results(single(b), single(a), o), pgbench::UsageError);
 }
 
-TEST_CASE("compare: a sweep and a single run are refused; sweeps compare the experiments they share", "[compare]") {
+TEST_CASE("compare: a sweep and a single run are refused, sweeps compare the experiments they share", "[compare]") {
   const Json a = result_doc({{-240, -120}});
   const ResultSet sweep{true,
                         "s",
