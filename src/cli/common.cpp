@@ -83,8 +83,10 @@ Json read_preset(const std::string& path) {
   static std::optional<std::string> stdin_text;
   if (path == "-" && !stdin_text) stdin_text = read_input_file("/dev/stdin");
   const Json j = path == "-" ? parse_json_text(*stdin_text, "stdin") : read_json_file(path);
-  const std::string wrong = wrong_kind_text(j, FileKind::kPreset, path == "-" ? "FILE" : path);
-  if (!wrong.empty()) throw ConfigError((path == "-" ? "stdin" : path) + ": " + wrong);
+  if (path == "-")
+    require_kind(j, FileKind::kPreset, "stdin", "FILE");
+  else
+    require_kind(j, FileKind::kPreset, path);
   return j;
 }
 

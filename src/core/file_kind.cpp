@@ -1,5 +1,7 @@
 #include "core/file_kind.hpp"
 
+#include "core/error.hpp"
+
 namespace pgbench {
 namespace {
 
@@ -80,6 +82,11 @@ std::string wrong_kind_text(const Json& doc, FileKind expected, const std::strin
   const FileKind k = file_kind(doc);
   if (k == expected || k == FileKind::kUnknown) return "";
   return std::string("this is ") + kind_name(k) + ", not " + kind_name(expected) + ": " + use_of(k, path);
+}
+
+void require_kind(const Json& doc, FileKind expected, const std::string& source, const std::string& command_path) {
+  const std::string wrong = wrong_kind_text(doc, expected, command_path.empty() ? source : command_path);
+  if (!wrong.empty()) throw ConfigError(source + ": " + wrong);
 }
 
 }  // namespace pgbench

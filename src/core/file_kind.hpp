@@ -27,4 +27,8 @@ FileKind file_kind(const Json& doc);
 // "this is a result file, not a preset: 'pgbench evaluate --from r.json' tests its controller".
 std::string wrong_kind_text(const Json& doc, FileKind expected, const std::string& path);
 
+// Throws ConfigError "SOURCE: this is ..." when wrong_kind_text says so; `command_path` is the
+// path its hint names ("": SOURCE itself; stdin's hint names FILE).
+void require_kind(const Json& doc, FileKind expected, const std::string& source, const std::string& command_path = "");
+
 }  // namespace pgbench

@@ -24,7 +24,7 @@ std::string utc_now_iso8601() {
 
 namespace {
 // "AMD EPYC 7B13" from /proc/cpuinfo's first "model name" line; "" where there is none (arm64)
-std::string cpu_model() {
+std::string read_cpu_model() {
   std::ifstream in("/proc/cpuinfo");
   for (std::string line; std::getline(in, line);) {
     if (line.rfind("model name", 0) != 0) continue;
@@ -34,6 +34,11 @@ std::string cpu_model() {
     return start == std::string::npos ? "" : line.substr(start);
   }
   return "";
+}
+// read once: a sweep writes a context into every job file
+const std::string& cpu_model() {
+  static const std::string model = read_cpu_model();
+  return model;
 }
 }  // namespace
 
@@ -59,21 +64,16 @@ Json context_json(const RunContext& c) {
 void check_context(const JsonIn& at, bool complete) {
   at.object({"pgbench_version", "git_commit", "compiler", "build_type", "date", "host", "threads", "argv",
              "wall_time_s", "cpu", "cores", "simd_path"});
-  for (const char* k : {"pgbench_version", "git_commit", "compiler", "build_type", "date", "host"}) {
-    if (complete)
-      at.at(k).string();
-    else if (const auto v = at.find(k))
-      v->string();
-  }
+  // a key every version writes: required when `complete`, else checked when present
+  const auto member = [&](const char* k) { return complete ? std::optional<JsonIn>(at.at(k)) : at.find(k); };
+  for (const char* k : {"pgbench_version", "git_commit", "compiler", "build_type", "date", "host"})
+    if (const auto v = member(k)) v->string();
   for (const char* k : {"cpu", "simd_path"})
     if (const auto v = at.find(k)) v->string();
   if (const auto v = at.find("cores")) v->int_in(0, 1 << 20);
-  const auto threads = complete ? std::optional<JsonIn>(at.at("threads")) : at.find("threads");
-  if (threads) threads->int_in(0, 1 << 20);
-  const auto argv = complete ? std::optional<JsonIn>(at.at("argv")) : at.find("argv");
-  if (argv) argv->strings();
-  const auto wall = complete ? std::optional<JsonIn>(at.at("wall_time_s")) : at.find("wall_time_s");
-  if (wall && wall->number() < 0) wall->fail("expected a non-negative number");
+  if (const auto threads = member("threads")) threads->int_in(0, 1 << 20);
+  if (const auto argv = member("argv")) argv->strings();
+  if (const auto wall = member("wall_time_s"); wall && wall->number() < 0) wall->fail("expected a non-negative number");
 }
 
 }  // namespace pgbench

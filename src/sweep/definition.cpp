@@ -83,15 +83,13 @@ std::vector<SweepExperiment> expand_sweep(const std::string& sweep_path, const s
   std::vector<std::string> common_sets;
   if (!base_preset.empty()) {
     base.push_back(read_json_file(base_preset));
-    const std::string wrong = wrong_kind_text(base.back(), FileKind::kPreset, base_preset);
-    if (!wrong.empty()) throw ConfigError(base_preset + ": " + wrong);
+    require_kind(base.back(), FileKind::kPreset, base_preset);
   }
 
   if (!sweep_path.empty()) {
     const Json j = doc ? *doc : read_json_file(sweep_path);
     // another kind of file (a preset, a result): say what it is
-    if (const std::string wrong = wrong_kind_text(j, FileKind::kSweepFile, sweep_path); !wrong.empty())
-      throw ConfigError(sweep_path + ": " + wrong);
+    require_kind(j, FileKind::kSweepFile, sweep_path);
     const std::filesystem::path dir = std::filesystem::path(sweep_path).parent_path();
     auto fail = [&](const std::string& ptr, const std::string& msg) {
       throw ConfigError(sweep_path + ": " + ptr + ": " + msg);
