@@ -19,7 +19,8 @@ def number(v, integer):
 def main():
     picks_path, sweep_path = sys.argv[1:3]
     picks = json.load(open(picks_path))
-    if picks.get("format") != "pgbench-tune/2":
+    # version 2 had "format": "pgbench-tune/2"; version 3 the envelope, kind "tune-picks"
+    if picks.get("format") != "pgbench-tune/2" and picks.get("kind") != "tune-picks":
         sys.exit(f"apply-picks: {picks_path} is not a picks file of pgbench tune")
     by_name = {m["name"]: m for m in picks["methods"]}
     text = open(sweep_path).read()

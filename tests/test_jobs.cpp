@@ -19,6 +19,7 @@
 
 #include "config/load.hpp"
 #include "core/error.hpp"
+#include "io/folder.hpp"
 #include "io/jobfile.hpp"
 #include "registry/registry.hpp"
 #include "runner/thread_pool.hpp"
@@ -191,6 +192,25 @@ TEST_CASE("jobs: a run read back from its job file is bit-identical, non-finite 
     CHECK(same_bits(b.final_params(i), r.final_params(i)));
   }
   CHECK(run_to_json(b).dump() == run_to_json(r).dump());
+  // a job file of version 1 ("format" where the envelope is) is read too: a sweep of an earlier
+  // pgbench resumes with its jobs; a version this build does not know is not a job
+  {
+    Json j = Json::parse(read_text(d / "1.json"));
+    REQUIRE(j.at("kind") == "job");
+    CHECK(is_job_file_text(j.dump()));
+    Json v1 = {{"format", kJobFormatV1}};
+    for (auto it = j.begin(); it != j.end(); ++it)
+      if (it.key() != "kind" && it.key() != "schema_version") v1[it.key()] = it.value();
+    CHECK(is_job_file_text(v1.dump()));
+    std::ofstream(d / "v1.json") << v1.dump();
+    const auto old = read_job_file(d / "v1.json", why);
+    REQUIRE(old);
+    CHECK(run_to_json(old->run).dump() == run_to_json(r).dump());
+    j["schema_version"] = 3;
+    std::ofstream(d / "v3.json") << j.dump();
+    CHECK_FALSE(read_job_file(d / "v3.json", why));
+    CHECK_THAT(why, Catch::Contains("/schema_version") && Catch::Contains("later pgbench"));
+  }
 
   // truncated, foreign and temporary files are never a job
   const std::string text = read_text(d / "1.json");
@@ -232,6 +252,18 @@ TEST_CASE("jobs: the sweep manifest reads back to the same experiments and hash"
   other[0].config.protocol.seed = 7;
   CHECK(sweep_definition_hash(other) != m.hash);
   CHECK_THROWS_AS(read_sweep_manifest(d / "nowhere"), InputError);
+  // version 1 had "format": "pgbench-sweep/1" where the envelope is: read, and rewritten in place
+  {
+    Json j = Json::parse(read_text(d / "jobs" / "sweep.json"));
+    REQUIRE(j.at("kind") == "job-list");
+    Json v1 = {{"format", "pgbench-sweep/1"}};
+    for (auto it = j.begin(); it != j.end(); ++it)
+      if (it.key() != "kind" && it.key() != "schema_version") v1[it.key()] = it.value();
+    std::ofstream(d / "jobs" / "sweep.json") << v1.dump();
+    CHECK(read_sweep_manifest(d).hash == m.hash);
+    write_sweep_manifest(d, m);
+    CHECK(Json::parse(read_text(d / "jobs" / "sweep.json")).at("kind") == "job-list");
+  }
   // a manifest of what an earlier version ran reads as a record (merge, --force): eNAC on the
   // Dean LQR with 10 episodes per update, refused for a new run since it is a square regression
   auto old = expand_sweep("", std::string(PGBENCH_PRESETS_DIR) + "/lqr/dean.json", {}, {}, {});

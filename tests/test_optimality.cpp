@@ -6,6 +6,7 @@
 
 #include "config/load.hpp"
 #include "core/error.hpp"
+#include "core/file_kind.hpp"
 #include "io/context.hpp"
 #include "registry/registry.hpp"
 #include "report/optimality.hpp"
@@ -41,20 +42,24 @@ Experiment experiment(const Json& config, const std::vector<double>& finals) {
   }
   return x;
 }
-Json optimum_file(const Json& config, const std::vector<double>& costs) {
+// version 2 (the envelope, runs[] with their restarts), or version 1 (repeats[] with runs[])
+Json optimum_file(const Json& config, const std::vector<double>& costs, int version = 2) {
+  const bool v2 = version >= 2;
   Json per = Json::array();
   for (std::size_t r = 0; r < costs.size(); ++r)
     per.push_back({{"repeat", r},
                    {"gains", {1.0, 2.0, 3.0, 4.0}},
                    {"cost", costs[r]},
                    {"restart_cost_std", 0.0},
-                   {"runs", Json::array()}});
-  return Json{{"context", context_json(RunContext{})},
-              {"config", config},
-              {"exact", false},
-              {"budget", {{"restarts", 2}, {"evaluations_per_restart", 5000}, {"sigma0", 0.5}, {"lqr_start", true}}},
-              {"repeats", per},
-              {"mean_cost", -45.0}};
+                   {v2 ? "restarts" : "runs", Json::array()}});
+  Json j = v2 ? envelope(FileKind::kOptimum) : Json::object();
+  j["context"] = context_json(RunContext{});
+  j["config"] = config;
+  j["exact"] = false;
+  j["budget"] = {{"restarts", 2}, {"evaluations_per_restart", 5000}, {"sigma0", 0.5}, {"lqr_start", true}};
+  j[v2 ? "runs" : "repeats"] = per;
+  j["mean_cost"] = -45.0;
+  return j;
 }
 }  // namespace
 
@@ -65,6 +70,17 @@ TEST_CASE("optimality: gaps against an optimum file are (J_best - J_final) / |J_
   REQUIRE(optima.size() == 1);
   CHECK(optima[0].costs == std::vector<double>{-40.0, -50.0});
   CHECK(optima[0].budget == "2 CMA-ES restarts x 5,000 evaluations");
+  // version 1 (no envelope) listed repeats[]: read; repeats[] under a version 2 envelope is not
+  { std::ofstream(d / "v1.json") << optimum_file(task_config(1), {-40.0, -50.0}, 1).dump(); }
+  CHECK(load_optima(std::vector<std::string>{(d / "v1.json").string()}).at(0).costs == optima[0].costs);
+  {
+    Json bad = optimum_file(task_config(1), {-40.0, -50.0});
+    bad["repeats"] = bad["runs"];
+    bad.erase("runs");
+    std::ofstream(d / "bad.json") << bad.dump();
+  }
+  CHECK_THROWS_WITH(load_optima(std::vector<std::string>{(d / "bad.json").string()}),
+                    Catch::Contains("/repeats") || Catch::Contains("/runs"));
   // by hand: (-40 - -60)/40 = 0.5 and (-50 - -50)/50 = 0
   const auto g = repeat_gaps(experiment(task_config(1), {-60.0, -50.0}), optima);
   REQUIRE(g);
@@ -108,14 +124,14 @@ TEST_CASE("optimality: a file that is not an optimum result is refused with exit
   refused(Json{{"runs", Json::array()}}, "not a result of pgbench optimum");
   Json o = optimum_file(task_config(1), {-40.0, -50.0});
   Json x = o;
-  x["repeats"].erase(1);
-  refused(x, "/repeats: expected an array of 2");
+  x["runs"].erase(1);
+  refused(x, "/runs: expected an array of 2");
   x = o;
-  x["repeats"][0]["gains"] = {1.0};
-  refused(x, "/repeats/0/gains: expected an array of 4");
+  x["runs"][0]["gains"] = {1.0};
+  refused(x, "/runs/0/gains: expected an array of 4");
   x = o;
-  x["repeats"][1]["cost"] = "cheap";
-  refused(x, "/repeats/1/cost: expected a number");
+  x["runs"][1]["cost"] = "cheap";
+  refused(x, "/runs/1/cost: expected a number");
   x = o;
   x["config"].erase("protocol");
   refused(x, "/config/protocol/");

@@ -8,9 +8,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "config/load.hpp"
 #include "core/error.hpp"
+#include "core/file_kind.hpp"
 #include "io/jobfile.hpp"
 #include "io/result_file.hpp"
 #include "io/sweep_index.hpp"
@@ -40,6 +42,19 @@ void check_refused(const Ran& r, const std::string& file, const std::string& poi
   CHECK_THAT(r.err, Catch::Contains(file) && Catch::Contains(pointer));
   CHECK_THAT(r.err, !Catch::Contains("json.exception") && !Catch::Contains("internal error"));
 }
+// A result as an earlier version wrote it: "format" where the envelope is, no summary.final and
+// .diverged (`format` empty: a file from before the format field).
+Json legacy_result(Json j, const std::string& format) {
+  j.erase("kind");
+  j.erase("schema_version");
+  j["summary"].erase("final");
+  j["summary"].erase("diverged");
+  if (format.empty()) return j;
+  Json out = Json::object();
+  out["format"] = format;
+  for (auto it = j.begin(); it != j.end(); ++it) out[it.key()] = it.value();
+  return out;
+}
 }  // namespace
 
 TEST_CASE("readers: --from refuses a tampered final_offset instead of reading past it or padding it", "[readers]") {
@@ -49,7 +64,8 @@ TEST_CASE("readers: --from refuses a tampered final_offset instead of reading pa
               d)
               .code == 0);
   const Json good = load(d / "ars.json");
-  REQUIRE(good.at("format") == kResultFormat);
+  REQUIRE(good.at("kind") == "train");
+  REQUIRE(good.at("schema_version") == schema_of(FileKind::kResult).version);
   REQUIRE(good.at("runs").at(0).at("final_offset").size() == 3);
   CHECK(run(exe() + " evaluate --from " + (d / "ars.json").string() + " --episodes 3", d).code == 0);
   for (const Json& offset : {Json{1, 2, 3, 4, 5}, Json(std::vector<double>(100, 1.0)), Json{1}, Json::array()}) {
@@ -89,8 +105,25 @@ TEST_CASE("readers: --from evaluates with the config a result was learned with, 
   j["runs"][1]["final"]["gains"] = {1.0, 2.0};
   refused(j, "/runs/1/final/gains");
   j = good;
-  j["format"] = "pgbench-result/9";
+  j["format"] = "pgbench-result/2";  // an envelope and a format: which one is it?
   refused(j, "/format");
+  j = legacy_result(good, "pgbench-result/9");
+  refused(j, "/format");
+  j = good;
+  j["schema_version"] = 99;  // a file of a later pgbench
+  refused(j, "/schema_version");
+  j = good;
+  j["kind"] = "optimum";
+  refused(j, "/kind");
+  j = good;
+  j["summary"]["final"] = -1.0;  // the summary restates the curve and the runs
+  refused(j, "/summary/final");
+  j = good;
+  j["summary"]["diverged"] = 1;
+  refused(j, "/summary/diverged");
+  j = legacy_result(good, "pgbench-result/2");  // version 2 had neither
+  j["summary"]["final"] = good.at("summary").at("final");
+  refused(j, "/summary/final");
   j = good;
   j["runs"][0]["curve"]["cost"].push_back(-100.0);
   refused(j, "/runs/0/curve/cost");
@@ -100,10 +133,10 @@ TEST_CASE("readers: --from evaluates with the config a result was learned with, 
   j = good;
   j["summary"]["best"] = "good";
   refused(j, "/summary/best");
-  // the same file without the format field (written before it existed) still reads
-  j = good;
-  j.erase("format");
-  save(d / "old.json", j);
+  // the same file as version 2 wrote it, and without the format field (before it existed): read
+  save(d / "v2.json", legacy_result(good, "pgbench-result/2"));
+  CHECK(run(exe() + " evaluate --from " + (d / "v2.json").string(), d).code == 0);
+  save(d / "old.json", legacy_result(good, ""));
   CHECK(run(exe() + " evaluate --from " + (d / "old.json").string(), d).code == 0);
   fs::remove_all(d);
 }
@@ -120,8 +153,7 @@ TEST_CASE("readers: a result's echo holds what ran, or (version 1) what ran besi
   REQUIRE(good.at("config") == echo_json(cfg));
   CHECK_FALSE(good.at("config").at("estimator").contains("cmaes"));
   // version 1 echoed the whole tree: still read
-  Json j = good;
-  j["format"] = "pgbench-result/1";
+  Json j = legacy_result(good, "pgbench-result/1");
   j["config"] = to_json(cfg);
   save(d / "v1.json", j);
   CHECK(run(exe() + " evaluate --from " + (d / "v1.json").string() + " --episodes 3", d).code == 0);
@@ -136,8 +168,7 @@ TEST_CASE("readers: a result's echo holds what ran, or (version 1) what ran besi
   save(d / "x.json", j);
   check_refused(run(exe() + " evaluate --from " + (d / "x.json").string(), d), "x.json", "/config/");
   // version 1 written before a component existed (its section absent): read
-  j = good;
-  j["format"] = "pgbench-result/1";
+  j = legacy_result(good, "pgbench-result/1");
   j["config"] = to_json(cfg);
   j["config"]["updater"].erase("adam");
   save(d / "v1-older.json", j);
@@ -389,5 +420,60 @@ TEST_CASE("readers: a job file whose run does not fit its config is never merged
   CHECK(again.code == 0);
   CHECK_THAT(again.err, Catch::Contains("job run/1") && Catch::Contains("does not fit its config"));
   CHECK(load(d / "ref" / "jobs" / "run" / "1.json")["run"] == good["run"]);
+  fs::remove_all(d);
+}
+
+TEST_CASE("readers: every JSON file pgbench writes opens with its kind and schema version, which file_kind reads",
+          "[readers]") {
+  const fs::path d = fresh_temp_dir("pgbench-readers-envelope");
+  const std::string q = "cd " + d.string() + " && " + exe() + " -q ";
+  const std::string at = " --gains 30.6,7.77,0.45,1.72";
+  for (const std::string& cmd :
+       {q + "train --preset " + presets() + "/quick.json --episodes 100 -o r.json",
+        q + "sweep " + presets() + "/ci-sweep.json -o s --threads 2",
+        q + "optimum --preset " + presets() + "/quick.json --repeats 2 --restarts 1 --evaluations 40 -o o.json",
+        q + "evaluate --from r.json --episodes 3 -o e.json", q + "simulate --from r.json --format json -o m.json",
+        q + "estimate --method vpg --repeats 2" + at + " -o est.json --dump dump.json",
+        q + "compare s " + std::string(PGBENCH_SOURCE_DIR) + "/tests/golden/ci-sweep --json c.json"})
+    REQUIRE(run(cmd, d).code == 0);
+  const std::vector<std::pair<std::string, FileKind>> files{{"r.json", FileKind::kResult},
+                                                            {"s/index.json", FileKind::kSweepIndex},
+                                                            {"s/vpg-rprop.json", FileKind::kResult},
+                                                            {"s/jobs/sweep.json", FileKind::kJobList},
+                                                            {"s/jobs/vpg-rprop/0.json", FileKind::kJobFile},
+                                                            {"s/.pgbench-files.json", FileKind::kFileManifest},
+                                                            {"o.json", FileKind::kOptimum},
+                                                            {"e.json", FileKind::kEvaluate},
+                                                            {"m.json", FileKind::kSimulate},
+                                                            {"est.json", FileKind::kEstimate},
+                                                            {"dump.json", FileKind::kRollouts},
+                                                            {"c.json", FileKind::kCompare}};
+  std::set<std::string> kinds;
+  for (const auto& [file, kind] : files) {
+    INFO(file);
+    const Json j = load(d / file);
+    const Schema s = schema_of(kind);
+    REQUIRE(s.kind != nullptr);
+    kinds.insert(s.kind);
+    // the first two keys, so that `head -3` tells what a file is
+    REQUIRE(j.size() >= 2);
+    CHECK(j.begin().key() == "kind");
+    CHECK(j.at("kind") == s.kind);
+    CHECK(std::next(j.begin()).key() == "schema_version");
+    CHECK(j.at("schema_version") == s.version);
+    CHECK_FALSE(j.contains("format"));
+    CHECK(file_kind(j) == kind);
+  }
+  CHECK(kinds.size() == files.size() - 1);  // two result files, one kind
+  // the train summary restates the curve's last mean and the diverged repeats
+  const Json r = load(d / "r.json");
+  CHECK(r.at("summary").at("final") == r.at("curve").back().at("mean"));
+  CHECK(r.at("summary").at("diverged") == 0);
+  CHECK(load(d / "s/index.json").at("experiments").at(0).at("summary").contains("final"));
+  // and the readers refuse one kind read as another, naming /kind
+  Json x = r;
+  x["kind"] = "evaluate";
+  save(d / "x.json", x);
+  check_refused(run(exe() + " evaluate --from " + (d / "x.json").string(), d), "x.json", "/kind");
   fs::remove_all(d);
 }

@@ -204,7 +204,7 @@ TEST_CASE("sweep: report --beyond tables every method per task, with the tuning 
     const auto optimum = Json::parse(read_text(d / (std::string("o") + (*task ? "0.05" : "0") + ".json")));
     for (const auto& run : result.at("runs")) {
       const auto c = run.at("curve").at("cost").get<std::vector<double>>();
-      const double best = optimum.at("repeats").at(run.at("repeat").get<std::size_t>()).at("cost").get<double>();
+      const double best = optimum.at("runs").at(run.at("repeat").get<std::size_t>()).at("cost").get<double>();
       s.push_back((c.back() - c.front()) / (best - c.front()));
     }
   }

@@ -6,6 +6,7 @@
 
 #include "cli/common.hpp"
 #include "config/load.hpp"
+#include "core/file_kind.hpp"
 #include "estimators/estimator.hpp"
 #include "io/results.hpp"
 #include "registry/registry.hpp"
@@ -89,7 +90,7 @@ void run_estimate(const EstimateOptions& o, const CLI::App& sub) {
   const Eigen::MatrixXd centred = g.colwise() - mean;
   const Eigen::MatrixXd cov = r > 1 ? Eigen::MatrixXd(centred * centred.transpose() / static_cast<double>(r - 1))
                                     : Eigen::MatrixXd::Zero(params.size(), params.size());
-  Json j;
+  Json j = envelope(FileKind::kEstimate);
   j["context"] = context_json(make_context(1));
   j["config"] = echo_json(cfg);
   j["params"] = params_json(params, layout);
@@ -109,7 +110,7 @@ void run_estimate(const EstimateOptions& o, const CLI::App& sub) {
   j["estimates"] = estimates;
   std::vector<std::pair<std::string, std::string>> outputs{{o.output, dump_json(j)}};
   if (!o.dump.empty()) {
-    Json d;
+    Json d = envelope(FileKind::kRollouts);
     d["config"] = echo_json(cfg);
     d["params"] = params_json(params, layout);
     d["estimates"] = dump;

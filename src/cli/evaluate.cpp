@@ -10,6 +10,7 @@
 #include "cli/common.hpp"
 #include "config/load.hpp"
 #include "core/error.hpp"
+#include "core/file_kind.hpp"
 #include "experiment/learn.hpp"
 #include "io/output.hpp"
 #include "registry/registry.hpp"
@@ -82,7 +83,7 @@ void run_evaluate(const EvaluateOptions& o, const CLI::App& sub) {
               (r.failed[i] ? "true" : "false") + "\n";
     }
   } else {
-    Json j;
+    Json j = envelope(FileKind::kEvaluate);
     RunContext ctx = make_context(1);
     ctx.wall_time_s = secs;
     j["context"] = context_json(ctx);

@@ -10,6 +10,7 @@
 #include "cli/common.hpp"
 #include "cli/usage_error.hpp"
 #include "core/error.hpp"
+#include "core/file_kind.hpp"
 #include "io/context.hpp"
 #include "io/output.hpp"
 #include "registry/registry.hpp"
@@ -84,16 +85,16 @@ void run_optimum(const OptimumOptions& o, const CLI::App& sub) {
                      {"gains", to_vector(found[r].gains)},
                      {"cost", found[r].cost},
                      {"restart_cost_std", stddev(run_costs)},
-                     {"runs", runs}});
+                     {"restarts", runs}});
       costs.push_back(found[r].cost);
     }
-    j["repeats"] = per;
+    j["runs"] = per;
     j["mean_cost"] = mean(costs);
     spdlog::info("optimum: mean best test cost {:.2f} over {} test sets ({} restarts x {} evaluations each)",
                  mean(costs), n, o.budget.restarts, o.budget.evaluations);
   }
   ctx.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  Json out;
+  Json out = envelope(FileKind::kOptimum);
   out["context"] = context_json(ctx);
   for (auto it = j.begin(); it != j.end(); ++it) out[it.key()] = it.value();
   write_output(o.output, dump_json(out));

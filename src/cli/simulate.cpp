@@ -8,6 +8,7 @@
 #include "cli/common.hpp"
 #include "config/load.hpp"
 #include "core/error.hpp"
+#include "core/file_kind.hpp"
 #include "experiment/learn.hpp"
 #include "io/output.hpp"
 #include "registry/registry.hpp"
@@ -63,7 +64,7 @@ void run_simulate(const SimulateOptions& o, const CLI::App& sub) {
 
   std::string text;
   if (o.format == "json") {
-    Json j;
+    Json j = envelope(FileKind::kSimulate);
     // the provenance every result file has (version, commit, host, argv, time)
     RunContext ctx = make_context(1);
     ctx.wall_time_s = secs;

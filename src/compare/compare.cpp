@@ -74,6 +74,12 @@ bool run_seed_key(const std::string& pointer, const std::string& key) {
   return (key == "seed" || key == "seed_text") && std::regex_match(pointer, run);
 }
 
+// the top-level keys that are not results: the provenance, the config (compared on its own) and
+// the envelope (a file's kind and the version of its layout)
+bool not_a_result(const std::string& key) {
+  return key == "context" || key == "config" || key == "kind" || key == "schema_version" || key == "format";
+}
+
 void diff_values(const Json& a, const Json& b, const std::string& pointer, const CompareOptions& o,
                  ExperimentComparison& out, bool seed_allowed) {
   auto record = [&](double abs_diff) {
@@ -83,7 +89,7 @@ void diff_values(const Json& a, const Json& b, const std::string& pointer, const
   };
   if (a.is_object() && b.is_object()) {
     for (auto it = a.begin(); it != a.end(); ++it) {
-      if (pointer.empty() && (it.key() == "context" || it.key() == "config")) continue;
+      if (pointer.empty() && not_a_result(it.key())) continue;
       if (seed_allowed && run_seed_key(pointer, it.key())) continue;
       const std::string p = pointer + "/" + escape_token(it.key());
       if (!b.contains(it.key())) {
@@ -95,7 +101,7 @@ void diff_values(const Json& a, const Json& b, const std::string& pointer, const
       diff_values(it.value(), b.at(it.key()), p, o, out, seed_allowed);
     }
     for (auto it = b.begin(); it != b.end(); ++it) {
-      if (pointer.empty() && (it.key() == "context" || it.key() == "config")) continue;
+      if (pointer.empty() && not_a_result(it.key())) continue;
       if (a.contains(it.key())) continue;
       ++out.values_compared;
       ++out.values_differing;

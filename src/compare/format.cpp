@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "compare/compare.hpp"
+#include "core/file_kind.hpp"
 
 namespace pgbench {
 namespace {
@@ -106,7 +107,7 @@ std::string format_compare_report(const CompareReport& r, const CompareOptions& 
 }
 
 Json compare_report_json(const CompareReport& r, const CompareOptions& o) {
-  Json j;
+  Json j = envelope(FileKind::kCompare);
   j["mode"] = r.mode;
   j["new"] = r.new_source;
   j["reference"] = r.ref_source;

@@ -1,11 +1,17 @@
 #include "experiment/train.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "registry/registry.hpp"
 #include "runner/thread_pool.hpp"
 
 namespace pgbench {
+
+int diverged_count(const TrainOutput& out) {
+  return static_cast<int>(
+      std::count_if(out.runs.begin(), out.runs.end(), [](const RunResult& r) { return r.diverged; }));
+}
 
 std::vector<Level> summary_levels(const Config& cfg) { return summary_levels(cfg, *make_plant(cfg)); }
 

@@ -16,6 +16,9 @@ struct TrainOutput {
   CurveSummary summary;
 };
 
+// The repeats that diverged.
+int diverged_count(const TrainOutput& out);
+
 // The levels of a run's summary: protocol.levels when set (absolute levels), else the plant's
 // own (Plant::levels for the protocol's test episodes).
 std::vector<Level> summary_levels(const Config& cfg);

@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/input.hpp"
 #include "io/checked_json.hpp"
+#include "io/envelope.hpp"
 #include "io/jobfile.hpp"
 #include "io/output.hpp"
 
@@ -96,9 +97,9 @@ FolderFiles::FolderFiles(fs::path dir) : dir_(std::move(dir)) {
   const Json j = parse_json_text(read_input_file(p.string()), p.string());
   const std::string source = p.string();
   const JsonIn root(j, source);
-  root.object({"format", "files"});
-  if (root.at("format").string() != kFolderManifestFormat)
-    root.at("format").fail("expected \"" + std::string(kFolderManifestFormat) + "\" (a manifest of another version)");
+  if (read_envelope(root, FileKind::kFileManifest, {{kFolderManifestFormatV1, 1}}) == 0)
+    root.fail("not a list of the files pgbench wrote (no kind \"file-manifest\")");
+  root.object({"kind", "schema_version", "format", "files"});
   const JsonIn files = root.at("files");
   if (!files.json().is_object()) files.fail("expected an object of file names and hashes");
   for (auto it = files.json().begin(); it != files.json().end(); ++it) {
@@ -205,8 +206,7 @@ std::vector<std::string> FolderFiles::listed(const std::string& prefix) const {
 }
 
 void FolderFiles::save() {
-  Json j;
-  j["format"] = kFolderManifestFormat;
+  Json j = envelope(FileKind::kFileManifest);
   Json files = Json::object();
   for (const auto& [rel, hash] : files_) files[rel] = hash;
   j["files"] = files;
@@ -219,7 +219,8 @@ bool is_job_file_text(const std::string& text) {
     if (ch != ' ' && ch != '\n' && ch != '\r' && ch != '\t') squeezed += ch;
     if (squeezed.size() >= 40) break;
   }
-  return squeezed.rfind(std::string("{\"format\":\"") + kJobFormat + "\"", 0) == 0;
+  return squeezed.rfind(std::string("{\"format\":\"") + kJobFormatV1 + "\"", 0) == 0 ||
+         squeezed.rfind(std::string("{\"kind\":\"") + schema_of(FileKind::kJobFile).kind + "\"", 0) == 0;
 }
 
 }  // namespace pgbench

@@ -18,7 +18,7 @@
 namespace pgbench {
 
 inline constexpr const char* kFolderManifestName = ".pgbench-files.json";
-inline constexpr const char* kFolderManifestFormat = "pgbench-files/1";
+inline constexpr const char* kFolderManifestFormatV1 = "pgbench-files/1";  // version 1; 2 has the envelope
 inline constexpr const char* kFolderLockName = ".pgbench.lock";
 
 class FolderLock {

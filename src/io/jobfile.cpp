@@ -8,6 +8,7 @@
 #include "core/input.hpp"
 #include "io/checked_json.hpp"
 #include "io/context.hpp"
+#include "io/envelope.hpp"
 #include "io/result_file.hpp"
 #include "registry/registry.hpp"
 
@@ -48,7 +49,8 @@ std::string hex64(std::uint64_t h) {
 }
 
 std::string job_config_hash(const Config& cfg, int repeat) {
-  return hex64(fnv1a64(std::string(kJobFormat) + "\n" + echo_json(cfg).dump() + "\nrepeat " + std::to_string(repeat)));
+  return hex64(
+      fnv1a64(std::string(kJobFormatV1) + "\n" + echo_json(cfg).dump() + "\nrepeat " + std::to_string(repeat)));
 }
 
 Json run_to_json(const RunResult& r) {
@@ -91,8 +93,7 @@ RunResult run_from_json(const JsonIn& j) {
 }
 
 std::string job_file_text(const JobRecord& job, const RunContext& ctx) {
-  Json j;
-  j["format"] = kJobFormat;
+  Json j = envelope(FileKind::kJobFile);
   j["id"] = job.id;
   j["experiment"] = job.experiment;
   j["repeat"] = job.repeat;
@@ -129,11 +130,12 @@ std::optional<JobRecord> parse_job_text(const std::string& text, const std::stri
   }
   try {
     const JsonIn root(j, source);
-    if (const auto f = root.find("format"); !f || !f->json().is_string() || f->json() != kJobFormat) {
-      why = "format is not " + std::string(kJobFormat);
+    if (read_envelope(root, FileKind::kJobFile, {{kJobFormatV1, 1}}) == 0) {
+      why = "not a job file (no kind \"job\" nor format " + std::string(kJobFormatV1) + ")";
       return std::nullopt;
     }
-    root.object({"format", "id", "experiment", "repeat", "config_hash", "sweep_hash", "context", "run"});
+    root.object({"kind", "schema_version", "format", "id", "experiment", "repeat", "config_hash", "sweep_hash",
+                 "context", "run"});
     JobRecord r;
     r.id = root.at("id").string();
     r.experiment = root.at("experiment").string();

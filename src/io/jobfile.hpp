@@ -19,7 +19,10 @@
 
 namespace pgbench {
 
-inline constexpr const char* kJobFormat = "pgbench-job/1";
+// Version 1 of job files had "format": "pgbench-job/1" where version 2 has the envelope (kind
+// "job"); the run they hold is the same. The string stays the salt of every job's config hash, so
+// that a sweep of an earlier version resumes with its job files.
+inline constexpr const char* kJobFormatV1 = "pgbench-job/1";
 
 // FNV-1a, 64 bits, and its 16 lower-case hex digits. `h` continues a hash over text that came
 // before (a file read in pieces): fnv1a64(b, fnv1a64(a)) == fnv1a64(a + b).

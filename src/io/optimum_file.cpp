@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "core/input.hpp"
 #include "io/context.hpp"
+#include "io/envelope.hpp"
 #include "io/sweep_index.hpp"
 #include "registry/registry.hpp"
 
@@ -13,19 +14,23 @@ namespace pgbench {
 
 OptimumFile parse_optimum(const Json& doc, const std::string& source) {
   const JsonIn root(doc, source);
-  if (!doc.is_object() || !doc.contains("exact") || !doc.contains("config") || doc.contains("runs"))
-    root.fail("not a result of pgbench optimum (it has " +
-              std::string(doc.is_object() && doc.contains("runs") ? "runs: a train result" : "no exact and config") +
-              ")");
+  if (doc.is_object() && file_kind(doc) == FileKind::kResult)
+    root.fail("not a result of pgbench optimum (it has runs and a curve: a train result)");
+  if (!doc.is_object() || !doc.contains("exact") || !doc.contains("config"))
+    root.fail("not a result of pgbench optimum (it has no exact and config)");
+  // version 1 (no envelope) listed the repeats as repeats[], each with its restarts as runs[]
+  const int version = read_envelope(root, FileKind::kOptimum);
+  const char* per_repeat = version >= 2 ? "runs" : "repeats";
+  const char* per_restart = version >= 2 ? "restarts" : "runs";
   OptimumFile o;
   o.source = source;
   o.exact = root.at("exact").boolean();
   if (o.exact)
-    root.object({"context", "config", "exact", "horizon", "optimum", "dare"});
+    root.object({"kind", "schema_version", "context", "config", "exact", "horizon", "optimum", "dare"});
   else
-    root.object({"context", "config", "exact", "budget", "repeats", "mean_cost"});
+    root.object({"kind", "schema_version", "context", "config", "exact", "budget", per_repeat, "mean_cost"});
   check_context(root.at("context"));
-  // an optimum file has no format version: one of an earlier version echoes every section
+  // the echo holds the learning sections too (a file of an earlier version every section it had)
   o.config = config_from_echo(root.at("config"), Use::kFixedController, Echo::kWithForeign);
   o.config_doc = doc.at("config");
   const auto plant = make_plant(o.config);
@@ -55,18 +60,18 @@ OptimumFile parse_optimum(const Json& doc, const std::string& source) {
     o.evaluations = b.at("evaluations_per_restart").int_in(1, kMax);
     b.at("sigma0").number();
     b.at("lqr_start").boolean();
-    const JsonIn per = root.at("repeats");
+    const JsonIn per = root.at(per_repeat);
     per.array(repeats);
     for (std::size_t r = 0; r < repeats; ++r) {
       const JsonIn x = per[r];
-      x.object({"repeat", "gains", "cost", "restart_cost_std", "runs"});
+      x.object({"repeat", "gains", "cost", "restart_cost_std", per_restart});
       if (x.at("repeat").int_in(0, kMax) != static_cast<int>(r)) x.at("repeat").fail("expected " + std::to_string(r));
       x.at("gains").numbers_or_null(gains);
       o.costs.push_back(x.at("cost").number());
       x.at("restart_cost_std").number_or_null();
-      const std::size_t n = x.at("runs").array();
+      const std::size_t n = x.at(per_restart).array();
       for (std::size_t k = 0; k < n; ++k) {
-        const JsonIn run = x.at("runs")[k];
+        const JsonIn run = x.at(per_restart)[k];
         run.object({"from", "start", "gains", "cost", "evaluations"});
         run.at("from").string();
         run.at("start").numbers_or_null(gains);

@@ -10,6 +10,7 @@
 #include "core/input.hpp"
 #include "experiment/train.hpp"
 #include "io/context.hpp"
+#include "io/envelope.hpp"
 #include "methods/method.hpp"
 #include "registry/registry.hpp"
 
@@ -188,16 +189,13 @@ ResultFile parse_result(Json doc, const std::string& source) {
     root.fail("a result of pgbench optimum, not a train result");
   if (!f.doc.contains("runs") && !f.doc.contains("config"))
     root.fail("not a train result (a pgbench result file has config, runs, curve and summary)");
-  if (const auto fmt = root.find("format"); fmt && fmt->string() != kResultFormat && fmt->string() != kResultFormatV1)
-    fmt->fail("format " + compact_json(fmt->json()) + " is not " + kResultFormat + " or " + kResultFormatV1 +
-              " (a file of another pgbench version)");
-  root.object({"format", "context", "config", "runs", "curve", "summary"});
+  f.schema_version = read_envelope(root, FileKind::kResult, {{kResultFormatV1, 1}, {kResultFormatV2, 2}});
+  root.object({"kind", "schema_version", "format", "context", "config", "runs", "curve", "summary"});
   check_context(root.at("context"), false);
 
   // version 1 (or no format: older still) echoed every section of its time
-  const auto fmt = root.find("format");
-  f.config = config_from_echo(root.at("config"), Use::kRecord,
-                              fmt && fmt->string() == kResultFormat ? Echo::kExact : Echo::kWithForeign);
+  f.config =
+      config_from_echo(root.at("config"), Use::kRecord, f.schema_version >= 2 ? Echo::kExact : Echo::kWithForeign);
   const auto plant = make_plant(f.config);
   f.layout = param_layout(f.config, *plant);
   const auto& p = f.config.protocol;
@@ -253,7 +251,7 @@ ResultFile parse_result(Json doc, const std::string& source) {
   }
 
   const JsonIn s = root.at("summary");
-  s.object({"initial", "best", "best_episode", "episodes_to", "optimum_cost", "optimality_gap"});
+  s.object({"initial", "best", "best_episode", "episodes_to", "final", "diverged", "optimum_cost", "optimality_gap"});
   f.summary.curve.initial = s.at("initial").number_or_null();
   f.summary.curve.best = s.at("best").number();
   f.summary.curve.best_episode = s.at("best_episode").int_in(0, p.episodes);
@@ -284,6 +282,23 @@ ResultFile parse_result(Json doc, const std::string& source) {
     f.summary.gap_iqm = opt_number(g->find("iqm"));
     f.summary.gap_runs = g->at("runs").int_in(0, p.repeats);
     if (const auto v = g->find("infinite")) f.summary.gap_infinite = v->int_in(0, f.summary.gap_runs);
+  }
+  // final and diverged (version 3) restate the curve and the runs: they must agree with them
+  const double last = f.curve.empty() ? std::nan("") : f.curve.back().mean;
+  const auto diverged =
+      static_cast<int>(std::count_if(f.runs.begin(), f.runs.end(), [](const ResultRun& r) { return r.run.diverged; }));
+  f.summary.final = last;
+  f.summary.diverged = diverged;
+  if (f.schema_version >= 3) {
+    const double final = s.at("final").number_or_null();
+    if (!(final == last || (std::isnan(final) && std::isnan(last))))
+      s.at("final").fail("is not the mean cost at the last evaluation point (" + compact_json(Json(last)) + ")");
+    if (s.at("diverged").int_in(0, p.repeats) != diverged)
+      s.at("diverged").fail("is not the number of diverged runs (" + std::to_string(diverged) + ")");
+  } else {
+    for (const char* key : {"final", "diverged"})
+      if (const auto v = s.find(key))
+        v->fail("is not a key of a version " + std::to_string(f.schema_version) + " file");
   }
   return f;
 }

@@ -16,10 +16,11 @@
 
 namespace pgbench {
 
-// The format of result files. Version 2 echoes only the chosen components' sections; version 1
-// (and files written before the field existed, with no "format") echoed every section, and is
-// read too. Any other value is refused.
-inline constexpr const char* kResultFormat = "pgbench-result/2";
+// The versions of result files (core/file_kind.hpp: kind "train"). Version 3 opens with the
+// envelope and its summary has final and diverged; version 2 ("format": "pgbench-result/2") echoes
+// only the chosen components' sections; version 1 ("pgbench-result/1", or no "format": older
+// still) echoed every section. All are read; any other is refused.
+inline constexpr const char* kResultFormatV2 = "pgbench-result/2";
 inline constexpr const char* kResultFormatV1 = "pgbench-result/1";
 
 struct ResultRun {
@@ -34,12 +35,15 @@ struct ResultSummary {
   std::optional<double> gap_mean, gap_iqm;  // nullopt: infinite (diverged runs count as +inf)
   int gap_runs = 0;
   int gap_infinite = 0;  // runs whose gap is +inf (diverged); absent before it was written: 0
+  double final = 0.0;    // the mean cost at the last evaluation point (NaN: null)
+  int diverged = 0;      // repeats that diverged (version 3; before, counted from the runs)
 };
 
 struct ResultFile {
   std::string source;
-  Json doc;       // the whole file, checked: for exact comparisons and reports of its context
-  Config config;  // the config it echoes, resolved and validated
+  int schema_version = 0;  // 0: a file without "format"
+  Json doc;                // the whole file, checked: for exact comparisons and reports of its context
+  Config config;           // the config it echoes, resolved and validated
   ParamLayout layout;
   std::vector<Level> levels;    // its config's summary levels (summary_levels), computed once here
   std::vector<ResultRun> runs;  // runs[k].run.repeat == k

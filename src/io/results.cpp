@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "config/load.hpp"
+#include "core/file_kind.hpp"
 #include "experiment/optimum.hpp"
 #include "io/result_file.hpp"
 #include "registry/registry.hpp"
@@ -21,7 +22,8 @@ Json params_json(const Vec& params, const ParamLayout& layout) {
   return j;
 }
 
-Json summary_json(const CurveSummary& s) {
+Json summary_json(const TrainOutput& out) {
+  const CurveSummary& s = out.summary;
   Json j;
   j["initial"] = s.initial;
   j["best"] = s.best;
@@ -29,6 +31,8 @@ Json summary_json(const CurveSummary& s) {
   Json to = Json::object();
   for (const auto& l : s.reached) to[l.name] = l.episode ? Json(*l.episode) : Json(nullptr);
   j["episodes_to"] = to;
+  j["final"] = out.curve.empty() ? Json(nullptr) : finite_or_null(out.curve.back().mean);
+  j["diverged"] = diverged_count(out);
   return j;
 }
 
@@ -47,8 +51,7 @@ Json curve_json(const std::vector<CurvePoint>& curve) {
 }
 
 Json train_result_json(const Config& cfg, const TrainOutput& out, const RunContext& ctx) {
-  Json j;
-  j["format"] = kResultFormat;
+  Json j = envelope(FileKind::kResult);
   j["context"] = context_json(ctx);
   j["config"] = echo_json(cfg);
   const auto plant = make_plant(cfg);
@@ -88,7 +91,7 @@ Json train_result_json(const Config& cfg, const TrainOutput& out, const RunConte
   }
   j["runs"] = runs;
   j["curve"] = curve_json(out.curve);
-  j["summary"] = summary_json(out.summary);
+  j["summary"] = summary_json(out);
   if (optimum) {
     j["summary"]["optimum_cost"] = optimum->cost;
     // over every run, a diverged one as +inf: an aggregate it reaches is infinite (null)

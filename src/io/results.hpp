@@ -11,7 +11,9 @@ namespace pgbench {
 
 // gains (and sigma, when the layout learns it)
 Json params_json(const Vec& params, const ParamLayout& layout);
-Json summary_json(const CurveSummary& s);
+// The summary of a train result and a sweep index's entry: the curve's summary, its final mean
+// cost and the number of diverged repeats.
+Json summary_json(const TrainOutput& out);
 Json curve_json(const std::vector<CurvePoint>& curve);
 // context, config, runs, curve, summary
 Json train_result_json(const Config& cfg, const TrainOutput& out, const RunContext& ctx);

@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/input.hpp"
 #include "io/context.hpp"
+#include "io/envelope.hpp"
 #include "io/jobfile.hpp"
 #include "stats/level.hpp"
 
@@ -39,7 +40,8 @@ SweepIndex parse_sweep_index(Json doc, const std::string& source) {
   ix.doc = std::move(doc);
   const JsonIn root(ix.doc, ix.source);
   if (ix.doc.is_object() && ix.doc.contains("runs")) root.fail("a train result, not a sweep's index.json");
-  root.object({"context", "sweep", "experiments"});
+  const int version = read_envelope(root, FileKind::kSweepIndex);
+  root.object({"kind", "schema_version", "context", "sweep", "experiments"});
   check_context(root.at("context"));
   // the sweep file; null (or, before, "") for a sweep of --preset / --set
   if (const auto sw = root.at("sweep"); !sw.json().is_null()) ix.sweep = sw.string();
@@ -64,8 +66,12 @@ SweepIndex parse_sweep_index(Json doc, const std::string& source) {
     // null for a direct-search method ("" before)
     if (const auto u = e.at("updater"); !u.json().is_null()) x.updater = u.string();
     const JsonIn s = e.at("summary");
-    s.object({"initial", "best", "best_episode", "episodes_to"});
+    s.object({"initial", "best", "best_episode", "episodes_to", "final", "diverged"});
     s.at("initial").number_or_null();
+    if (version >= 2) {
+      s.at("final").number_or_null();
+      s.at("diverged").int_in(0, std::numeric_limits<int>::max());
+    }
     s.at("best").number_or_null();
     s.at("best_episode").int_in(0, std::numeric_limits<int>::max());
     // the levels are the plant's: any names, each the episodes to it or null

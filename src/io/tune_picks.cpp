@@ -7,6 +7,7 @@
 
 #include "config/load.hpp"
 #include "core/error.hpp"
+#include "io/envelope.hpp"
 #include "io/sweep_index.hpp"
 
 namespace pgbench {
@@ -140,16 +141,21 @@ Json to_json(const TunePicks& p) {
                          {"iqm_final", std::isfinite(m.pick.iqm_final) ? Json(m.pick.iqm_final) : Json(nullptr)},
                          {"diverged", m.pick.diverged}}}});
   }
-  return {{"format", kTunePicksFormat},         {"spec", p.spec},
-          {"description", p.description},       {"configurations", p.configurations},
-          {"max_extensions", p.max_extensions}, {"methods", methods}};
+  Json j = envelope(FileKind::kTunePicks);
+  j["spec"] = p.spec;
+  j["description"] = p.description;
+  j["configurations"] = p.configurations;
+  j["max_extensions"] = p.max_extensions;
+  j["methods"] = methods;
+  return j;
 }
 
 TunePicks parse_tune_picks(const Json& doc, const std::string& source) {
   const JsonIn root(doc, source);
-  root.object({"format", "spec", "description", "configurations", "max_extensions", "methods"});
-  if (root.at("format").string() != kTunePicksFormat)
-    root.at("format").fail("not a picks file of this version (" + std::string(kTunePicksFormat) + ")");
+  if (read_envelope(root, FileKind::kTunePicks, {{kTunePicksFormatV2, 2}}) == 0)
+    root.fail("not a tuning's picks.json (no kind \"tune-picks\")");
+  root.object(
+      {"kind", "schema_version", "format", "spec", "description", "configurations", "max_extensions", "methods"});
   TunePicks p;
   p.spec = root.at("spec").string();
   p.description = root.at("description").string();

@@ -12,8 +12,8 @@
 
 namespace pgbench {
 
-inline constexpr const char* kTunePicksFormat = "pgbench-tune/2";  // 2: pick.diverged, the rule that counts them
-inline constexpr const char* kTunePicksName = "picks.json";        // in the tuning's output folder
+inline constexpr const char* kTunePicksFormatV2 = "pgbench-tune/2";  // 2: pick.diverged; 3: the envelope
+inline constexpr const char* kTunePicksName = "picks.json";          // in the tuning's output folder
 inline constexpr int kMaxTuneKeys = 3;
 
 // Where a key's grid ended.

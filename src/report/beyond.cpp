@@ -11,6 +11,7 @@
 #include "config/load.hpp"
 #include "core/config_key.hpp"
 #include "core/error.hpp"
+#include "core/file_kind.hpp"
 #include "core/input.hpp"
 #include "io/output.hpp"
 #include "registry/registry.hpp"
@@ -73,8 +74,9 @@ class Beyond {
     tuning(md);
     const NamedValues values = named_values();
     if (!o_.values_output.empty()) {
-      Json j = Json::object();
-      for (const auto& [k, v] : values) j[k] = v;
+      Json j = envelope(FileKind::kReportValues);
+      j["values"] = Json::object();
+      for (const auto& [k, v] : values) j["values"][k] = v;
       write_output(o_.values_output, j.dump(2) + "\n");
     }
     if (!o_.notes_file.empty()) md << fill_findings(read_input_file(o_.notes_file), values, o_.notes_file);

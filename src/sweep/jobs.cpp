@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/input.hpp"
 #include "io/checked_json.hpp"
+#include "io/envelope.hpp"
 #include "io/folder.hpp"
 #include "io/jobfile.hpp"
 #include "io/output.hpp"
@@ -39,12 +40,11 @@ fs::path job_file_path(const fs::path& dir, const std::string& experiment, int r
 }
 
 namespace {
-constexpr const char* kManifestFormat = "pgbench-sweep/1";
+constexpr const char* kManifestFormatV1 = "pgbench-sweep/1";  // version 1; 2 has the envelope
 fs::path manifest_path(const fs::path& dir) { return dir / "jobs" / "sweep.json"; }
 
 std::string manifest_text(const SweepManifest& m) {
-  Json j;
-  j["format"] = kManifestFormat;
+  Json j = envelope(FileKind::kJobList);
   j["sweep_hash"] = m.hash;
   j["sweep"] = m.sweep;
   std::size_t jobs = 0;
@@ -77,8 +77,9 @@ void write_sweep_manifest(const fs::path& dir, const SweepManifest& m, Observer*
     }
     if (old == text) return;  // shards of one sweep write the same manifest
     const Json j = Json::parse(old, nullptr, false);
-    if (!j.is_object() || j.value("format", "") != kManifestFormat)
-      throw OutputError("sweep: " + p.string() + " is not a sweep manifest (format " + kManifestFormat +
+    if (file_kind(j) != FileKind::kJobList)
+      throw OutputError("sweep: " + p.string() + " is not a sweep's job list (kind " +
+                        schema_of(FileKind::kJobList).kind +
                         "); pgbench will not overwrite a file it did not write: move it");
     const std::string old_hash = j.is_object() ? j.value("sweep_hash", "") : "";
     if (old_hash != m.hash && observer)
@@ -148,9 +149,9 @@ SweepManifest read_sweep_manifest(const fs::path& dir) {
   const std::string source = p.string();
   const JsonIn root(j, source);
   SweepManifest m;
-  root.object({"format", "sweep_hash", "sweep", "jobs", "experiments"});
-  if (root.at("format").string() != kManifestFormat)
-    root.at("format").fail("not a sweep manifest of this version (" + std::string(kManifestFormat) + ")");
+  if (read_envelope(root, FileKind::kJobList, {{kManifestFormatV1, 1}}) == 0)
+    root.fail("not a sweep's job list (no kind \"job-list\")");
+  root.object({"kind", "schema_version", "format", "sweep_hash", "sweep", "jobs", "experiments"});
   m.hash = root.at("sweep_hash").string();
   m.sweep = root.at("sweep").string();
   const JsonIn list = root.at("experiments");

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 
+#include "core/file_kind.hpp"
 #include "io/folder.hpp"
 #include "io/output.hpp"
 #include "io/results.hpp"
@@ -30,7 +31,7 @@ void write_sweep_outputs(const fs::path& dir, const SweepManifest& m, const std:
   FolderFiles folder(dir);
   folder.check_writable(sweep_output_names(m), command);
   std::vector<std::pair<std::string, std::string>> files;
-  Json index;
+  Json index = envelope(FileKind::kSweepIndex);
   index["context"] = context_json(ctx);
   index["sweep"] = m.sweep.empty() ? Json() : Json(m.sweep);  // null: the sweep came from --preset / --set
   Json list = Json::array();
@@ -43,7 +44,7 @@ void write_sweep_outputs(const fs::path& dir, const SweepManifest& m, const std:
     e["file"] = file;
     e["method"] = m.experiments[i].config.estimator.method;
     e["updater"] = is_gradient_method(m.experiments[i].config) ? Json(m.experiments[i].config.updater.name) : Json();
-    e["summary"] = summary_json(out[i].summary);
+    e["summary"] = summary_json(out[i]);
     list.push_back(e);
   }
   index["experiments"] = list;
@@ -75,11 +76,6 @@ std::string fixed1(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f", x);
   return buf;
-}
-int diverged_count(const TrainOutput& o) {
-  int n = 0;
-  for (const auto& r : o.runs) n += r.diverged ? 1 : 0;
-  return n;
 }
 // a CSV field, quoted when it holds a comma or a quote (names from array-valued axes)
 std::string csv_field(const std::string& s) {
