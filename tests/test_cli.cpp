@@ -933,7 +933,8 @@ TEST_CASE("cli: a file of another kind is refused with what it is, and --preset 
                  "is an axis of `pgbench sweep --set`, while this command runs one value"));
   // report names a missing or wrong results folder as an input (66), not as an output it cannot write
   CHECK(contains(run_rejected(d, {"report", "missing"}, 66).err, "cannot read missing: no such folder"));
-  CHECK(contains(run_rejected(d, {"report", "r.json"}, 66).err, "cannot read r.json: not a folder of sweep results"));
+  // a file is one train result: a preset is none
+  CHECK(contains(run_rejected(d, {"report", "p.json"}, 65).err, "p.json: /: not a train result"));
 }
 
 TEST_CASE("cli: a sweep's tables load without cleaning: updater none, one missing value, keys only where they apply",

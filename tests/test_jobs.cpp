@@ -494,10 +494,25 @@ TEST_CASE("jobs: a sweep that resumes gives its jobs' summed wall time, not its 
   REQUIRE(sh(base + (d / "fresh").string()) == 0);
   const Json fresh = Json::parse(read_text(d / "fresh" / "index.json")).at("context");
   CHECK(fresh.at("threads") == 2);
-  REQUIRE(sh(base + (d / "parts").string() + " --shard 0/2") == 0);
+  CHECK_FALSE(fresh.contains("summed_jobs"));
+  // a shard says "done" for itself, and whether the sweep is: half of it is still to run
+  const std::string verbose = exe() + " sweep " + std::string(PGBENCH_PRESETS_DIR) + "/ci-sweep.json --threads 2 -o ";
+  REQUIRE(sh(verbose + (d / "parts").string() + " --shard 0/2 2>" + (d / "shard.log").string()) == 0);
+  CHECK_THAT(read_text(d / "shard.log"),
+             Catch::Contains("shard 0/2 done") && Catch::Contains("9 of the sweep's 18 jobs are still to run"));
+  REQUIRE(sh(verbose + (d / "parts").string() + " --shard 1/2 2>" + (d / "whole.log").string()) == 0);
+  CHECK_THAT(read_text(d / "whole.log"), Catch::Contains("every job of the sweep is done"));
   REQUIRE(sh(base + (d / "parts").string()) == 0);
   const Json parts = Json::parse(read_text(d / "parts" / "index.json")).at("context");
   CHECK(parts.at("threads") == 1);
+  CHECK(parts.at("summed_jobs") == 18);
+  // and the report states it as the jobs' total, not as a run on one thread
+  REQUIRE(sh(exe() + " -q report " + (d / "parts").string() + " --no-gnuplot") == 0);
+  CHECK_THAT(read_text(d / "parts" / "report.md"), Catch::Contains("The sweep's 18 jobs took ") &&
+                                                       Catch::Contains("the sum of their wall times") &&
+                                                       !Catch::Contains("on 1 thread"));
+  REQUIRE(sh(exe() + " -q report " + (d / "fresh").string() + " --no-gnuplot") == 0);
+  CHECK_THAT(read_text(d / "fresh" / "report.md"), Catch::Contains(" on 2 threads (host"));
   double sum = 0.0;
   for (const auto& e : fs::recursive_directory_iterator(d / "parts" / "jobs"))
     if (e.is_regular_file() && e.path().parent_path() != d / "parts" / "jobs")  // jobs/<experiment>/<repeat>.json

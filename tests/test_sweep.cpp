@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -148,6 +149,66 @@ TEST_CASE("sweep: report of any sweep goes next to it, with the paper's numbers 
   CHECK(md.find("figures/sweep-curves.dat") != std::string::npos);
   CHECK(fs::exists(d / "runs" / "figures" / "sweep-curves.gp"));
   CHECK_FALSE(fs::exists(d / "docs"));
+  fs::remove_all(d);
+}
+
+TEST_CASE("sweep: report of one train result writes its page beside it, with its table and learning curve",
+          "[sweep][report]") {
+  const fs::path d = temp_dir("report-train");
+  const std::string in_d = "cd " + d.string() + " && " + std::string(PGBENCH_EXE);
+  REQUIRE(std::system(
+              (in_d + " -q train --preset " + PGBENCH_PRESETS_DIR + "/quick.json --episodes 200 -o q.json").c_str()) ==
+          0);
+  REQUIRE(std::system((in_d + " -q report q.json --no-gnuplot").c_str()) == 0);
+  const std::string md = read_text(d / "q-report.md");
+  CHECK_THAT(md, Catch::Contains("# Report of a train result") &&
+                     Catch::Contains("from the train result `q.json` (2 repeats x 200 episodes)") &&
+                     Catch::Contains("The run took ") && Catch::Contains("| `q` | vpg-rprop | 2 x 200 |") &&
+                     Catch::Contains("figures/q-curves.dat") && !Catch::Contains("## Table"));
+  CHECK(fs::exists(d / "figures" / "q-curves.gp"));
+  // --beyond compares a sweep's methods: not for one run
+  CHECK(WEXITSTATUS(std::system((in_d + " -q report q.json --beyond 2>/dev/null").c_str())) == 2);
+  fs::remove_all(d);
+}
+
+TEST_CASE("sweep: report's figure scripts rerun from their own folder, and without gnuplot it says so once",
+          "[sweep][report]") {
+  const fs::path d = temp_dir("report-gnuplot");
+  const std::string in_d = "cd " + d.string() + " && " + std::string(PGBENCH_EXE);
+  REQUIRE(std::system((in_d + " -q sweep " + PGBENCH_PRESETS_DIR + "/ci-sweep.json -o s").c_str()) == 0);
+  // no gnuplot on the PATH: one warning for the whole report, the tables, data and scripts written
+  REQUIRE(std::system(
+              ("cd " + d.string() + " && PATH=/nonexistent " + PGBENCH_EXE + " report s 2>no-gnuplot.log").c_str()) ==
+          0);
+  const std::string log = read_text(d / "no-gnuplot.log");
+  CHECK(log.find("gnuplot is not installed") != std::string::npos);
+  CHECK(log.find("gnuplot is not installed") == log.rfind("gnuplot is not installed"));
+  CHECK(read_text(d / "s" / "report.md").find("## Experiments") != std::string::npos);
+  // every script names its SVG and its data without a folder
+  const std::regex quoted(R"('([^']*\.(svg|dat))')");
+  std::vector<fs::path> scripts;
+  for (const auto& e : fs::directory_iterator(d / "s" / "figures"))
+    if (e.path().extension() == ".gp") scripts.push_back(e.path());
+  REQUIRE(scripts.size() >= 2);
+  for (const auto& gp : scripts) {
+    INFO(gp.string());
+    const std::string text = read_text(gp);
+    std::size_t named = 0;
+    for (std::sregex_iterator it(text.begin(), text.end(), quoted), end; it != end; ++it, ++named)
+      CHECK((*it)[1].str().find('/') == std::string::npos);
+    CHECK(named >= 2);
+    CHECK(fs::exists(fs::path(gp).replace_extension(".dat")));
+    CHECK_FALSE(fs::exists(fs::path(gp).replace_extension(".svg")));  // not drawn without gnuplot
+  }
+  // where gnuplot is installed, each script redraws its SVG from inside the folder
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0)
+    for (const auto& gp : scripts) {
+      INFO(gp.string());
+      const fs::path svg = fs::path(gp).replace_extension(".svg");
+      CHECK(std::system(("cd " + gp.parent_path().string() + " && gnuplot " + gp.filename().string() + " 2>/dev/null")
+                            .c_str()) == 0);
+      CHECK(fs::exists(svg));
+    }
   fs::remove_all(d);
 }
 

@@ -1,5 +1,5 @@
 set terminal svg size 900,600 dynamic noenhanced font 'sans,12'
-set output 'docs/figures/table3.svg'
+set output 'table3.svg'
 set linetype 1 lc rgb '#0072B2' dashtype 1
 set linetype 2 lc rgb '#D55E00' dashtype 1
 set linetype 3 lc rgb '#009E73' dashtype 1
@@ -13,7 +13,7 @@ set logscale x
 set xrange [20:*]
 set xtics add ('0' 25)
 set style fill transparent solid 0.2 noborder
-plot 'docs/figures/table3.dat' index 0 using ($1 > 0 ? $1 : 25):3:4 with filledcurves lt 1 notitle, 'docs/figures/table3.dat' index 0 using ($1 > 0 ? $1 : 25):2 with lines lw 2 lt 1 title 'Table III: NG-GD (eNAC), alpha = 0.001', \
-     'docs/figures/table3.dat' index 1 using ($1 > 0 ? $1 : 25):3:4 with filledcurves lt 2 notitle, 'docs/figures/table3.dat' index 1 using ($1 > 0 ? $1 : 25):2 with lines lw 2 lt 2 title 'Table III: NG-GD (eNAC), alpha = 0.01', \
-     'docs/figures/table3.dat' index 2 using ($1 > 0 ? $1 : 25):3:4 with filledcurves lt 3 notitle, 'docs/figures/table3.dat' index 2 using ($1 > 0 ? $1 : 25):2 with lines lw 2 lt 3 title 'Table III: NG-GD (eNAC), alpha = 0.1', \
-     'docs/figures/table3.dat' index 3 using ($1 > 0 ? $1 : 25):3:4 with filledcurves lt 4 notitle, 'docs/figures/table3.dat' index 3 using ($1 > 0 ? $1 : 25):2 with lines lw 2 lt 4 title 'Table III: NG-Rprop (eNAC)'
+plot 'table3.dat' index 0 using ($1 > 0 ? $1 : 25):3:4 with filledcurves lt 1 notitle, 'table3.dat' index 0 using ($1 > 0 ? $1 : 25):2 with lines lw 2 lt 1 title 'Table III: NG-GD (eNAC), alpha = 0.001', \
+     'table3.dat' index 1 using ($1 > 0 ? $1 : 25):3:4 with filledcurves lt 2 notitle, 'table3.dat' index 1 using ($1 > 0 ? $1 : 25):2 with lines lw 2 lt 2 title 'Table III: NG-GD (eNAC), alpha = 0.01', \
+     'table3.dat' index 2 using ($1 > 0 ? $1 : 25):3:4 with filledcurves lt 3 notitle, 'table3.dat' index 2 using ($1 > 0 ? $1 : 25):2 with lines lw 2 lt 3 title 'Table III: NG-GD (eNAC), alpha = 0.1', \
+     'table3.dat' index 3 using ($1 > 0 ? $1 : 25):3:4 with filledcurves lt 4 notitle, 'table3.dat' index 3 using ($1 > 0 ? $1 : 25):2 with lines lw 2 lt 4 title 'Table III: NG-Rprop (eNAC)'

@@ -52,9 +52,11 @@ constexpr std::array kCommands{
             "tune every method on the same number of configurations, extending a grid whose best value is at "
             "its edge",
             setup_tune, "pgbench tune presets/lqr/tune-double-integrator.json -o results/tune-di"},
-    Command{"report", "turn a sweep's result files into Markdown with tables, figures and checked findings",
+    Command{"report",
+            "turn a sweep's result files (or one train result) into Markdown with tables, figures and checked findings",
             setup_report,
             "pgbench report my-sweep                  # my-sweep/report.md, figures in my-sweep/figures\n"
+            "pgbench report vpg.json                  # one train result: vpg-report.md, figures/vpg-curves.svg\n"
             "pgbench report results/paper -o docs/reproduction.md --figures docs/figures\n"
             "pgbench report results/beyond --beyond --tuning results/beyond-tuning"},
     Command{"compare", "compare result files for regressions: exact numbers or tests across repeats", setup_compare,

@@ -50,6 +50,7 @@ void run_merge(const MergeOptions& o) {
     const auto out = gather_sweep(m, dirs, &job_seconds, o.threads > 0 ? o.threads : hardware_threads(), &log);
     RunContext ctx = make_context(1);
     ctx.wall_time_s = job_seconds;  // the sum of the jobs' wall times
+    ctx.summed_jobs = static_cast<int>(sweep_jobs(m.experiments).size());
     write_sweep_outputs(out_dir, m, out, ctx, "merge");
   } catch (...) {
     // a folder this merge created holds nothing of use when it fails: only its lock
@@ -60,9 +61,9 @@ void run_merge(const MergeOptions& o) {
     throw;
   }
   spdlog::info(
-      "merge: sweep {}: {} experiments from {} folder(s); wrote {} result files, index.json, summary.md "
-      "and summary.csv to {}",
-      m.hash, m.experiments.size(), dirs.size(), m.experiments.size(), out_dir.string());
+      "merge: sweep {}: {} experiments from {} folder{}; wrote {} result files, index.json, summary.md, summary.csv "
+      "and curves.csv to {}",
+      m.hash, m.experiments.size(), dirs.size(), dirs.size() == 1 ? "" : "s", m.experiments.size(), out_dir.string());
 }
 
 }  // namespace

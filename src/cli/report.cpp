@@ -69,22 +69,49 @@ int in_results_folder(const std::string& results, const std::string& output, con
   return n;
 }
 
-// gnuplot SCRIPT, without a shell (the path needs no quoting), its stderr discarded; true when
-// it ran and exited with 0
-bool run_gnuplot(const std::string& script) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  std::string prog = "gnuplot", arg = script;
-  char* argv[] = {prog.data(), arg.data(), nullptr};
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return false;
-  int status = 0;
-  if (waitpid(pid, &status, 0) != pid) return false;
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
-}
+// Runs gnuplot on the report's scripts, each in its own folder (`cd DIR && gnuplot x.gp`, as a
+// user reruns one), without a shell and with its stderr discarded, and counts what did not draw:
+// the report says so once, after its last figure.
+struct Gnuplot {
+  int missing = 0;  // gnuplot could not be started (not installed)
+  int failed = 0;   // it ran and exited non-zero
+  std::string first_failed;
+
+  bool operator()(const std::string& script) {
+    if (missing > 0) return false;  // not installed: no need to look again for every figure
+    const fs::path p(script);
+    const std::string folder = p.has_parent_path() ? p.parent_path().string() : ".";
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addchdir_np(&actions, folder.c_str());
+    std::string prog = "gnuplot", arg = p.filename().string();
+    char* argv[] = {prog.data(), arg.data(), nullptr};
+    pid_t pid = 0;
+    const int rc = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (rc != 0) {
+      ++missing;
+      return false;
+    }
+    int status = 0;
+    const bool drawn = waitpid(pid, &status, 0) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    if (!drawn && failed++ == 0) first_failed = script;
+    return drawn;
+  }
+
+  // one line for the whole report, or none when every figure was drawn
+  void tell(const std::string& figures_dir) const {
+    if (missing > 0)
+      spdlog::warn(
+          "report: gnuplot is not installed (apt-get install gnuplot-nox, or bash scripts/install-deps.sh --report): "
+          "no figure drawn; the tables, and each figure's data (.dat) and script (.gp) in {}, are written",
+          figures_dir);
+    else if (failed > 0)
+      spdlog::warn("report: gnuplot failed on {} script{} ({} first); the tables and the data are written", failed,
+                   failed == 1 ? "" : "s", first_failed);
+  }
+};
 
 }  // namespace
 
@@ -97,7 +124,10 @@ void setup_report(CLI::App& sub) {
   auto prefix = std::make_shared<std::string>("beyond");
   auto levels = std::make_shared<std::vector<double>>();
   auto optima = std::make_shared<std::vector<std::string>>();
-  sub.add_option("results", o->results_dir, "a sweep's output folder (holding index.json)")->required();
+  sub.add_option(
+         "results", o->results_dir,
+         "a sweep's output folder (holding index.json), or one train result (RUN.json: RUN-report.md beside it)")
+      ->required();
   sub.add_option("--paper", o->paper_file,
                  "the paper's numbers as JSON (default: those compiled in from docs/paper-numbers.json)");
   sub.add_option("-o,--output", o->output,
@@ -125,10 +155,17 @@ void setup_report(CLI::App& sub) {
                  "a `pgbench optimum` result for the same plant, initial controllers and test: adds each method's "
                  "optimality gap, paired by repeat (repeatable)");
   sub.callback([o, no_gnuplot, beyond, tuning, title, prefix, levels, optima, values, &sub] {
-    if (!*no_gnuplot) o->render = run_gnuplot;
-    // the report goes next to the sweep unless it is named
-    const std::filesystem::path dir(o->results_dir);
+    auto gnuplot = std::make_shared<Gnuplot>();
+    if (!*no_gnuplot) o->render = [gnuplot](const std::string& script) { return (*gnuplot)(script); };
+    // the report goes next to the sweep unless it is named; a train result's report beside it,
+    // named after it (RUN.json: RUN-report.md, figures/RUN-curves.svg)
+    std::error_code ec;
+    const bool single = fs::is_regular_file(o->results_dir, ec);
+    const fs::path given(o->results_dir);
+    const fs::path dir = single ? given.parent_path() : given;  // "" for RUN.json: the working folder
     if (!sub.count("--figures")) o->figures_dir = (dir / "figures").string();
+    if (*beyond && single)
+      throw pgbench::UsageError("--beyond reads a sweep's output folder, not a train result (" + o->results_dir + ")");
     if (*beyond) {
       if (sub.count("--paper")) throw pgbench::UsageError("--paper does not apply with --beyond");
       BeyondOptions b;
@@ -146,16 +183,20 @@ void setup_report(CLI::App& sub) {
       b.optima = *optima;
       const int figures =
           in_results_folder(o->results_dir, b.output, b.figures_dir, [&] { return write_beyond_report(b); });
+      gnuplot->tell(b.figures_dir);
       spdlog::info("report: wrote {} with {} figure{} in {}", b.output, figures, figures == 1 ? "" : "s",
                    b.figures_dir);
       return;
     }
     for (const char* flag : {"--tuning", "--title", "--figure-prefix", "--values"})
       if (sub.count(flag)) throw pgbench::UsageError(std::string(flag) + " needs --beyond");
-    if (!sub.count("--output")) o->output = (dir / "report.md").string();
+    if (!sub.count("--output"))
+      o->output = (dir / (single ? given.stem().string() + "-report.md" : std::string("report.md"))).string();
     o->optima = *optima;
     o->levels = *levels;
-    const int figures = in_results_folder(o->results_dir, o->output, o->figures_dir, [&] { return write_report(*o); });
+    const int figures = in_results_folder(dir.empty() ? "." : dir.string(), o->output, o->figures_dir,
+                                          [&] { return write_report(*o); });
+    gnuplot->tell(o->figures_dir);
     spdlog::info("report: wrote {} with {} figure{} in {}", o->output, figures, figures == 1 ? "" : "s",
                  o->figures_dir);
   });

@@ -209,8 +209,21 @@ void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
     throw Interrupted(fmt::format("sweep: interrupted; {} of {} jobs finished and kept in {}; the same command resumes",
                                   finished, todo.size(), (dir / "jobs").string()));
   log_plant_steps("sweep", steps0, progress.elapsed_s());
-  spdlog::info("sweep: {} done; job files in {} ({:.1f} s); pgbench merge {} writes the results", what,
-               (dir / "jobs").string(), progress.elapsed_s(), o.output);
+  // "done" is read back from the folder, not assumed: every job of this part has its job file,
+  // and the line says whether the whole sweep is done (other shards may still be running)
+  if (const auto mine = pending_jobs(m.experiments, selected, dir); !mine.empty())
+    throw OutputError(
+        fmt::format("sweep: {}: {} of its {} jobs have no readable job file in {} after the run (first: {})", what,
+                    mine.size(), selected.size(), (dir / "jobs").string(), mine.front().id));
+  const std::size_t left = pending_jobs(m.experiments, all, dir).size();
+  if (left == 0)
+    spdlog::info("sweep: {} done ({:.1f} s); every job of the sweep is done: pgbench merge {} writes the results", what,
+                 progress.elapsed_s(), o.output);
+  else
+    spdlog::info(
+        "sweep: {} done ({:.1f} s); {} of the sweep's {} jobs are still to run (other shards); "
+        "pgbench merge {} writes the results when they are",
+        what, progress.elapsed_s(), left, all.size(), o.output);
 }
 
 }  // namespace

@@ -104,6 +104,7 @@ std::vector<TrainOutput> run_whole_sweep(const SweepManifest& m, const std::file
     // give what `pgbench merge` gives, the sum of the jobs' wall times as on one thread
     ctx.wall_time_s = job_seconds;
     ctx.threads = 1;
+    ctx.summed_jobs = static_cast<int>(all.size());
   }
   write_sweep_outputs(dir, m, out, ctx);
   spdlog::info("{}: wrote {} result files, index.json, summary.md, summary.csv and curves.csv to {} ({:.1f} s)", cmd,

@@ -4,6 +4,7 @@
 
 #include <ctime>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <thread>
 
@@ -55,6 +56,7 @@ Json context_json(const RunContext& c) {
   j["threads"] = c.threads;
   j["argv"] = c.argv;
   j["wall_time_s"] = c.wall_time_s;
+  if (c.summed_jobs > 0) j["summed_jobs"] = c.summed_jobs;
   j["cpu"] = cpu_model();
   j["cores"] = static_cast<int>(std::thread::hardware_concurrency());
   j["simd_path"] = simd_code_path();
@@ -63,7 +65,7 @@ Json context_json(const RunContext& c) {
 
 void check_context(const JsonIn& at, bool complete) {
   at.object({"pgbench_version", "git_commit", "compiler", "build_type", "date", "host", "threads", "argv",
-             "wall_time_s", "cpu", "cores", "simd_path"});
+             "wall_time_s", "summed_jobs", "cpu", "cores", "simd_path"});
   // a key every version writes: required when `complete`, else checked when present
   const auto member = [&](const char* k) { return complete ? std::optional<JsonIn>(at.at(k)) : at.find(k); };
   for (const char* k : {"pgbench_version", "git_commit", "compiler", "build_type", "date", "host"})
@@ -71,6 +73,7 @@ void check_context(const JsonIn& at, bool complete) {
   for (const char* k : {"cpu", "simd_path"})
     if (const auto v = at.find(k)) v->string();
   if (const auto v = at.find("cores")) v->int_in(0, 1 << 20);
+  if (const auto v = at.find("summed_jobs")) v->int_in(1, std::numeric_limits<int>::max());
   if (const auto threads = member("threads")) threads->int_in(0, 1 << 20);
   if (const auto argv = member("argv")) argv->strings();
   if (const auto wall = member("wall_time_s"); wall && wall->number() < 0) wall->fail("expected a non-negative number");

@@ -13,6 +13,9 @@ struct RunContext {
   int threads = 1;
   std::string started_utc;  // ISO 8601
   double wall_time_s = 0.0;
+  // > 0: the results were gathered from this many jobs that ran in more than one run (a resumed
+  // sweep, merged shards), and wall_time_s is the sum of their wall times, not one run's
+  int summed_jobs = 0;
 };
 
 std::string utc_now_iso8601();

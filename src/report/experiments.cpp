@@ -5,33 +5,57 @@
 
 #include "core/error.hpp"
 #include "io/sweep_index.hpp"
+#include "registry/registry.hpp"
 
 namespace pgbench::report {
 namespace fs = std::filesystem;
 
+namespace {
+Experiment experiment_of(const std::string& name, const std::string& description, ResultFile file) {
+  Experiment x;
+  x.name = name;
+  x.description = description;
+  x.file = std::move(file);
+  for (const auto& p : x.file.curve) {
+    x.curve.episode.push_back(p.episode);
+    x.curve.mean.push_back(p.mean);
+    x.curve.lo.push_back(p.ci95.lo);
+    x.curve.hi.push_back(p.ci95.hi);
+  }
+  x.initial = x.file.summary.curve.initial;
+  x.best = x.file.summary.curve.best;
+  x.best_episode = x.file.summary.curve.best_episode;
+  x.final_cost = x.curve.mean.empty() ? 0.0 : x.curve.mean.back();
+  for (const auto& r : x.file.runs) x.diverged += r.run.diverged ? 1 : 0;
+  x.repeats = static_cast<int>(x.file.runs.size());
+  return x;
+}
+}  // namespace
+
 Experiments load_experiments(const std::string& dir, Json& index) {
   SweepIndex ix = read_sweep_index(dir);
   Experiments ex;
-  for (const auto& e : ix.experiments) {
-    Experiment x;
-    x.name = e.name;
-    x.description = e.description;
-    x.file = read_result_file((fs::path(dir) / e.file).string());
-    for (const auto& p : x.file.curve) {
-      x.curve.episode.push_back(p.episode);
-      x.curve.mean.push_back(p.mean);
-      x.curve.lo.push_back(p.ci95.lo);
-      x.curve.hi.push_back(p.ci95.hi);
-    }
-    x.initial = x.file.summary.curve.initial;
-    x.best = x.file.summary.curve.best;
-    x.best_episode = x.file.summary.curve.best_episode;
-    x.final_cost = x.curve.mean.empty() ? 0.0 : x.curve.mean.back();
-    for (const auto& r : x.file.runs) x.diverged += r.run.diverged ? 1 : 0;
-    x.repeats = static_cast<int>(x.file.runs.size());
-    ex[x.name] = std::move(x);
-  }
+  for (const auto& e : ix.experiments)
+    ex[e.name] = experiment_of(e.name, e.description, read_result_file((fs::path(dir) / e.file).string()));
   index = std::move(ix.doc);
+  return ex;
+}
+
+Experiments load_train_result(const std::string& file, Json& index) {
+  const std::string name = fs::path(file).stem().string();
+  Experiment x = experiment_of(name, "", read_result_file(file));
+  const Config& c = x.file.config;
+  Json e;
+  e["name"] = name;
+  e["file"] = fs::path(file).filename().string();
+  e["method"] = c.estimator.method;
+  e["updater"] = is_gradient_method(c) ? Json(c.updater.name) : Json();
+  index = Json::object();
+  index["context"] = x.file.doc.at("context");
+  index["sweep"] = nullptr;
+  index["experiments"] = Json::array({e});
+  Experiments ex;
+  ex[name] = std::move(x);
   return ex;
 }
 

@@ -86,5 +86,8 @@ using Experiments = std::map<std::string, Experiment>;
 // its index.json, and every experiment listed there is read from its result file. Throws
 // InputError / ConfigError naming the file and the JSON pointer.
 Experiments load_experiments(const std::string& dir, Json& index);
+// The same for one train result: one experiment, named after the file's stem, and `index` what a
+// sweep of it alone would have (the result's context, the experiment's name, method and updater).
+Experiments load_train_result(const std::string& file, Json& index);
 
 }  // namespace pgbench::report

@@ -92,7 +92,7 @@ bool curve_figure(const std::string& dir_name, const std::string& id, const std:
   for (const Experiment* x : xs) longest = std::max(longest, legend_label(x->label()).size());
   const int width = std::max(900, 250 + 9 * static_cast<int>(longest));
   const int height = 520 + 20 * static_cast<int>(xs.size());
-  std::string gp = gnuplot_preamble((dir / (id + ".svg")).string(), width, height, xs.size()) + "set title " +
+  std::string gp = gnuplot_preamble(id + ".svg", width, height, xs.size()) + "set title " +
                    gnuplot_quote(title + note) + "\nset xlabel 'training episodes'\n" + yrange +
                    "set ylabel 'mean test cost'\nset key outside below maxcols 1\nset grid\n" +
                    std::string(logx ? "set logscale x\nset xrange [" + format_double(0.8 * zero_x) +
@@ -100,7 +100,7 @@ bool curve_figure(const std::string& dir_name, const std::string& id, const std:
                                     : "") +
                    "set style fill transparent solid 0.2 noborder\nplot ";
   for (std::size_t k = 0; k < xs.size(); ++k) {
-    const std::string src = gnuplot_quote((dir / (id + ".dat")).string()) + " index " + std::to_string(k);
+    const std::string src = gnuplot_quote(id + ".dat") + " index " + std::to_string(k);
     gp += std::string(k ? ", \\\n     " : "") + src + " using " + x_col + ":3:4 with filledcurves lt " +
           std::to_string(k + 1) + " notitle, " + src + " using " + x_col + ":2 with lines lw 2 lt " +
           std::to_string(k + 1) + " title " + gnuplot_quote(legend_label(xs[k]->label()));
@@ -121,13 +121,12 @@ bool lines_figure(const std::string& dir_name, const std::string& id, const std:
     for (std::size_t i = 0; i < s.x.size(); ++i) dat += format_double(s.x[i]) + " " + format_double(s.y[i]) + "\n";
     dat += "\n\n";
   }
-  std::string gp = gnuplot_preamble((dir / (id + ".svg")).string(), 900, 520, series.size()) + "set title " +
-                   gnuplot_quote(title) + "\nset xlabel " + gnuplot_quote(xlabel) + "\nset ylabel " +
-                   gnuplot_quote(ylabel) + "\nset key outside right\nset grid\nplot ";
+  std::string gp = gnuplot_preamble(id + ".svg", 900, 520, series.size()) + "set title " + gnuplot_quote(title) +
+                   "\nset xlabel " + gnuplot_quote(xlabel) + "\nset ylabel " + gnuplot_quote(ylabel) +
+                   "\nset key outside right\nset grid\nplot ";
   for (std::size_t k = 0; k < series.size(); ++k)
-    gp += std::string(k ? ", \\\n     " : "") + gnuplot_quote((dir / (id + ".dat")).string()) + " index " +
-          std::to_string(k) + " using 1:2 with lines lw 2 lt " + std::to_string(k + 1) + " title " +
-          gnuplot_quote(series[k].title);
+    gp += std::string(k ? ", \\\n     " : "") + gnuplot_quote(id + ".dat") + " index " + std::to_string(k) +
+          " using 1:2 with lines lw 2 lt " + std::to_string(k + 1) + " title " + gnuplot_quote(series[k].title);
   gp += "\n";
   write_output((dir / (id + ".dat")).string(), dat);
   write_output((dir / (id + ".gp")).string(), gp);

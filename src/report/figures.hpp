@@ -1,6 +1,8 @@
 #pragma once
 // The report's figures: data (.dat) and gnuplot script (.gp) files written beside each other,
-// then rendered to SVG by the caller's callback (the library never runs a program itself).
+// then rendered to SVG by the caller's callback (the library never runs a program itself). A
+// script names its data and its SVG without a folder: it runs in its own folder, so that
+// `cd figures && gnuplot x.gp` redraws x.svg after an edit, wherever the report was made.
 #include <functional>
 #include <string>
 #include <vector>
@@ -9,6 +11,7 @@
 
 namespace pgbench::report {
 
+// Runs the script at this path in the script's own folder; true when it drew its SVG.
 using Render = std::function<bool(const std::string& script)>;
 
 // The start of every figure's gnuplot script: an SVG terminal of width x height pixels writing

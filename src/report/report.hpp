@@ -24,7 +24,7 @@ struct ReportOptions {
   // `pgbench optimum` results: each table gets the mean optimality gap of the experiments whose
   // plant, initial controllers and test match one (report/optimality.hpp)
   std::vector<std::string> optima;
-  // Renders one gnuplot script (the path of a .gp file) to its SVG; true on success. The
+  // Renders one gnuplot script (the path of a .gp file, run in its own folder) to its SVG; true on success. The
   // library never runs a program itself: the command line passes one that runs gnuplot. Unset:
   // data and scripts are written, no figure is rendered.
   std::function<bool(const std::string& script)> render;

@@ -1,5 +1,5 @@
 set terminal svg size 900,520 dynamic noenhanced font 'sans,12'
-set output 'docs/figures/plants/double-integrator-profile.svg'
+set output 'double-integrator-profile.svg'
 set linetype 1 lc rgb '#0072B2' dashtype 1
 set linetype 2 lc rgb '#D55E00' dashtype 1
 set linetype 3 lc rgb '#009E73' dashtype 1
@@ -17,15 +17,15 @@ set xlabel 'tau (score normalised by the optimum, (R - R0)/(R* - R0))'
 set ylabel 'fraction of repeats above tau'
 set key outside right
 set grid
-plot 'docs/figures/plants/double-integrator-profile.dat' index 0 using 1:2 with lines lw 2 lt 1 title 'fd-rprop', \
-     'docs/figures/plants/double-integrator-profile.dat' index 1 using 1:2 with lines lw 2 lt 2 title 'vpg-rprop', \
-     'docs/figures/plants/double-integrator-profile.dat' index 2 using 1:2 with lines lw 2 lt 3 title 'enac-gd', \
-     'docs/figures/plants/double-integrator-profile.dat' index 3 using 1:2 with lines lw 2 lt 4 title 'reinforce-gd', \
-     'docs/figures/plants/double-integrator-profile.dat' index 4 using 1:2 with lines lw 2 lt 5 title 'vpg-adam', \
-     'docs/figures/plants/double-integrator-profile.dat' index 5 using 1:2 with lines lw 2 lt 6 title 'vpg-fisher-step', \
-     'docs/figures/plants/double-integrator-profile.dat' index 6 using 1:2 with lines lw 2 lt 7 title 'enac-fisher-step', \
-     'docs/figures/plants/double-integrator-profile.dat' index 7 using 1:2 with lines lw 2 lt 8 title 'pgpe', \
-     'docs/figures/plants/double-integrator-profile.dat' index 8 using 1:2 with lines lw 2 lt 9 title 'ars-v1', \
-     'docs/figures/plants/double-integrator-profile.dat' index 9 using 1:2 with lines lw 2 lt 10 title 'ars-v2t', \
-     'docs/figures/plants/double-integrator-profile.dat' index 10 using 1:2 with lines lw 2 lt 11 title 'cmaes', \
-     'docs/figures/plants/double-integrator-profile.dat' index 11 using 1:2 with lines lw 2 lt 12 title 'cmaes-uh'
+plot 'double-integrator-profile.dat' index 0 using 1:2 with lines lw 2 lt 1 title 'fd-rprop', \
+     'double-integrator-profile.dat' index 1 using 1:2 with lines lw 2 lt 2 title 'vpg-rprop', \
+     'double-integrator-profile.dat' index 2 using 1:2 with lines lw 2 lt 3 title 'enac-gd', \
+     'double-integrator-profile.dat' index 3 using 1:2 with lines lw 2 lt 4 title 'reinforce-gd', \
+     'double-integrator-profile.dat' index 4 using 1:2 with lines lw 2 lt 5 title 'vpg-adam', \
+     'double-integrator-profile.dat' index 5 using 1:2 with lines lw 2 lt 6 title 'vpg-fisher-step', \
+     'double-integrator-profile.dat' index 6 using 1:2 with lines lw 2 lt 7 title 'enac-fisher-step', \
+     'double-integrator-profile.dat' index 7 using 1:2 with lines lw 2 lt 8 title 'pgpe', \
+     'double-integrator-profile.dat' index 8 using 1:2 with lines lw 2 lt 9 title 'ars-v1', \
+     'double-integrator-profile.dat' index 9 using 1:2 with lines lw 2 lt 10 title 'ars-v2t', \
+     'double-integrator-profile.dat' index 10 using 1:2 with lines lw 2 lt 11 title 'cmaes', \
+     'double-integrator-profile.dat' index 11 using 1:2 with lines lw 2 lt 12 title 'cmaes-uh'

@@ -1,5 +1,5 @@
 set terminal svg size 900,760 dynamic noenhanced font 'sans,12'
-set output 'docs/figures/plants/doublepole-curves.svg'
+set output 'doublepole-curves.svg'
 set linetype 1 lc rgb '#0072B2' dashtype 1
 set linetype 2 lc rgb '#D55E00' dashtype 1
 set linetype 3 lc rgb '#009E73' dashtype 1
@@ -18,15 +18,15 @@ set ylabel 'mean test cost'
 set key outside below maxcols 1
 set grid
 set style fill transparent solid 0.2 noborder
-plot 'docs/figures/plants/doublepole-curves.dat' index 0 using 1:3:4 with filledcurves lt 1 notitle, 'docs/figures/plants/doublepole-curves.dat' index 0 using 1:2 with lines lw 2 lt 1 title 'fd-rprop', \
-     'docs/figures/plants/doublepole-curves.dat' index 1 using 1:3:4 with filledcurves lt 2 notitle, 'docs/figures/plants/doublepole-curves.dat' index 1 using 1:2 with lines lw 2 lt 2 title 'vpg-rprop', \
-     'docs/figures/plants/doublepole-curves.dat' index 2 using 1:3:4 with filledcurves lt 3 notitle, 'docs/figures/plants/doublepole-curves.dat' index 2 using 1:2 with lines lw 2 lt 3 title 'enac-gd', \
-     'docs/figures/plants/doublepole-curves.dat' index 3 using 1:3:4 with filledcurves lt 4 notitle, 'docs/figures/plants/doublepole-curves.dat' index 3 using 1:2 with lines lw 2 lt 4 title 'reinforce-gd', \
-     'docs/figures/plants/doublepole-curves.dat' index 4 using 1:3:4 with filledcurves lt 5 notitle, 'docs/figures/plants/doublepole-curves.dat' index 4 using 1:2 with lines lw 2 lt 5 title 'vpg-adam', \
-     'docs/figures/plants/doublepole-curves.dat' index 5 using 1:3:4 with filledcurves lt 6 notitle, 'docs/figures/plants/doublepole-curves.dat' index 5 using 1:2 with lines lw 2 lt 6 title 'vpg-fisher-step', \
-     'docs/figures/plants/doublepole-curves.dat' index 6 using 1:3:4 with filledcurves lt 7 notitle, 'docs/figures/plants/doublepole-curves.dat' index 6 using 1:2 with lines lw 2 lt 7 title 'enac-fisher-step', \
-     'docs/figures/plants/doublepole-curves.dat' index 7 using 1:3:4 with filledcurves lt 8 notitle, 'docs/figures/plants/doublepole-curves.dat' index 7 using 1:2 with lines lw 2 lt 8 title 'pgpe', \
-     'docs/figures/plants/doublepole-curves.dat' index 8 using 1:3:4 with filledcurves lt 9 notitle, 'docs/figures/plants/doublepole-curves.dat' index 8 using 1:2 with lines lw 2 lt 9 title 'ars-v1', \
-     'docs/figures/plants/doublepole-curves.dat' index 9 using 1:3:4 with filledcurves lt 10 notitle, 'docs/figures/plants/doublepole-curves.dat' index 9 using 1:2 with lines lw 2 lt 10 title 'ars-v2t', \
-     'docs/figures/plants/doublepole-curves.dat' index 10 using 1:3:4 with filledcurves lt 11 notitle, 'docs/figures/plants/doublepole-curves.dat' index 10 using 1:2 with lines lw 2 lt 11 title 'cmaes', \
-     'docs/figures/plants/doublepole-curves.dat' index 11 using 1:3:4 with filledcurves lt 12 notitle, 'docs/figures/plants/doublepole-curves.dat' index 11 using 1:2 with lines lw 2 lt 12 title 'cmaes-uh'
+plot 'doublepole-curves.dat' index 0 using 1:3:4 with filledcurves lt 1 notitle, 'doublepole-curves.dat' index 0 using 1:2 with lines lw 2 lt 1 title 'fd-rprop', \
+     'doublepole-curves.dat' index 1 using 1:3:4 with filledcurves lt 2 notitle, 'doublepole-curves.dat' index 1 using 1:2 with lines lw 2 lt 2 title 'vpg-rprop', \
+     'doublepole-curves.dat' index 2 using 1:3:4 with filledcurves lt 3 notitle, 'doublepole-curves.dat' index 2 using 1:2 with lines lw 2 lt 3 title 'enac-gd', \
+     'doublepole-curves.dat' index 3 using 1:3:4 with filledcurves lt 4 notitle, 'doublepole-curves.dat' index 3 using 1:2 with lines lw 2 lt 4 title 'reinforce-gd', \
+     'doublepole-curves.dat' index 4 using 1:3:4 with filledcurves lt 5 notitle, 'doublepole-curves.dat' index 4 using 1:2 with lines lw 2 lt 5 title 'vpg-adam', \
+     'doublepole-curves.dat' index 5 using 1:3:4 with filledcurves lt 6 notitle, 'doublepole-curves.dat' index 5 using 1:2 with lines lw 2 lt 6 title 'vpg-fisher-step', \
+     'doublepole-curves.dat' index 6 using 1:3:4 with filledcurves lt 7 notitle, 'doublepole-curves.dat' index 6 using 1:2 with lines lw 2 lt 7 title 'enac-fisher-step', \
+     'doublepole-curves.dat' index 7 using 1:3:4 with filledcurves lt 8 notitle, 'doublepole-curves.dat' index 7 using 1:2 with lines lw 2 lt 8 title 'pgpe', \
+     'doublepole-curves.dat' index 8 using 1:3:4 with filledcurves lt 9 notitle, 'doublepole-curves.dat' index 8 using 1:2 with lines lw 2 lt 9 title 'ars-v1', \
+     'doublepole-curves.dat' index 9 using 1:3:4 with filledcurves lt 10 notitle, 'doublepole-curves.dat' index 9 using 1:2 with lines lw 2 lt 10 title 'ars-v2t', \
+     'doublepole-curves.dat' index 10 using 1:3:4 with filledcurves lt 11 notitle, 'doublepole-curves.dat' index 10 using 1:2 with lines lw 2 lt 11 title 'cmaes', \
+     'doublepole-curves.dat' index 11 using 1:3:4 with filledcurves lt 12 notitle, 'doublepole-curves.dat' index 11 using 1:2 with lines lw 2 lt 12 title 'cmaes-uh'
