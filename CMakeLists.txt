@@ -113,20 +113,31 @@ target_link_libraries(pgbench_bench PRIVATE pgbench_core)
 
 # ---- install and package (docs/install.md) --------------------------------------------------
 # `cmake --install build [--prefix P]`: P/bin/pgbench, man pages pgbench(1) and pgbench-CMD(1)
-# made by help2man from the built binary's help, the bash completion made by
-# `pgbench completion bash`, and the docs in P/share/doc/pgbench. Both are generated at build
-# time from the binary itself, so they cannot fall behind its command line.
+# made by help2man from the built binary's help, the bash, zsh and fish completions made by
+# `pgbench completion SHELL`, and the docs in P/share/doc/pgbench. Both are generated at build
+# time from the binary itself (target pgbench_extras, part of `all`), so they cannot fall behind
+# its command line. A build of the pgbench target alone installs without them, and says so.
 include(GNUInstallDirs)
 install(TARGETS pgbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set(PGBENCH_GEN ${CMAKE_BINARY_DIR}/share)
-add_custom_command(OUTPUT ${PGBENCH_GEN}/bash-completion/pgbench
-                   COMMAND ${CMAKE_COMMAND} -E make_directory ${PGBENCH_GEN}/bash-completion
-                   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:pgbench> -DOUT=${PGBENCH_GEN}/bash-completion/pgbench
-                           -P ${CMAKE_SOURCE_DIR}/cmake/completion.cmake
-                   DEPENDS pgbench ${CMAKE_SOURCE_DIR}/cmake/completion.cmake
-                   COMMENT "bash completion from pgbench completion bash" VERBATIM)
-set(PGBENCH_DOC_OUTPUTS ${PGBENCH_GEN}/bash-completion/pgbench)
-install(FILES ${PGBENCH_GEN}/bash-completion/pgbench DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+# each shell's file and where that shell looks for it
+set(PGBENCH_COMPLETIONS "bash|bash-completion/completions|pgbench" "zsh|zsh/site-functions|_pgbench"
+                        "fish|fish/vendor_completions.d|pgbench.fish")
+set(PGBENCH_DOC_OUTPUTS)
+foreach(entry IN LISTS PGBENCH_COMPLETIONS)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 shell)
+  list(GET parts 1 dir)
+  list(GET parts 2 name)
+  add_custom_command(OUTPUT ${PGBENCH_GEN}/${dir}/${name}
+                     COMMAND ${CMAKE_COMMAND} -E make_directory ${PGBENCH_GEN}/${dir}
+                     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:pgbench> -DSHELL=${shell}
+                             -DOUT=${PGBENCH_GEN}/${dir}/${name} -P ${CMAKE_SOURCE_DIR}/cmake/completion.cmake
+                     DEPENDS pgbench ${CMAKE_SOURCE_DIR}/cmake/completion.cmake
+                     COMMENT "${shell} completion from pgbench completion ${shell}" VERBATIM)
+  list(APPEND PGBENCH_DOC_OUTPUTS ${PGBENCH_GEN}/${dir}/${name})
+  install(FILES ${PGBENCH_GEN}/${dir}/${name} DESTINATION ${CMAKE_INSTALL_DATADIR}/${dir} OPTIONAL)
+endforeach()
 find_program(PGBENCH_HELP2MAN help2man)
 if(PGBENCH_HELP2MAN)
   add_custom_command(OUTPUT ${PGBENCH_GEN}/man1/pgbench.1.gz
@@ -136,12 +147,22 @@ if(PGBENCH_HELP2MAN)
                      DEPENDS pgbench ${CMAKE_SOURCE_DIR}/cmake/man_pages.cmake
                      COMMENT "man pages from pgbench --help by help2man" VERBATIM)
   list(APPEND PGBENCH_DOC_OUTPUTS ${PGBENCH_GEN}/man1/pgbench.1.gz)
-  install(DIRECTORY ${PGBENCH_GEN}/man1 DESTINATION ${CMAKE_INSTALL_MANDIR})
+  install(DIRECTORY ${PGBENCH_GEN}/man1 DESTINATION ${CMAKE_INSTALL_MANDIR} OPTIONAL)
 else()
   message(STATUS "help2man not found: no man pages (apt-get install help2man)")
 endif()
-# part of `all` (a second each); the main job builds --target pgbench alone
+# part of `all` (a second each); the main job builds pgbench and pgbench_extras
 add_custom_target(pgbench_extras ALL DEPENDS ${PGBENCH_DOC_OUTPUTS})
+# what an install of a build without them leaves out, said once at its end
+install(CODE "set(skipped)
+foreach(f ${PGBENCH_DOC_OUTPUTS})
+  if(NOT EXISTS \${f})
+    list(APPEND skipped \${f})
+  endif()
+endforeach()
+if(skipped)
+  message(WARNING \"pgbench: not installed, since they were not built: \${skipped}; build them with cmake --build ${CMAKE_BINARY_DIR} --target pgbench_extras\")
+endif()")
 install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} OPTIONAL)
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
 install(DIRECTORY presets DESTINATION ${CMAKE_INSTALL_DOCDIR})

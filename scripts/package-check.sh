@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The install and the Debian package, checked (scripts/test.sh runs it; docs/install.md):
 #   scripts/package-check.sh [BUILD_DIR]     (default build/ci, already built)
-# 1. `cmake --install` into a scratch prefix puts the binary, the man pages, the bash completion
-#    and the docs in place, and the installed binary runs.
+# 1. `cmake --install` into a scratch prefix puts the binary, the man pages, the bash, zsh and
+#    fish completions and the docs in place, and the installed binary runs. Of a build without
+#    the generated files (the pgbench target alone), it installs the rest and names what it left.
 # 2. `cpack -G DEB` makes pgbench_VERSION_ARCH.deb. Its Depends line names exactly the run-time
 #    libraries (no -dev package, nothing of the tests), its file list is what the install has,
 #    under /opt/pgbench; unpacked with `dpkg -x` into a scratch folder, its binary runs a short
@@ -17,13 +18,24 @@ fail() {
   exit 1
 }
 files=(bin/pgbench share/man/man1/pgbench.1.gz share/man/man1/pgbench-train.1.gz share/man/man1/pgbench-sweep.1.gz
-  share/bash-completion/completions/pgbench share/doc/pgbench/README.md share/doc/pgbench/docs/methods.md
+  share/bash-completion/completions/pgbench share/zsh/site-functions/_pgbench
+  share/fish/vendor_completions.d/pgbench.fish share/doc/pgbench/README.md share/doc/pgbench/docs/methods.md
   share/doc/pgbench/presets/quick.json)
 
 # 1. cmake --install
 cmake --install "$build" --prefix "$scratch/prefix" >/dev/null
 for f in "${files[@]}"; do [[ -e $scratch/prefix/$f ]] || fail "cmake --install did not install $f"; done
 "$scratch/prefix/bin/pgbench" --version | grep -q "not PostgreSQL's pgbench" || fail "the installed binary does not run"
+# without a generated file: the rest is installed, and the file named
+gen=$build/share/fish/vendor_completions.d/pgbench.fish
+mv "$gen" "$scratch/kept.fish"
+skipped=$(cmake --install "$build" --prefix "$scratch/partial" 2>&1 >/dev/null) || {
+  mv "$scratch/kept.fish" "$gen"
+  fail "cmake --install fails when a generated file was not built"
+}
+mv "$scratch/kept.fish" "$gen"
+[[ -x $scratch/partial/bin/pgbench && $skipped == *"not installed, since they were not built"*pgbench.fish* ]] ||
+  fail "cmake --install of a partial build did not install the rest and name what it skipped: $skipped"
 
 # 2. the Debian package
 (cd "$build" && cpack -G DEB -B "$scratch/deb" >/dev/null) || fail "cpack -G DEB failed"
@@ -50,4 +62,8 @@ fi
 got=$(bash -c "source '$scratch/root/opt/pgbench/share/bash-completion/completions/pgbench'
   COMP_WORDS=(pgbench tra); COMP_CWORD=1; _pgbench; echo \"\${COMPREPLY[*]}\"")
 [[ $got == train ]] || fail "the packaged completion completes 'pgbench tra' as '$got'"
+if command -v fish >/dev/null; then
+  got=$(fish -N -c "source '$scratch/root/opt/pgbench/share/fish/vendor_completions.d/pgbench.fish'; complete -C 'pgbench tra'" | cut -f1)
+  [[ $got == train ]] || fail "the packaged fish completion completes 'pgbench tra' as '$got'"
+fi
 echo "package-check: ok (cmake --install, and the .deb's Depends, files, binary, man page and completion)"

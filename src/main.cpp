@@ -29,7 +29,7 @@ void print_commands(std::ostream& out) {
   for (const auto& c : pgbench::cli::commands())
     out << "  " << c.name << std::string(width + 3 - std::string(c.name).size(), ' ') << c.description << "\n";
   out << "  completion" << std::string(width + 3 > 10 ? width + 3 - 10 : 1, ' ')
-      << "print a bash completion script (pgbench completion bash)\n";
+      << "print a completion script (pgbench completion bash, zsh or fish)\n";
   out << "\n'pgbench help <command>' or 'pgbench <command> --help' shows a command's options, defaults and examples.\n";
 }
 
@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
                                            "), SIMD code path " + simd_code_path());
   app.require_subcommand(1);
   // completion is answered before CLI11 parses (below), so --help would not list it otherwise
-  app.footer("\nAlso: pgbench completion bash   print a bash completion script\n");
+  app.footer("\nAlso: pgbench completion bash|zsh|fish   print a completion script for that shell\n");
   // the global flags are also accepted after the subcommand (pgbench train -q ...)
   app.fallthrough();
   bool quiet = false, verbose = false;
@@ -100,19 +100,23 @@ int main(int argc, char** argv) {
       if (opt->get_type_name().rfind("UINT", 0) == 0) opt->check(cli::unsigned_integer());
   }
 
-  // `pgbench completion bash`: the completion script, generated from the definition above
+  // `pgbench completion SHELL`: the completion script, generated from the definition above
   if (std::string(args[1]) == "completion") {
     if (args.size() == 3 && (std::string(args[2]) == "--help" || std::string(args[2]) == "-h")) {
-      std::cout << "print a bash completion script\nUsage: pgbench completion bash\n\nExamples:\n"
+      std::cout << "print a completion script for bash, zsh or fish\nUsage: pgbench completion bash|zsh|fish\n\n"
+                   "Examples:\n"
                    "  source <(pgbench completion bash)\n"
-                   "  pgbench completion bash > ~/.local/share/bash-completion/completions/pgbench\n";
+                   "  pgbench completion bash > ~/.local/share/bash-completion/completions/pgbench\n"
+                   "  pgbench completion zsh > ~/.zfunc/_pgbench     # with fpath+=(~/.zfunc) before compinit\n"
+                   "  pgbench completion fish > ~/.config/fish/completions/pgbench.fish\n";
       return kExitOk;
     }
-    if (args.size() != 3 || std::string(args[2]) != "bash") {
-      std::cerr << "usage: pgbench completion bash (the only shell it knows)\n";
+    const std::string script = args.size() == 3 ? cli::completion_script(app, args[2]) : "";
+    if (script.empty()) {
+      std::cerr << "pgbench completion: give one shell: bash, zsh or fish\n";
       return kExitUsage;
     }
-    std::cout << cli::bash_completion(app);
+    std::cout << script;
     return kExitOk;
   }
 

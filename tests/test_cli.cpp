@@ -1263,5 +1263,53 @@ TEST_CASE("cli: completion bash completes subcommands, their flags and the regis
   CHECK(complete("pgbench sweep --set plant.noise_l") == "plant.noise_level=\n");
   // a flag of another subcommand is not offered
   CHECK(complete("pgbench list --epi") == "\n");
-  CHECK(run(d, {"completion", "zsh"}).code == 2);
+  CHECK(complete("pgbench completion z") == "zsh\n");
+  CHECK(run(d, {"completion", "tcsh"}).code == 2);
+}
+
+TEST_CASE("cli: completion zsh and fish complete what bash does, from the same command table", "[cli]") {
+  // the shells are test dependencies (scripts/install-deps.sh): a machine without them fails here
+  REQUIRE(std::system("command -v zsh >/dev/null && command -v fish >/dev/null") == 0);
+  TempDir d;
+  std::filesystem::create_directories(d.work() / "zfunc");
+  d.write("zfunc/_pgbench", run_ok(d, {"completion", "zsh"}).out);
+  d.write("pgbench.fish", run_ok(d, {"completion", "fish"}).out);
+  const std::string in = "cd " + shell_quote(d.work().string()) + " && ";
+  REQUIRE(std::system((in + "zsh -n zfunc/_pgbench && fish --no-execute pgbench.fish").c_str()) == 0);
+  // each line as typed, and what TAB makes of it (or the words offered)
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"pgbench tr", "train"},
+      {"pgbench -q ev", "evaluate"},
+      {"pgbench help sw", "sweep"},
+      {"pgbench train --epi", "--episodes"},
+      {"pgbench train --update rp", "rprop"},
+      {"pgbench compare a b --mode e", "exact"},
+      {"pgbench sweep --set plant.noise_l", "plant.noise_level="},
+      {"pgbench completion f", "fish"}};
+  // fish answers `complete -C LINE` without a terminal
+  for (const auto& [line, want] : cases) {
+    INFO("fish: " << line);
+    REQUIRE(std::system(
+                (in + "fish -N -c \"source pgbench.fish; complete -C '" + line + "'\" | cut -f1 > fish.txt").c_str()) ==
+            0);
+    CHECK(d.read("fish.txt") == want + "\n");
+  }
+  d.write("fish-ask.sh", "fish -N -c \"source pgbench.fish; complete -C 'pgbench train --method ars-v1'\" | cut -f1\n");
+  REQUIRE(std::system((in + "bash fish-ask.sh > fish.txt").c_str()) == 0);
+  CHECK(d.read("fish.txt") == "ars-v1\nars-v1t\n");
+  REQUIRE(std::system(
+              (in + "fish -N -c \"source pgbench.fish; complete -C 'pgbench list --epi'\" > fish.txt").c_str()) == 0);
+  CHECK(d.read("fish.txt").empty());  // a flag of another command is not offered
+  // zsh completes only inside its line editor: tests/zsh-complete.zsh types each line and a TAB
+  // into an interactive zsh on a pseudo-terminal
+  std::string args;
+  for (const auto& [line, want] : cases)
+    args += " " + shell_quote(line + "|" + line.substr(0, line.rfind(' ') + 1) + want);
+  REQUIRE(std::system((in + "zsh -f " + shell_quote(std::string(PGBENCH_SOURCE_DIR) + "/tests/zsh-complete.zsh") +
+                       " zfunc" + args + " > zsh.txt 2>&1")
+                          .c_str()) == 0);
+  std::string expected;
+  for (const auto& [line, want] : cases)
+    expected += "[" + line + "] -> [" + line.substr(0, line.rfind(' ') + 1) + want + " ]\n";
+  CHECK(d.read("zsh.txt") == expected);
 }
