@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
     }
     sub.footer(footer);
     // one bound for every command's thread count (0: all cores)
-    if (auto* threads = sub.get_option_no_throw("--threads")) threads->check(CLI::Range(0, 1024));
+    if (auto* threads = sub.get_option_no_throw("--threads")) cli::in_range(threads, 0, 1024);
     // one check for every real-valued flag: a finite number (nan, inf and 1e999 are refused)
     for (CLI::Option* opt : sub.get_options())
       if (opt->get_type_name().find("FLOAT") != std::string::npos) opt->check(cli::finite_number());

@@ -842,6 +842,8 @@ TEST_CASE("cli: every usage error is one line in the house style, exit 2", "[cli
       {{"train", "--seeds", "1.5"}, "pgbench train: --seeds: \"1.5\" is not an integer"},
       {{"train", "--episodes", "1000000000000"},
        "pgbench train: --episodes: 1000000000000 is too large (at most 2147483647)"},
+      {{"train", "--episodes=-1000000000000"},
+       "pgbench train: --episodes: -1000000000000 is too small (at least -2147483648)"},
       {{"train", "--noise", "x"}, "pgbench train: --noise: \"x\" is not a number"},
       {{"train", "--lr", "nan"}, "pgbench train: --lr: \"nan\" is not a finite number"},
       {{"train", "--seed", "-1"}, "pgbench train: --seed: \"-1\" is not a whole number >= 0"},
@@ -1140,6 +1142,9 @@ TEST_CASE("cli: every flag of every --help example is one of its command's own, 
     const std::string name = c.name;
     const Result h = run(d, {name, "--help"});
     REQUIRE(h.code == 0);
+    // a type is a type: a bound is said in the flag's help, not as CLI11's "INT:INT in [0 - 1024]"
+    CHECK(h.out.find(":INT") == std::string::npos);
+    CHECK(h.out.find(" in [") == std::string::npos);
     // the command's flags, as its --help lists them, and the global ones
     std::set<std::string> flags{"-q", "--quiet", "-v", "--verbose", "-h", "--help"};
     const std::regex flag_re(R"((?:^|[ ,])(--?[A-Za-z][A-Za-z0-9-]*))");

@@ -261,6 +261,8 @@ TEST_CASE("tune: a whole tuning extends the grids at their edges, records them, 
   const auto first = run_shell(cmd, d);
   INFO(first.err);
   REQUIRE(first.code == 0);
+  // an extension round replaces the round before, and says so once, with no warning
+  CHECK_THAT(first.err, Catch::Contains("replaced the results of its previous round") && !Catch::Contains("warning"));
   const TunePicks p = read_tune_picks((d / "out" / "picks.json").string());
   REQUIRE(p.methods.size() == 2);
   for (const auto& m : p.methods) {

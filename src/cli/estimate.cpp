@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/common.hpp"
+#include "cli/usage_error.hpp"
 #include "config/load.hpp"
 #include "core/file_kind.hpp"
 #include "estimators/estimator.hpp"
@@ -127,8 +128,7 @@ void setup_estimate(CLI::App& sub) {
   auto o = std::make_shared<EstimateOptions>();
   sub.add_option("--method", o->method, "gradient estimator: " + names_or(estimator_names()) + " (estimator.method)");
   sub.add_option("--gains", o->gains, "the controller at which to estimate")->required();
-  sub.add_option("--repeats", o->repeats, "number of independent estimates (default 100)")
-      ->check(CLI::Range(1, 100000000));
+  in_range(sub.add_option("--repeats", o->repeats, "number of independent estimates (default 100)"), 1, 100000000);
   sub.add_option("--episodes-per-estimate", o->episodes, "episodes per estimate (protocol.episodes_per_update)")
       ->default_str(kPresetDefault);
   sub.add_option("--seed", o->seed, "root seed (protocol.seed)")->default_str(kPresetDefault);

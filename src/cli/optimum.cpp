@@ -108,14 +108,13 @@ void setup_optimum(CLI::App& sub) {
   sub.add_option("--repeats", o->repeats,
                  "test sets searched: those of repeats 0 .. N-1, as train draws them (protocol.repeats, default 20)")
       ->default_str(kPresetDefault);
-  sub.add_option("--restarts", o->budget.restarts,
-                 "CMA-ES runs per test set: the first from the linearisation's LQR gain, the others from the repeats' "
-                 "initial controllers")
-      ->check(CLI::Range(1, 1000));
+  in_range(sub.add_option("--restarts", o->budget.restarts,
+                          "CMA-ES runs per test set: the first from the linearisation's LQR gain, the others from the "
+                          "repeats' initial controllers"),
+           1, 1000);
   auto no_lqr = std::make_shared<bool>(false);
   sub.add_flag("--no-lqr-start", *no_lqr, "start every run from a repeat's initial controller");
-  sub.add_option("--evaluations", o->budget.evaluations, "test-set evaluations per run")
-      ->check(CLI::Range(10, 100000000));
+  in_range(sub.add_option("--evaluations", o->budget.evaluations, "test-set evaluations per run"), 10, 100000000);
   sub.add_option("--sigma0", o->budget.sigma0, "initial step size of each run, gain units")->check(positive_number());
   sub.add_option("--threads", o->threads, "worker threads (0, the default: all cores)");
   sub.add_option("-o,--output", o->output, "JSON output file, - for stdout");

@@ -42,9 +42,11 @@ std::vector<TrainOutput> run_whole_sweep(const SweepManifest& m, const std::file
   // every result file must be writable before hours of work go into it
   for (const auto& e : m.experiments) check_writable((dir / (e.name + ".json")).string());
   // no stale results: another sweep's files would sit beside this one's index
+  bool own_round = false;  // tune's previous round: said below, not warned about again by the manifest
   if (const auto old = other_sweep_in(dir, m)) {
     const std::string held = old->sweep.empty() ? std::string("a sweep") : "the sweep " + old->sweep;
     const bool own = !o.own_sweep.empty() && old->sweep == o.own_sweep;
+    own_round = own;
     if (!o.replace_other && !own) throw other_sweep_error(cmd, dir, *old);
     std::vector<std::string> left;
     // tune's own earlier round (or a later one, when a tuning is run again): its job files stay,
@@ -72,7 +74,7 @@ std::vector<TrainOutput> run_whole_sweep(const SweepManifest& m, const std::file
   // the results may not overwrite a file that is not pgbench's: refused now, not after the run
   FolderFiles(dir).check_writable(sweep_output_names(m), cmd);
   LogObserver log;
-  write_sweep_manifest(dir, m, &log);
+  write_sweep_manifest(dir, m, own_round ? nullptr : &log);
   if (const auto n = remove_stale_temporaries(dir, std::chrono::seconds(60)))
     spdlog::info("{}: removed {} temporary files left by a killed run", cmd, n);
 

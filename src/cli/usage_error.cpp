@@ -106,7 +106,8 @@ std::string usage_error_line(const CLI::ParseError& e, const CLI::App& app, cons
     const bool whole =
         !text.empty() && text.find_first_not_of("0123456789", text[0] == '-' ? 1 : 0) == std::string::npos;
     if (whole && kind == "an integer")
-      return head + shown_name(o, m[1]) + ": " + text + " is too large (at most 2147483647)";
+      return head + shown_name(o, m[1]) + ": " + text +
+             (text[0] == '-' ? " is too small (at least -2147483648)" : " is too large (at most 2147483647)");
     return head + shown_name(o, m[1]) + ": \"" + text + "\" is not " + kind;
   }
   if (std::regex_match(what, m, excludes)) return head + m[1].str() + " and " + m[2].str() + " exclude each other";
@@ -166,6 +167,12 @@ CLI::Validator positive_number() {
         return x > 0.0 ? "" : "\"" + text + "\" is not > 0";
       },
       "", "positive");
+}
+
+CLI::Option* in_range(CLI::Option* o, long long lo, long long hi) {
+  o->check(CLI::Range(lo, hi).description(""));
+  o->description(o->get_description() + " (" + std::to_string(lo) + " .. " + std::to_string(hi) + ")");
+  return o;
 }
 
 CLI::Validator unsigned_integer() {

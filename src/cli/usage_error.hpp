@@ -29,4 +29,8 @@ CLI::Validator positive_number();
 // wrapping around to 2^64 - 1.
 CLI::Validator unsigned_integer();
 
+// An integer flag in [lo, hi]: checked, with the range at the end of its help ("(0 .. 1024)")
+// instead of CLI11's "INT:INT in [0 - 1024]" in place of its type. Returns `o`.
+CLI::Option* in_range(CLI::Option* o, long long lo, long long hi);
+
 }  // namespace pgbench::cli
