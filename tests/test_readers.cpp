@@ -113,8 +113,10 @@ TEST_CASE("readers: --from evaluates with the config a result was learned with, 
   j["schema_version"] = 99;  // a file of a later pgbench
   refused(j, "/schema_version");
   j = good;
-  j["kind"] = "optimum";
+  j["kind"] = "simulate";
   refused(j, "/kind");
+  j["kind"] = "optimum";  // a kind with a reader of its own is named
+  refused(j, "/: a result of pgbench optimum, not a train result");
   j = good;
   j["summary"]["final"] = -1.0;  // the summary restates the curve and the runs
   refused(j, "/summary/final");
@@ -470,6 +472,16 @@ TEST_CASE("readers: every JSON file pgbench writes opens with its kind and schem
   CHECK(r.at("summary").at("final") == r.at("curve").back().at("mean"));
   CHECK(r.at("summary").at("diverged") == 0);
   CHECK(load(d / "s/index.json").at("experiments").at(0).at("summary").contains("final"));
+  // a result compares exactly with itself as version 2 wrote it: the envelope and the two keys
+  // that restate the curve and the runs are no difference
+  save(d / "r-v2.json", legacy_result(r, "pgbench-result/2"));
+  CHECK(run(exe() + " -q compare " + (d / "r.json").string() + " " + (d / "r-v2.json").string() + " --mode exact", d)
+            .code == 0);
+  // an envelope of a version that had none is not one this build wrote
+  Json old = r;
+  old["schema_version"] = 2;
+  save(d / "x.json", old);
+  check_refused(run(exe() + " evaluate --from " + (d / "x.json").string(), d), "x.json", "/schema_version");
   // and the readers refuse one kind read as another, naming /kind
   Json x = r;
   x["kind"] = "evaluate";

@@ -163,8 +163,9 @@ TEST_CASE("sweep: report of one train result writes its page beside it, with its
   const std::string md = read_text(d / "q-report.md");
   CHECK_THAT(md, Catch::Contains("# Report of a train result") &&
                      Catch::Contains("from the train result `q.json` (2 repeats x 200 episodes)") &&
-                     Catch::Contains("The run took ") && Catch::Contains("| `q` | vpg-rprop | 2 x 200 |") &&
-                     Catch::Contains("figures/q-curves.dat") && !Catch::Contains("## Table"));
+                     Catch::Contains("The run that wrote it took ") &&
+                     Catch::Contains("| `q` | vpg-rprop | 2 x 200 |") && Catch::Contains("figures/q-curves.dat") &&
+                     !Catch::Contains("## Table"));
   CHECK(fs::exists(d / "figures" / "q-curves.gp"));
   // --beyond compares a sweep's methods: not for one run
   CHECK(WEXITSTATUS(std::system((in_d + " -q report q.json --beyond 2>/dev/null").c_str())) == 2);

@@ -80,6 +80,14 @@ bool not_a_result(const std::string& key) {
   return key == "context" || key == "config" || key == "kind" || key == "schema_version" || key == "format";
 }
 
+// a result file's schema version: its envelope's, else its format's (core/file_kind.hpp)
+int result_version(const Json& doc) {
+  if (doc.contains("schema_version") && doc.at("schema_version").is_number_integer())
+    return doc.at("schema_version").get<int>();
+  if (doc.contains("format") && doc.at("format") == "pgbench-result/2") return 2;
+  return 1;
+}
+
 void diff_values(const Json& a, const Json& b, const std::string& pointer, const CompareOptions& o,
                  ExperimentComparison& out, bool seed_allowed) {
   auto record = [&](double abs_diff) {
@@ -280,7 +288,19 @@ CompareReport compare_results(const ResultSet& news, const ResultSet& refs, cons
       if (!d.allowed && refused.size() < 2000)
         refused += std::string(refused.empty() ? "" : "; ") + e.name + " " + d.pointer + " (new " +
                    json_text(d.new_value) + ", reference " + json_text(d.ref_value) + ")";
-    if (o.mode == "exact") diff_values(e.doc, ref.doc, "", o, c, seed_allowed);
+    if (o.mode == "exact") {
+      // a result of version 3 restates its curve and runs in summary.final and .diverged; one
+      // of an earlier version does not: compared with it, they are no difference
+      if (result_version(e.doc) < 3 || result_version(ref.doc) < 3) {
+        Json a = e.doc, b = ref.doc;
+        for (Json* d : {&a, &b})
+          if (d->contains("summary") && d->at("summary").is_object())
+            for (const char* k : {"final", "diverged"}) (*d)["summary"].erase(k);
+        diff_values(a, b, "", o, c, seed_allowed);
+      } else {
+        diff_values(e.doc, ref.doc, "", o, c, seed_allowed);
+      }
+    }
     if (o.mode == "exact" && c.values_differing > 0) r.regression = true;
     if (o.mode == "stat") {
       for (const auto& m : experiment_metrics(o.metrics, e)) {

@@ -92,31 +92,31 @@ Schema schema_of(FileKind k) {
   // the version history of each is in docs/cli.md#file-formats
   switch (k) {
     case FileKind::kTunePicks:
-      return {"tune-picks", 3};  // 2: "format": "pgbench-tune/2"
+      return {"tune-picks", 3, 3};  // 2: "format": "pgbench-tune/2"
     case FileKind::kResult:
-      return {"train", 3};  // 1, 2: "format": "pgbench-result/N"; 3: summary.final and .diverged
+      return {"train", 3, 3};  // 1, 2: "format": "pgbench-result/N"; 3: summary.final and .diverged
     case FileKind::kOptimum:
-      return {"optimum", 2};  // 1 (no envelope): repeats[] with their restarts as runs[]
+      return {"optimum", 2, 2};  // 1 (no envelope): repeats[] with their restarts as runs[]
     case FileKind::kSweepIndex:
-      return {"sweep-index", 2};  // 1 (no envelope): summary without final and diverged
+      return {"sweep-index", 2, 2};  // 1 (no envelope): summary without final and diverged
     case FileKind::kJobFile:
-      return {"job", 2};  // 1: "format": "pgbench-job/1"
+      return {"job", 2, 2};  // 1: "format": "pgbench-job/1"
     case FileKind::kJobList:
-      return {"job-list", 2};  // 1: "format": "pgbench-sweep/1"
+      return {"job-list", 2, 2};  // 1: "format": "pgbench-sweep/1"
     case FileKind::kEvaluate:
-      return {"evaluate", 1};
+      return {"evaluate", 1, 1};
     case FileKind::kEstimate:
-      return {"estimate", 1};
+      return {"estimate", 1, 1};
     case FileKind::kRollouts:
-      return {"estimate-rollouts", 1};
+      return {"estimate-rollouts", 1, 1};
     case FileKind::kSimulate:
-      return {"simulate", 1};
+      return {"simulate", 1, 1};
     case FileKind::kFileManifest:
-      return {"file-manifest", 2};  // 1: "format": "pgbench-files/1"
+      return {"file-manifest", 2, 2};  // 1: "format": "pgbench-files/1"
     case FileKind::kCompare:
-      return {"compare", 1};
+      return {"compare", 1, 1};
     case FileKind::kReportValues:
-      return {"report-values", 1};
+      return {"report-values", 1, 1};
     case FileKind::kUnknown:
     case FileKind::kPreset:
     case FileKind::kSweepFile:

@@ -15,7 +15,7 @@ enum class FileKind {
   kPreset,        // plant / policy / estimator / updater / init / protocol (the config's sections)
   kSweepFile,     // base / set / experiments / axes
   kTuneFile,      // configurations / methods
-  kTunePicks,     // format "pgbench-tune/N"
+  kTunePicks,     // a tuning's picks.json ("format": "pgbench-tune/2" before the envelope)
   kResult,        // a train or sweep result: config / runs
   kOptimum,       // pgbench optimum's result: exact / budget
   kSweepIndex,    // a sweep folder's index.json: context / sweep / experiments
@@ -36,6 +36,7 @@ enum class FileKind {
 struct Schema {
   const char* kind = nullptr;
   int version = 0;
+  int first = 0;  // the first version with the envelope: an envelope of an earlier one is refused
 };
 Schema schema_of(FileKind k);
 

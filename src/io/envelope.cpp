@@ -15,6 +15,9 @@ int read_envelope(const JsonIn& root, FileKind k, std::initializer_list<std::pai
       kind->fail("\"" + name + "\" is not \"" + s.kind + "\" (the file is of another kind)");
     const JsonIn v = root.at("schema_version");
     const auto version = static_cast<int>(v.integer(1, std::numeric_limits<int>::max()));
+    if (version < s.first)
+      v.fail(std::to_string(version) + " had no envelope (kind and schema_version began with version " +
+             std::to_string(s.first) + ")");
     if (version > s.version)
       v.fail(std::to_string(version) + " is newer than this build reads (" + std::to_string(s.version) +
              "): a file of a later pgbench");

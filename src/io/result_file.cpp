@@ -185,7 +185,8 @@ ResultFile parse_result(Json doc, const std::string& source) {
   if (f.doc.contains("experiments"))
     root.fail("a sweep's index, not a train result: give one of its experiment files (" + source +
               "'s folder holds them)");
-  if (f.doc.contains("exact") && f.doc.contains("config") && !f.doc.contains("runs"))
+  if (file_kind(f.doc) == FileKind::kOptimum ||
+      (f.doc.contains("exact") && f.doc.contains("config") && !f.doc.contains("runs")))
     root.fail("a result of pgbench optimum, not a train result");
   if (!f.doc.contains("runs") && !f.doc.contains("config"))
     root.fail("not a train result (a pgbench result file has config, runs, curve and summary)");

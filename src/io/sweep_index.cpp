@@ -39,7 +39,8 @@ SweepIndex parse_sweep_index(Json doc, const std::string& source) {
   ix.source = source;
   ix.doc = std::move(doc);
   const JsonIn root(ix.doc, ix.source);
-  if (ix.doc.is_object() && ix.doc.contains("runs")) root.fail("a train result, not a sweep's index.json");
+  if (file_kind(ix.doc) == FileKind::kResult) root.fail("a train result, not a sweep's index.json");
+  if (file_kind(ix.doc) == FileKind::kOptimum) root.fail("a result of pgbench optimum, not a sweep's index.json");
   const int version = read_envelope(root, FileKind::kSweepIndex);
   root.object({"kind", "schema_version", "context", "sweep", "experiments"});
   check_context(root.at("context"));
@@ -71,6 +72,9 @@ SweepIndex parse_sweep_index(Json doc, const std::string& source) {
     if (version >= 2) {
       s.at("final").number_or_null();
       s.at("diverged").int_in(0, std::numeric_limits<int>::max());
+    } else {
+      for (const char* key : {"final", "diverged"})
+        if (const auto v = s.find(key)) v->fail("is not a key of a version 1 index");
     }
     s.at("best").number_or_null();
     s.at("best_episode").int_in(0, std::numeric_limits<int>::max());

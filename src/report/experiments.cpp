@@ -4,6 +4,8 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "io/checked_json.hpp"
+#include "io/context.hpp"
 #include "io/sweep_index.hpp"
 #include "registry/registry.hpp"
 
@@ -44,6 +46,8 @@ Experiments load_experiments(const std::string& dir, Json& index) {
 Experiments load_train_result(const std::string& file, Json& index) {
   const std::string name = fs::path(file).stem().string();
   Experiment x = experiment_of(name, "", read_result_file(file));
+  // the page states where and how long it ran: a context with every key (an old file may lack some)
+  check_context(JsonIn(x.file.doc, file).at("context"), true);
   const Config& c = x.file.config;
   Json e;
   e["name"] = name;

@@ -164,9 +164,10 @@ class Report {
     }
     md << ". Regenerate it, with its figures, with\n\n```sh\n"
        << (o_.command.empty() ? "pgbench report " + o_.results_dir : o_.command) << "\n```\n\n"
-       << (single_ ? "The run" : "The sweep") << time_text(ctx) << " (host `" << ctx.at("host").get<std::string>()
-       << "`, " << ctx.at("date").get<std::string>() << ", pgbench " << ctx.at("pgbench_version").get<std::string>()
-       << ", commit `" << ctx.at("git_commit").get<std::string>() << "`).";
+       << (single_ ? "The run that wrote it" : "The sweep") << time_text(ctx) << " (host `"
+       << ctx.at("host").get<std::string>() << "`, " << ctx.at("date").get<std::string>() << ", pgbench "
+       << ctx.at("pgbench_version").get<std::string>() << ", commit `" << ctx.at("git_commit").get<std::string>()
+       << "`).";
     if (paper_present_ > 0)
       md << " The paper's numbers are " << paper_source << ": " << paper_.at("source").get<std::string>();
     md << "\n\n"
