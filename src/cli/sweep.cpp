@@ -211,11 +211,17 @@ void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
   log_plant_steps("sweep", steps0, progress.elapsed_s());
   // "done" is read back from the folder, not assumed: every job of this part has its job file,
   // and the line says whether the whole sweep is done (other shards may still be running)
-  if (const auto mine = pending_jobs(m.experiments, selected, dir); !mine.empty())
+  // one pass over the folder's job files: this part's are among the sweep's
+  const auto left_all = pending_jobs(m.experiments, all, dir);
+  std::vector<SweepJob> mine;
+  for (const auto& j : left_all)
+    if (std::any_of(selected.begin(), selected.end(), [&](const SweepJob& s) { return s.index == j.index; }))
+      mine.push_back(j);
+  if (!mine.empty())
     throw OutputError(
         fmt::format("sweep: {}: {} of its {} jobs have no readable job file in {} after the run (first: {})", what,
                     mine.size(), selected.size(), (dir / "jobs").string(), mine.front().id));
-  const std::size_t left = pending_jobs(m.experiments, all, dir).size();
+  const std::size_t left = left_all.size();
   if (left == 0)
     spdlog::info("sweep: {} done ({:.1f} s); every job of the sweep is done: pgbench merge {} writes the results", what,
                  progress.elapsed_s(), o.output);

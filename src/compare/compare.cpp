@@ -80,14 +80,6 @@ bool not_a_result(const std::string& key) {
   return key == "context" || key == "config" || key == "kind" || key == "schema_version" || key == "format";
 }
 
-// a result file's schema version: its envelope's, else its format's (core/file_kind.hpp)
-int result_version(const Json& doc) {
-  if (doc.contains("schema_version") && doc.at("schema_version").is_number_integer())
-    return doc.at("schema_version").get<int>();
-  if (doc.contains("format") && doc.at("format") == "pgbench-result/2") return 2;
-  return 1;
-}
-
 void diff_values(const Json& a, const Json& b, const std::string& pointer, const CompareOptions& o,
                  ExperimentComparison& out, bool seed_allowed) {
   auto record = [&](double abs_diff) {
@@ -291,7 +283,7 @@ CompareReport compare_results(const ResultSet& news, const ResultSet& refs, cons
     if (o.mode == "exact") {
       // a result of version 3 restates its curve and runs in summary.final and .diverged; one
       // of an earlier version does not: compared with it, they are no difference
-      if (result_version(e.doc) < 3 || result_version(ref.doc) < 3) {
+      if (e.schema_version < 3 || ref.schema_version < 3) {
         Json a = e.doc, b = ref.doc;
         for (Json* d : {&a, &b})
           if (d->contains("summary") && d->at("summary").is_object())

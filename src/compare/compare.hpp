@@ -20,6 +20,7 @@ struct ResultDoc {
   Json doc;
   Json config;                // the echo of what ran (echo_json of the checked config), whatever the file's version
   std::vector<Level> levels;  // its summary's levels (the plant's, or protocol.levels)
+  int schema_version = 0;     // the file's (ResultFile::schema_version)
 };
 
 struct ResultSet {

@@ -28,13 +28,14 @@ ResultSet load_results(const std::string& path) {
       ResultFile f = read_result_file(d.source);
       d.config = echo_json(f.config);
       d.levels = f.levels;
+      d.schema_version = f.schema_version;
       d.doc = std::move(f.doc);
       s.experiments.push_back(std::move(d));
     }
     return s;
   }
   ResultFile f = parse_result(std::move(j), file.string());
-  s.experiments.push_back({"run", file.string(), std::move(f.doc), echo_json(f.config), f.levels});
+  s.experiments.push_back({"run", file.string(), std::move(f.doc), echo_json(f.config), f.levels, f.schema_version});
   return s;
 }
 
