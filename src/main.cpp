@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -170,6 +171,10 @@ int main(int argc, char** argv) {
   } catch (const FolderBusy& e) {
     spdlog::error("{}", e.what());
     return kExitTempFail;
+  } catch (const MethodFailed& e) {
+    std::string line;
+    for (std::istringstream lines(e.what()); std::getline(lines, line);) spdlog::error("{}", line);
+    return e.code();
   } catch (const Interrupted& e) {
     spdlog::warn("{}", e.what());
     return kExitInterrupted;

@@ -13,7 +13,8 @@ target_compile_options(pgbench_tests PRIVATE ${PGBENCH_WARNINGS})
 target_link_libraries(pgbench_tests PRIVATE pgbench_core Catch2::Catch2)
 target_compile_definitions(pgbench_tests PRIVATE PGBENCH_EXE="$<TARGET_FILE:pgbench>"
                                                  PGBENCH_PRESETS_DIR="${CMAKE_SOURCE_DIR}/presets"
-                                                 PGBENCH_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+                                                 PGBENCH_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+                                                 PGBENCH_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
 add_dependencies(pgbench_tests pgbench)
 
 # One CTest test per Catch2 test case; cases tagged [slow] also get the CTest label `slow`

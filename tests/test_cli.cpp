@@ -683,8 +683,7 @@ TEST_CASE("cli: list prints every registered component", "[cli]") {
   // one list of methods, each with its kind
   for (const auto& m : pgbench::method_table()) {
     INFO(m.name);
-    CHECK(
-        contains(r.out, "  " + std::string(m.name) + "  [" + (m.uses_updater() ? "gradient" : "direct search") + "]"));
+    CHECK(contains(r.out, "  " + std::string(m.name) + "  [" + m.kind_text() + "]"));
   }
   CHECK_FALSE(contains(r.out, "estimators (--method)"));
   const auto help = run_ok(dir, {"train", "--help"});
@@ -769,6 +768,8 @@ TEST_CASE("cli: every registered component trains from the command line", "[cli]
                                   "-o",
                                   "r.json"};
     if (!update.empty()) args.insert(args.end(), {"--update", update});
+    if (pgbench::find_method(method).kind == pgbench::MethodKind::kExternal)
+      args.insert(args.end(), {"--command", pgbench::testing::example_method("random_search.py")});
     const auto r = run_ok(dir, args);
     const json j = json::parse(dir.read("r.json"));
     CHECK(j.at("config").at("plant").at("name") == plant);
@@ -797,8 +798,13 @@ TEST_CASE("cli: every registered component trains from the command line", "[cli]
     if (m.uses_updater()) continue;
     train(pgbench::plant_table().front().name, m.name, "");
     // a direct-search method takes no update rule: refused in one line, not ignored
-    const auto r = run_rejected(dir, {"train", "--method", m.name, "--update", "rprop", "-o", "r.json"}, 2);
-    CHECK(contains(r.err, std::string(m.name) + " is a direct-search method and takes no update rule"));
+    std::vector<std::string> args{"train", "--method", m.name, "--update", "rprop", "-o", "r.json"};
+    if (m.kind == pgbench::MethodKind::kExternal)
+      args.insert(args.end(), {"--command", pgbench::testing::example_method("random_search.py")});
+    const auto r = run_rejected(dir, args, 2);
+    CHECK(contains(r.err, std::string(m.name) + " is " +
+                              (m.kind == pgbench::MethodKind::kExternal ? "an external" : "a direct-search") +
+                              " method and takes no update rule"));
   }
 }
 

@@ -17,6 +17,7 @@
 #include "plant/cart_pole_config.hpp"
 #include "registry/registry.hpp"
 #include "runner/thread_pool.hpp"
+#include "test_support.hpp"
 
 using namespace pgbench;
 using Vec4 = Eigen::Matrix<double, 4, 1>;
@@ -210,6 +211,8 @@ TEST_CASE("determinism: every registered method, estimator and updater gives the
       Config cfg;
       cfg.select_plant(p.name);
       cfg.estimator.method = m.name;
+      if (m.kind == MethodKind::kExternal)  // a program, the example ARS V1 (its own seed: deterministic)
+        apply_set("estimator.external.command=" + pgbench::testing::example_method("random_search.py"), cfg);
       check(cfg);
     }
   }

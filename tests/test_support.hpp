@@ -11,6 +11,12 @@
 
 namespace pgbench::testing {
 
+// The command line of an example external method (examples/methods/SCRIPT), run by Debian's
+// python3, which has numpy (python3-numpy, a test dependency), whatever python3 PATH finds first.
+inline std::string example_method(const std::string& script) {
+  return "/usr/bin/python3 " + std::string(PGBENCH_EXAMPLES_DIR) + "/methods/" + script;
+}
+
 // The whole content of a file ("" when it cannot be read).
 inline std::string read_text(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);

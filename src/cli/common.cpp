@@ -19,6 +19,7 @@
 #include "core/text.hpp"
 #include "io/result_file.hpp"
 #include "pgbench/build_info.hpp"
+#include "sweep/sweep.hpp"
 
 namespace pgbench::cli {
 namespace {
@@ -273,6 +274,31 @@ RunContext make_context(int threads) {
   spdlog::debug("run: pgbench {} ({}), SIMD code path {}, {} thread{}, started {}", build::kVersion, build::kGitCommit,
                 simd_code_path(), threads, threads == 1 ? "" : "s", c.started_utc);
   return c;
+}
+
+void raise_job_failures(const std::string& command, const std::vector<JobFailure>& failed, std::size_t finished,
+                        const std::filesystem::path& dir) {
+  if (failed.empty()) return;
+  std::vector<FailedRepeat> v;
+  for (const auto& f : failed) v.push_back({"job " + f.id, f.fault});
+  try {
+    raise_failures(command, v);
+  } catch (const MethodFailed& e) {
+    throw MethodFailed(std::string(e.what()) + "\n" + command + ": " + std::to_string(failed.size()) + " job" +
+                           (failed.size() == 1 ? "" : "s") + " failed and " + std::to_string(finished) +
+                           " finished, kept in " + (dir / "jobs").string() +
+                           "; the same command runs the failed ones again",
+                       e.code());
+  }
+}
+
+void raise_failures(const std::string& command, const std::vector<FailedRepeat>& failed) {
+  if (failed.empty()) return;
+  std::string lines;
+  for (const auto& f : failed)
+    lines += (lines.empty() ? "" : "\n") + command + ": " + f.where + " failed: " + f.fault.message;
+  throw MethodFailed(lines,
+                     failed.front().fault.kind == MethodFault::Kind::kBadMessage ? kExitDataErr : kExitUnavailable);
 }
 
 }  // namespace pgbench::cli

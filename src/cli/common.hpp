@@ -1,6 +1,7 @@
 #pragma once
 // Shared pieces of the subcommands: config options, flag parsing, the command table.
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
@@ -8,10 +9,15 @@
 
 #include "config/load.hpp"
 #include "io/context.hpp"
+#include "methods/method.hpp"
 #include "plant/plant.hpp"
 #include "policy/linear_policy.hpp"
 #include "registry/registry.hpp"
 #include "registry/run_config.hpp"
+
+namespace pgbench {
+struct JobFailure;  // sweep/sweep.hpp
+}
 
 namespace pgbench::cli {
 
@@ -85,6 +91,20 @@ std::optional<LearnedController> learned_controller(const CLI::App& sub, const s
 // A CLI11 check that a real-valued flag's text is a finite number ("nan", "inf", "1e999" are
 // refused: one line, exit 2).
 CLI::Validator finite_number();
+
+// An external method's failed repeats, after the others finished: throws MethodFailed with one
+// line per failed repeat ("COMMAND: repeat 3 failed: reply 5 (to ask): ...") and the exit code of
+// the first (65: it broke the protocol, 69: its program could not be reached); nothing when none.
+struct FailedRepeat {
+  std::string where;  // "repeat 3", "job 4 (dean-ars) repeat 3"
+  MethodFault fault;
+};
+void raise_failures(const std::string& command, const std::vector<FailedRepeat>& failed);
+// The same for a sweep's failed jobs (sweep/sweep.hpp JobFailure: "job dean-ars/3"), with a last
+// line saying that the `finished` others are kept in DIR/jobs and that the same command runs the
+// failed ones again.
+void raise_job_failures(const std::string& command, const std::vector<JobFailure>& failed, std::size_t finished,
+                        const std::filesystem::path& dir);
 
 void set_argv(int argc, char** argv);
 RunContext make_context(int threads);

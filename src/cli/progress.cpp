@@ -35,6 +35,7 @@ void Progress::draw() {
 
 void LogObserver::done(const std::string& line) { spdlog::info("{}", line); }
 void LogObserver::warning(const std::string& line) { spdlog::warn("{}", line); }
+void LogObserver::method_log(int repeat, const std::string& line) { spdlog::info("repeat {}: {}", repeat, line); }
 
 void Progress::done(const std::string& line) {
   if (!enabled_) spdlog::info("{}", line);  // on a terminal, the progress line says it
@@ -43,6 +44,11 @@ void Progress::done(const std::string& line) {
 void Progress::warning(const std::string& line) {
   if (enabled_) std::fprintf(stderr, "\r\033[K");  // the log line replaces the progress line
   spdlog::warn("{}", line);
+}
+
+void Progress::method_log(int repeat, const std::string& line) {
+  if (enabled_) std::fprintf(stderr, "\r\033[K");
+  spdlog::info("repeat {}: {}", repeat, line);
 }
 
 void Progress::finish() {

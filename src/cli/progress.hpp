@@ -18,6 +18,7 @@ class LogObserver final : public Observer {
  public:
   void done(const std::string& line) override;
   void warning(const std::string& line) override;
+  void method_log(int repeat, const std::string& line) override;
 };
 
 class Progress final : public Observer {
@@ -26,6 +27,8 @@ class Progress final : public Observer {
   void job_done() override { jobs_done_.fetch_add(1); }
   void done(const std::string& line) override;
   void warning(const std::string& line) override;
+  // "repeat 3: LINE" at info level (the program's stderr, passed through)
+  void method_log(int repeat, const std::string& line) override;
   void tick() override { draw(); }
   void draw();    // redraw the line (terminal only)
   void finish();  // final line and newline (terminal only)

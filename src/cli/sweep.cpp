@@ -203,11 +203,14 @@ void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
   Progress progress("sweep", todo.size(), episodes);
   const std::atomic<bool>* stop = install_stop_handlers();
   const std::uint64_t steps0 = plant_steps_taken();
-  const std::size_t finished = run_sweep_jobs(m.experiments, todo, dir, m.hash, ctx, threads, &progress, stop);
+  std::vector<JobFailure> failures;
+  const std::size_t finished =
+      run_sweep_jobs(m.experiments, todo, dir, m.hash, ctx, threads, &progress, stop, &failures);
   progress.finish();
-  if (finished < todo.size())
+  if (finished + failures.size() < todo.size())
     throw Interrupted(fmt::format("sweep: interrupted; {} of {} jobs finished and kept in {}; the same command resumes",
                                   finished, todo.size(), (dir / "jobs").string()));
+  raise_job_failures("sweep", failures, finished, dir);
   log_plant_steps("sweep", steps0, progress.elapsed_s());
   // "done" is read back from the folder, not assumed: every job of this part has its job file,
   // and the line says whether the whole sweep is done (other shards may still be running)

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 
+#include "cli/common.hpp"
 #include "cli/progress.hpp"
 #include "core/error.hpp"
 #include "io/folder.hpp"
@@ -91,11 +92,14 @@ std::vector<TrainOutput> run_whole_sweep(const SweepManifest& m, const std::file
   Progress progress(cmd, todo.size(), episodes);
   const std::atomic<bool>* stop = install_stop_handlers();
   const std::uint64_t steps0 = plant_steps_taken();
-  const std::size_t finished = run_sweep_jobs(m.experiments, todo, dir, m.hash, ctx, o.threads, &progress, stop);
+  std::vector<JobFailure> failures;
+  const std::size_t finished =
+      run_sweep_jobs(m.experiments, todo, dir, m.hash, ctx, o.threads, &progress, stop, &failures);
   progress.finish();
-  if (finished < todo.size())
+  if (finished + failures.size() < todo.size())
     throw Interrupted(fmt::format("{}: interrupted; {} of {} jobs finished and kept in {}; the same command resumes",
                                   cmd, finished, todo.size(), (dir / "jobs").string()));
+  raise_job_failures(cmd, failures, finished, dir);
   log_plant_steps(cmd, steps0, progress.elapsed_s());
   // merge this folder's job files into the results
   double job_seconds = 0.0;

@@ -20,7 +20,7 @@ namespace {
 
 struct TrainOptions {
   ConfigOptions config;
-  std::string method, update, output = "results.json", csv;
+  std::string method, update, command, output = "results.json", csv;
   int seeds = 20, episodes = 50000, threads = 0;
   std::uint64_t seed = 1;
   double lr = 0.0, noise = 0.0;
@@ -32,6 +32,10 @@ std::string level_text(const std::optional<int>& e) { return e ? std::to_string(
 void run_train(const TrainOptions& o, const CLI::App& sub) {
   const Config cfg = build_config(o.config, [&](Config& c) {
     if (sub.count("--method")) c.estimator.method = o.method;
+    if (sub.count("--command")) {
+      if (!sub.count("--method")) c.estimator.method = "external";
+      set_key(c, "/estimator/external/command", o.command, "--command");
+    }
     if (sub.count("--update")) c.updater.name = o.update;
     if (sub.count("--seeds")) c.protocol.repeats = o.seeds;
     if (sub.count("--episodes")) c.protocol.episodes = o.episodes;
@@ -44,9 +48,14 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
     spdlog::warn("train: --lr is the learning rate of gd and does not apply to {}; its settings are /updater/{}",
                  cfg.updater.name, cfg.updater.name);
   if (!is_gradient_method(cfg) && (sub.count("--update") || sub.count("--lr")))
-    throw UsageError("train: " + cfg.estimator.method + " is a direct-search method and takes no update rule (" +
-                     (sub.count("--update") ? "--update" : "--lr") + "); its settings are /estimator/" +
-                     find_search_method(cfg.estimator.method)->section);
+    throw UsageError(
+        "train: " + cfg.estimator.method + " is " +
+        (find_method(cfg.estimator.method).kind == MethodKind::kExternal ? "an external" : "a direct-search") +
+        " method and takes no update rule (" + (sub.count("--update") ? "--update" : "--lr") +
+        "); its settings are /estimator/" + find_search_method(cfg.estimator.method)->section);
+  if (sub.count("--command") && cfg.estimator.method != "external")
+    throw UsageError("train: --command is the program of the external method, not of " + cfg.estimator.method +
+                     " (leave out --method, or give --method external)");
   check_writable(o.output);
   if (!o.csv.empty()) check_writable(o.csv);
   const int threads = o.threads > 0 ? o.threads : hardware_threads();
@@ -63,9 +72,20 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
   if (out.runs.empty()) throw Interrupted("train: interrupted; no result written");
   ctx.wall_time_s = progress.elapsed_s();
 
+  std::vector<FailedRepeat> failed;
+  for (const auto& r : out.runs)
+    if (r.failed()) failed.push_back({"repeat " + std::to_string(r.repeat), r.fault});
+  // with some repeats failed, the result is written to be read (each failed run's status is
+  // "error", and readers refuse the file); with all of them, there is nothing to read
+  if (failed.size() == out.runs.size()) raise_failures("train", failed);
   std::vector<std::pair<std::string, std::string>> outputs{{o.output, dump_json(train_result_json(cfg, out, ctx))}};
   if (!o.csv.empty()) outputs.emplace_back(o.csv, train_curves_csv(cfg, out, method_label(cfg)));
   write_outputs(outputs);  // both or neither
+  if (!failed.empty()) {
+    spdlog::warn("train: {} of {} repeats failed; {} marks them \"error\" and is no result", failed.size(),
+                 out.runs.size(), o.output);
+    raise_failures("train", failed);
+  }
   int diverged = 0;
   for (const auto& r : out.runs) diverged += r.diverged ? 1 : 0;
   const auto& s = out.summary;
@@ -84,6 +104,9 @@ void setup_train(CLI::App& sub) {
                  "method (estimator.method): " + methods_with_kinds() +
                      "; a gradient method takes --update, a direct-search method has its own rule");
   sub.add_option("--update", o->update, "update rule: " + names_or(updater_names()) + " (updater.name)");
+  sub.add_option("--command", o->command,
+                 "the program of the external method (estimator.external.command; implies --method external), run "
+                 "with /bin/sh -c once per repeat; docs/external-methods.md");
   sub.add_option("--seeds", o->seeds, "independent repeats (protocol.repeats, default 20)")
       ->default_str(kPresetDefault);
   sub.add_option("--episodes", o->episodes, "training episodes per repeat (protocol.episodes, default 50000)")

@@ -24,6 +24,10 @@ class ToJson final : public ConfigVisitor {
   void flag(const char* k, bool& x, const char*) override { top()[k] = x; }
   void choice(const char* k, std::string& x, const std::vector<std::string>&, const char*) override { top()[k] = x; }
   void component(const char* k, std::string& x, const char*, const char*) override { top()[k] = x; }
+  void text(const char* k, std::string& x, const char*) override { top()[k] = x; }
+  void object(const char* k, std::string& x, const char*) override {
+    top()[k] = x.empty() ? Json::object() : Json::parse(x);
+  }
   void vec(const char* k, std::vector<double>& x, const char*, const char*, const Range&, std::size_t size) override {
     // an optional list left empty (protocol.levels: the plant's own) is left out, as loading
     // refuses []; so an optional list added later changes no existing echo

@@ -70,6 +70,20 @@ class FromJson final : public ConfigVisitor {
       x = j->get<std::string>();
     }
   }
+  void text(const char* k, std::string& x, const char*) override {
+    if (const Json* j = find(k)) {
+      if (!j->is_string()) fail(k, std::string("expected a string, got ") + j->type_name());
+      x = j->get<std::string>();
+    }
+  }
+  void object(const char* k, std::string& x, const char*) override {
+    if (const Json* j = find(k)) {
+      if (!j->is_object()) fail(k, std::string("expected an object, got ") + j->type_name());
+      Json merged = x.empty() ? Json::object() : Json::parse(x);
+      merged.merge_patch(*j);
+      x = merged.dump();
+    }
+  }
   void vec(const char* k, std::vector<double>& x, const char*, const char*, const Range&, std::size_t size) override {
     if (const Json* j = find(k)) {
       if (size > 0 && size != kOptionalList && size != kGainList && (!j->is_array() || j->size() != size))
@@ -138,7 +152,9 @@ class FromJson final : public ConfigVisitor {
 
 class Leaves final : public PathVisitor {
  public:
-  explicit Leaves(std::vector<std::string>* out) : out_(out) {}
+  // out: every leaf's pointer; open (optional): those of free objects, whose keys below them
+  // --set may name too
+  explicit Leaves(std::vector<std::string>* out, std::vector<std::string>* open = nullptr) : out_(out), open_(open) {}
   void field(const char* k, double&, const char*, const char*, const Range&) override { add(k); }
   void field(const char* k, int&, const char*, const char*, const Range&) override { add(k); }
   void field(const char* k, std::uint64_t&, const char*, const char*, const Range&) override { add(k); }
@@ -146,6 +162,11 @@ class Leaves final : public PathVisitor {
   void flag(const char* k, bool&, const char*) override { add(k); }
   void choice(const char* k, std::string&, const std::vector<std::string>&, const char*) override { add(k); }
   void component(const char* k, std::string&, const char*, const char*) override { add(k); }
+  void text(const char* k, std::string&, const char*) override { add(k); }
+  void object(const char* k, std::string&, const char*) override {
+    add(k);
+    if (open_) open_->push_back(pointer(k));
+  }
   void vec(const char* k, std::vector<double>&, const char*, const char*, const Range&, std::size_t) override {
     add(k);
   }
@@ -153,6 +174,7 @@ class Leaves final : public PathVisitor {
  private:
   void add(const char* k) { out_->push_back(pointer(k)); }
   std::vector<std::string>* out_;
+  std::vector<std::string>* open_;
 };
 
 // A deprecated pointer: the new one for `ptr` when it lies under an alias's old pointer.
@@ -277,10 +299,12 @@ void apply_set(const std::string& assignment, ConfigBase& cfg, std::vector<std::
     ptr = *now;
   }
 
-  std::vector<std::string> leaves;
-  Leaves collect{&leaves};
+  std::vector<std::string> leaves, open;
+  Leaves collect{&leaves, &open};
   cfg.describe(collect);
-  if (std::find(leaves.begin(), leaves.end(), ptr) == leaves.end())
+  const bool below_open =
+      std::any_of(open.begin(), open.end(), [&](const std::string& o) { return ptr.rfind(o + "/", 0) == 0; });
+  if (!below_open && std::find(leaves.begin(), leaves.end(), ptr) == leaves.end())
     throw ConfigError(source + ": " + ptr + ": unknown key" + did_you_mean_suffix(ptr, leaves));
   Json v;
   try {

@@ -34,6 +34,8 @@ class DocWriter final : public PathVisitor {
     const auto it = names_->find(kind);
     row(k, "string", "", doc, it == names_->end() ? std::string("a registered ") + kind : "one of " + join(it->second));
   }
+  void text(const char* k, std::string&, const char* doc) override { row(k, "string", "", doc, "any"); }
+  void object(const char* k, std::string&, const char* doc) override { row(k, "object", "", doc, "any JSON object"); }
   void vec(const char* k, std::vector<double>&, const char* unit, const char* doc, const Range& r,
            std::size_t size) override {
     row(k,

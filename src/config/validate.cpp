@@ -30,6 +30,8 @@ class Validate final : public PathVisitor {
                         "; choose one of: " + join(choices));
   }
   void component(const char*, std::string&, const char*, const char*) override {}
+  void text(const char*, std::string&, const char*) override {}
+  void object(const char*, std::string&, const char*) override {}
   void vec(const char* k, std::vector<double>& x, const char*, const char*, const Range& r, std::size_t size) override {
     const bool optional = size == kOptionalList || size == kGainList;
     if (size > 0 && !optional && x.size() != size)

@@ -44,6 +44,12 @@ class ConfigVisitor {
   // the name of a registered component of `kind` ("plant", "estimator", "updater"), checked by
   // the registry
   virtual void component(const char* key, std::string& x, const char* kind, const char* doc) = 0;
+  // any string (a command line)
+  virtual void text(const char* key, std::string& x, const char* doc) = 0;
+  // any JSON object, kept as its compact JSON text ("{}" when empty), passed on verbatim (an
+  // external method's own settings). Loading merges into it (RFC 7386: a preset's keys replace
+  // those before them, null deletes one), and `--set key.sub=value` reaches keys below it.
+  virtual void object(const char* key, std::string& json_text, const char* doc) = 0;
   // numbers; size 0: any length but none (checked against other fields later); kOptionalList: any
   // length, none included (written out only when not empty); kGainList: the same, one per gain
   virtual void vec(const char* key, std::vector<double>& x, const char* unit, const char* doc, const Range& r,

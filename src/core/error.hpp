@@ -6,13 +6,14 @@
 
 namespace pgbench {
 
-// Documented exit codes (docs/cli.md#exit-codes); 65, 66, 70, 73 and 75 follow BSD sysexits.h.
+// Documented exit codes (docs/cli.md#exit-codes); 65, 66, 69, 70, 73 and 75 follow BSD sysexits.h.
 enum ExitCode : int {
   kExitOk = 0,
   kExitFailure = 1,       // the command ran and found a failure (compare: a regression)
   kExitUsage = 2,         // bad command line (unknown flag or subcommand, missing or malformed value)
   kExitDataErr = 65,      // invalid input data: preset, sweep file, --set, flag value, names, CSV
   kExitNoInput = 66,      // an input file does not exist or cannot be read
+  kExitUnavailable = 69,  // an external method's program could not be started, died or did not answer in time
   kExitSoftware = 70,     // internal error: a bug, please report it
   kExitCantCreate = 73,   // an output file or folder cannot be created or written (incl. a full disk)
   kExitTempFail = 75,     // another pgbench is writing the same folder (its lock is held); try later
@@ -30,6 +31,7 @@ inline constexpr ExitCodeName kExitCodeNames[] = {
     {kExitUsage, "usage"},
     {kExitDataErr, "invalid data"},
     {kExitNoInput, "no input"},
+    {kExitUnavailable, "unavailable"},
     {kExitSoftware, "internal"},
     {kExitCantCreate, "cannot create"},
     {kExitTempFail, "folder busy"},
@@ -70,6 +72,18 @@ class UsageError : public std::runtime_error {
 class RegressionFound : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+// Repeats whose external method failed (the other repeats finished): exit code 65 when the
+// first failed one broke the protocol, 69 when its program could not be reached; what() has one
+// line per failed repeat.
+class MethodFailed : public std::runtime_error {
+ public:
+  MethodFailed(const std::string& what, int code) : std::runtime_error(what), code_(code) {}
+  int code() const { return code_; }
+
+ private:
+  int code_;
 };
 
 // The run was stopped by a signal: exit code 130.

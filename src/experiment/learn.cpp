@@ -76,22 +76,42 @@ struct Repeat {
   double last_cost = 0.0;
   int used = 0;
   int update = 0;
+  int per_update = 0;
+  // the method failed (MethodFault): the repeat takes no further part
+  bool out() const { return r.failed() || r.stopped; }
 };
+
+// Reads the method's fault after a call: a stop request marks the repeat stopped (no result),
+// any other fault failed. True when the repeat goes on.
+bool still_running(Repeat& x) {
+  const MethodFault& f = x.method->fault();
+  if (!f) return true;
+  if (f.kind == MethodFault::Kind::kStopped)
+    x.r.stopped = true;
+  else
+    x.r.fault = f;
+  return false;
+}
 
 }  // namespace
 
 std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int> repeats,
-                                          std::atomic<std::int64_t>* episodes_done, const std::atomic<bool>* stop) {
+                                          std::atomic<std::int64_t>* episodes_done, const std::atomic<bool>* stop,
+                                          const MethodLog* log) {
   const std::uint64_t root = cfg.protocol.seed;
   const auto plant = make_plant(cfg);
   const ParamLayout layout = param_layout(cfg, *plant);
   std::vector<Repeat> group(repeats.size());
-  int per_update = 0;
-  bool record = true;
+  bool record = false;
   for (std::size_t g = 0; g < repeats.size(); ++g) {
     Repeat& x = group[g];
     const auto rep = static_cast<std::uint64_t>(repeats[g]);
     x.method = make_method(cfg, layout);
+    MethodEnv env;
+    env.repeat = repeats[g];
+    env.stop = stop;
+    if (log && *log) env.log = [log, repeat = repeats[g]](const std::string& line) { (*log)(repeat, line); };
+    x.method->attach(env);
     x.r.repeat = repeats[g];
     x.r.seed = repeat_seed(root, rep);
     // initial controller (and sigma, when it is learned)
@@ -100,8 +120,10 @@ std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int
     x.r.initial_params = params0;
     x.method->reset(params0, derive_seed(root, {rep, kStreamMethod}));
     x.test = make_test_set(cfg.protocol, *plant, rep);
-    per_update = x.method->episodes();
-    record = x.method->needs_trajectories();
+    x.per_update = x.method->episodes();
+    if (!still_running(x)) continue;
+    // recorded for all when one needs it: a trajectory's outcome does not depend on recording
+    record = record || x.method->needs_trajectories();
   }
 
   // the repeats step together: one rollout holds the episodes of every repeat that trains (or
@@ -113,7 +135,8 @@ std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int
   std::vector<Trajectory> batch;
   for (int point : evaluation_points(cfg.protocol)) {
     if (stop && stop->load(std::memory_order_relaxed)) {
-      for (auto& x : group) x.r.stopped = true;
+      for (auto& x : group)
+        if (!x.r.failed()) x.r.stopped = true;
       break;
     }
     // every update whose episodes end at or before this evaluation point; a stop request is
@@ -129,10 +152,11 @@ std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int
       specs.clear();
       first.clear();
       for (auto& x : group) {
-        if (x.r.diverged || static_cast<std::int64_t>(x.used) + per_update > point) continue;
+        if (x.out() || x.r.diverged || static_cast<std::int64_t>(x.used) + x.per_update > point) continue;
         const EpisodeSource source(*plant, root, static_cast<std::uint64_t>(x.r.repeat),
                                    static_cast<std::uint64_t>(x.update));
         auto mine = x.method->ask(source);
+        if (!still_running(x)) continue;
         active.push_back(&x);
         first.push_back(specs.size());
         specs.insert(specs.end(), std::make_move_iterator(mine.begin()), std::make_move_iterator(mine.end()));
@@ -145,9 +169,10 @@ std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int
         const std::size_t lo = first[a], len = first[a + 1] - first[a];
         const bool finite = x.method->tell(std::span<const EpisodeSpec>(specs).subspan(lo, len),
                                            std::span<const Trajectory>(batch).subspan(lo, len));
-        x.used += per_update;
+        x.used += x.per_update;
         ++x.update;
-        if (episodes_done) episodes_done->fetch_add(per_update, std::memory_order_relaxed);
+        if (episodes_done) episodes_done->fetch_add(x.per_update, std::memory_order_relaxed);
+        if (!still_running(x)) continue;
         if (!finite) {
           x.r.diverged = true;
           x.r.diverged_at_episode = x.used;
@@ -155,7 +180,8 @@ std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int
       }
     }
     if (stopping) {
-      for (auto& x : group) x.r.stopped = true;
+      for (auto& x : group)
+        if (!x.r.failed()) x.r.stopped = true;
       break;
     }
     // the test of every repeat whose controller changed, in one rollout
@@ -163,6 +189,13 @@ std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int
     specs.clear();
     first.clear();
     for (auto& x : group) {
+      if (x.out()) continue;
+      // the incumbent of a method that names one now (an external program); a diverged run's
+      // controller is kept
+      if (!x.r.diverged) {
+        x.method->at_test_point(point);
+        if (!still_running(x)) continue;
+      }
       // a non-finite controller counts as failing at the first step of every test episode
       double cost = plant->worst_return(cfg.protocol.test_steps);
       if (x.method->current().allFinite() && x.method->offset().allFinite()) {
@@ -196,7 +229,7 @@ std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int
     // a test cost beyond the plant's bound (an LQR's closed loop gone unstable) ends learning
     // as non-finite parameters do: the run is diverged at this point, its controller kept
     for (auto& x : group)
-      if (!x.r.diverged && plant->return_diverged(x.r.eval_costs.back(), x.r.eval_costs.front())) {
+      if (!x.out() && !x.r.diverged && plant->return_diverged(x.r.eval_costs.back(), x.r.eval_costs.front())) {
         x.r.diverged = true;
         x.r.diverged_at_episode = x.used;
       }
@@ -204,7 +237,11 @@ std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int
   std::vector<RunResult> out;
   out.reserve(group.size());
   for (auto& x : group) {
-    if (episodes_done && x.r.diverged)
+    if (!x.out()) {  // the method hears the result (an external program then exits)
+      x.method->finish(x.used, x.r.eval_costs.back());
+      still_running(x);
+    }
+    if (episodes_done && (x.r.diverged || x.r.failed()))
       episodes_done->fetch_add(cfg.protocol.episodes - x.used, std::memory_order_relaxed);
     x.r.final_params = x.method->current();
     x.r.final_offset = x.method->offset();
@@ -216,9 +253,9 @@ std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int
 }
 
 RunResult run_learning(const Config& cfg, int repeat, std::atomic<std::int64_t>* episodes_done,
-                       const std::atomic<bool>* stop) {
+                       const std::atomic<bool>* stop, const MethodLog* log) {
   const int repeats[] = {repeat};
-  return std::move(run_learning_group(cfg, repeats, episodes_done, stop).front());
+  return std::move(run_learning_group(cfg, repeats, episodes_done, stop, log).front());
 }
 
 }  // namespace pgbench

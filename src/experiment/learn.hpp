@@ -5,10 +5,12 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "methods/method.hpp"
 #include "plant/plant.hpp"
 #include "policy/linear_policy.hpp"
 #include "registry/run_config.hpp"
@@ -39,21 +41,30 @@ struct RunResult {
   std::vector<int> eval_episodes;
   std::vector<double> eval_costs;  // mean test cost at each evaluation point
   bool stopped = false;            // cut short by the stop flag: an incomplete run, never a result
+  // an external method's fault: the repeat ended there without a result (eval_costs holds the
+  // tests before it), status "error" in a result file, never a finished job of a sweep
+  MethodFault fault;
+  bool failed() const { return static_cast<bool>(fault); }
 };
+
+// Where an external method's own log lines go (its program's stderr), with the repeat they
+// come from; called from worker threads.
+using MethodLog = std::function<void(int repeat, const std::string& line)>;
 
 // Runs repeat `repeat`. If `episodes_done` is given it is advanced as training episodes finish
 // (for progress displays only; it does not influence the run). If `stop` is given and becomes
 // true, the run ends at the next update or evaluation point with `stopped` set.
 RunResult run_learning(const Config& cfg, int repeat, std::atomic<std::int64_t>* episodes_done = nullptr,
-                       const std::atomic<bool>* stop = nullptr);
+                       const std::atomic<bool>* stop = nullptr, const MethodLog* log = nullptr);
 
 // Runs the given repeats of one config together, their episodes in shared rollouts (which keeps
 // the plant's vector lanes full); returns one result per repeat, in order, each bit for bit
 // the result run_learning gives it alone. `stop` ends every repeat at the next update or
-// evaluation point.
+// evaluation point. A repeat whose method fails (an external program's fault) ends there; the
+// others go on.
 std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int> repeats,
                                           std::atomic<std::int64_t>* episodes_done = nullptr,
-                                          const std::atomic<bool>* stop = nullptr);
+                                          const std::atomic<bool>* stop = nullptr, const MethodLog* log = nullptr);
 
 // How many repeats of one config step together at most: 4 repeats of 10 episodes fill five
 // 8-lane AVX-512 vectors in training, and 4 x 50 test episodes fill the kernel's chunks.

@@ -16,8 +16,9 @@ struct TrainOutput {
   CurveSummary summary;
 };
 
-// The repeats that diverged.
+// The repeats that diverged; those whose method failed (an external program's fault).
 int diverged_count(const TrainOutput& out);
+int failed_count(const TrainOutput& out);
 
 // The levels of a run's summary: protocol.levels when set (absolute levels), else the plant's
 // own (Plant::levels for the protocol's test episodes).
@@ -25,7 +26,8 @@ std::vector<Level> summary_levels(const Config& cfg);
 // The same with the config's plant already made.
 std::vector<Level> summary_levels(const Config& cfg, const Plant& plant);
 
-// Aggregates finished runs (used by train and sweep).
+// Aggregates finished runs (used by train and sweep); the curve and summary are over the runs
+// that did not fail.
 TrainOutput aggregate_runs(const Config& cfg, std::vector<RunResult> runs);
 
 // Runs cfg.protocol.repeats repeats on `threads` threads, telling `observer` (if given) of

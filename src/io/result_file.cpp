@@ -207,8 +207,15 @@ ResultFile parse_result(Json doc, const std::string& source) {
   runs.array(static_cast<std::size_t>(p.repeats));
   for (std::size_t k = 0; k < static_cast<std::size_t>(p.repeats); ++k) {
     const JsonIn x = runs[k];
-    x.object({"repeat", "seed", "seed_text", "initial", "final", "final_offset", "status", "diverged_at_episode",
-              "updates", "episodes_used", "curve", "final_exact_cost", "optimality_gap"});
+    x.object({"repeat", "seed", "seed_text", "initial", "final", "final_offset", "status", "error",
+              "diverged_at_episode", "updates", "episodes_used", "curve", "final_exact_cost", "optimality_gap"});
+    // a repeat whose external method failed is no result, and neither is the file: it says so
+    if (x.at("status").string_in({"ok", "diverged", "error"}) == "error") {
+      const auto e = x.find("error");
+      x.at("status").fail("repeat " + std::to_string(k) + " failed (" + (e ? e->string() : std::string("no message")) +
+                          "): this result is incomplete; run it again");
+    }
+    if (const auto e = x.find("error")) e->fail("is given only for a repeat whose status is error");
     ResultRun rr;
     RunResult& r = rr.run;
     r.repeat = x.at("repeat").int_in(0, p.repeats - 1);

@@ -70,12 +70,14 @@ Json train_result_json(const Config& cfg, const TrainOutput& out, const RunConte
     e["initial"] = params_json(r.initial_params, layout);
     e["final"] = params_json(r.final_params, layout);
     if (r.final_offset.size() > 0) e["final_offset"] = r.final_offset;
-    e["status"] = r.diverged ? "diverged" : "ok";
+    e["status"] = r.failed() ? "error" : r.diverged ? "diverged" : "ok";
+    // an external method's fault: the repeat is no result (readers refuse the file), kept to be read
+    if (r.failed()) e["error"] = r.fault.message;
     e["diverged_at_episode"] = r.diverged ? Json(r.diverged_at_episode) : Json(nullptr);
     e["updates"] = r.updates;
     e["episodes_used"] = r.episodes_used;
     e["curve"] = {{"episode", r.eval_episodes}, {"cost", r.eval_costs}};
-    if (optimum && r.final_offset.size() == 0) {
+    if (optimum && r.final_offset.size() == 0 && !r.failed()) {
       // a diverged run's gap is the worst there is, +inf (written null), never left out
       double gap = std::numeric_limits<double>::infinity();
       if (r.final_params.allFinite()) {
@@ -110,7 +112,11 @@ std::string train_curves_csv(const Config& cfg, const TrainOutput& out, const st
   for (const auto& r : out.runs)
     for (std::size_t p = 0; p < r.eval_episodes.size(); ++p)
       s += id + std::to_string(r.repeat) + "," + std::to_string(r.seed) + "," + std::to_string(r.eval_episodes[p]) +
-           "," + format_double(r.eval_costs[p]) + "," + (r.diverged ? "diverged" : "ok") + "\n";
+           "," + format_double(r.eval_costs[p]) + "," +
+           (r.failed()   ? "error"
+            : r.diverged ? "diverged"
+                         : "ok") +
+           "\n";
   return s;
 }
 

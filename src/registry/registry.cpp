@@ -10,6 +10,7 @@
 #include "estimators/vpg.hpp"
 #include "methods/ars.hpp"
 #include "methods/cma_es_method.hpp"
+#include "methods/external.hpp"
 #include "methods/pgpe.hpp"
 #include "methods/snes.hpp"
 #include "plant/cart_pole.hpp"
@@ -210,7 +211,23 @@ constexpr std::array kMethods{
         .validate = [](const Config& c, const ParamLayout& l) { validate_snes(c, c.section<SnesConfig>("snes"), l); },
         .make = [](const Config& c,
                    const ParamLayout& l) { return make_snes_method(c, c.section<SnesConfig>("snes"), l); },
-        .state_bytes = nullptr}};
+        .state_bytes = nullptr},
+    MethodEntry{.name = "external",
+                .description = "a program of your own (estimator.external.command), over the JSON-lines protocol of "
+                               "docs/external-methods.md",
+                .kind = MethodKind::kExternal,
+                .section = "external",
+                .section_doc = "an external method: a program that proposes the candidates over JSON lines",
+                .defaults = [] { return Section::of<ExternalConfig>(); },
+                .episodes = per_update_episodes,
+                .episodes_key = per_update_key,
+                .validate = [](const Config& c,
+                               const ParamLayout&) { validate_external(c.section<ExternalConfig>("external")); },
+                .make =
+                    [](const Config& c, const ParamLayout& l) {
+                      return make_external_method(c, c.section<ExternalConfig>("external"), *make_plant(c), l);
+                    },
+                .state_bytes = nullptr}};
 
 // the updaters that need the policy's scores (fisher-step)
 void validate_needs_scores(const Config& c) {

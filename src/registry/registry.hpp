@@ -52,6 +52,7 @@ struct UpdaterEntry {
 enum class MethodKind {
   kGradient,      // a gradient estimator, combined with the update rule updater.name
   kDirectSearch,  // its own search state over the gains (PGPE, ARS, CMA-ES, SNES); /updater does not apply
+  kExternal,      // a program outside pgbench, over the JSON-lines protocol (methods/external.hpp); no /updater
 };
 
 // One method of estimator.method, of either kind, in one table.
@@ -90,7 +91,9 @@ struct MethodEntry {
 
   bool uses_updater() const { return kind == MethodKind::kGradient; }
   // "gradient" or "direct search", for lists
-  const char* kind_text() const { return uses_updater() ? "gradient" : "direct search"; }
+  const char* kind_text() const {
+    return kind == MethodKind::kGradient ? "gradient" : kind == MethodKind::kExternal ? "external" : "direct search";
+  }
 };
 
 // The largest method state validate() lets a run allocate (MethodEntry::state_bytes).

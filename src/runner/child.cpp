@@ -143,10 +143,12 @@ void Child::note_exit() {
   for (int i = 0; i < 50; ++i) {
     siginfo_t info{};
     if (waitid(P_PID, static_cast<id_t>(pid_), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == pid_) {
-      if (info.si_code == CLD_EXITED)
+      if (info.si_code == CLD_EXITED) {
+        exit_code_ = info.si_status;
         what_ = "exited with status " + std::to_string(info.si_status);
-      else
+      } else {
         what_ = "killed by signal " + std::to_string(info.si_status);
+      }
       break;
     }
     ::usleep(10000);
@@ -241,6 +243,17 @@ Child::Status Child::receive(std::string& line, double timeout_s) {
   line = out_buf_.substr(0, nl);
   out_buf_.erase(0, nl + 1);
   return Status::kOk;
+}
+
+Child::Status Child::finish(double timeout_s) {
+  if (pid_ < 0) return Status::kNotStarted;
+  close_fd(in_);
+  pending_.clear();
+  // whatever it still writes is not a reply: dropped, so that only its exit counts
+  return pump(timeout_s, [this] {
+    out_buf_.clear();
+    return false;
+  });
 }
 
 void Child::terminate() {

@@ -45,8 +45,15 @@ class Child {
   Status send(const std::string& line, double timeout_s);
   // The next line of the child's stdout, waiting at most timeout_s.
   Status receive(std::string& line, double timeout_s);
+  // The end of a conversation: closes the child's stdin and waits at most timeout_s for it to
+  // exit (what it still writes to stdout is dropped): kExited, with exit_code() saying how, or
+  // kTimeout / kStopped. The caller then calls terminate() (or lets the destructor).
+  Status finish(double timeout_s);
   // Ends the process group and reaps the child (idempotent; the destructor calls it).
   void terminate();
+  // The exit status once the child has exited normally (after kExited); -1 when it has not, or
+  // was killed by a signal.
+  int exit_code() const { return exit_code_; }
 
   pid_t pid() const { return pid_; }
   // What the last non-kOk status was about: "exited with status 3", "killed by signal 9",
@@ -66,6 +73,7 @@ class Child {
   std::string out_buf_, err_buf_, pending_;
   bool out_closed_ = false, err_closed_ = false, reaped_ = false;
   int wait_status_ = 0;
+  int exit_code_ = -1;
   std::string what_;
   LineSink on_stderr_;
   const std::atomic<bool>* stop_;

@@ -20,6 +20,11 @@ class Observer {
   virtual void done(const std::string& line) { (void)line; }
   // Something the user should know that does not stop the run.
   virtual void warning(const std::string& line) { (void)line; }
+  // A line an external method's program wrote to its stderr, in the repeat it serves.
+  virtual void method_log(int repeat, const std::string& line) {
+    (void)repeat;
+    (void)line;
+  }
   // Called about every 250 ms by the thread that waits for the workers.
   virtual void tick() {}
 

@@ -101,15 +101,23 @@ std::vector<SweepJob> pending_jobs(const std::vector<SweepExperiment>& experimen
                                    const std::vector<SweepJob>& selected, const std::filesystem::path& dir,
                                    Observer* observer = nullptr);
 
+// A job whose external method failed: no job file, so that a resume runs it again.
+struct JobFailure {
+  std::string id;  // SweepJob::id
+  MethodFault fault;
+};
+
 // Runs `jobs` on the pool and writes each job file atomically as soon as its job finishes.
 // When `*stop` becomes true, running jobs end at their next update or evaluation point and are dropped;
-// finished ones are kept. Returns how many jobs finished.
+// finished ones are kept. A job whose method failed is added to `*failures` (in job order) and
+// gets no job file. Returns how many jobs finished.
 std::size_t run_sweep_jobs(const std::vector<SweepExperiment>& experiments, const std::vector<SweepJob>& jobs,
                            const std::filesystem::path& dir, const std::string& sweep_hash, const RunContext& ctx,
-                           int threads, Observer* observer, const std::atomic<bool>* stop);
+                           int threads, Observer* observer, const std::atomic<bool>* stop,
+                           std::vector<JobFailure>* failures);
 
 // Runs every job in memory, without job files, and aggregates: the numbers a sweep writes
-// (used by pgbench_bench to time a reference sweep).
+// (used by pgbench_bench to time a reference sweep). A failed job throws MethodFailed.
 std::vector<TrainOutput> run_sweep_in_memory(const std::vector<SweepExperiment>& experiments, int threads,
                                              std::size_t group_size = kRepeatsPerGroup);
 
