@@ -180,6 +180,7 @@ TEST_CASE("external: a faulty program ends its own repeat only, with exit 65 or 
       {"nan", 65, "reply 3 (to ask): not JSON: syntax error"},
       {"dim", 65, "reply 3 (to ask): /candidates/0: expected 9 numbers (the policy's gains), got 8"},
       {"missing", 65, "reply 3 (to ask): /proposals: unknown key"},
+      {"ack", 65, "reply 4 (to tell): /ok: unknown key (this reply takes none)"},
       {"half", 69, "request 3 (ask): the program exited with status 0 after half a line"},
       {"exit", 69, "request 3 (ask): the program exited with status 3"},
       // the shell ran python as its child: the shell's status, which says it
@@ -187,6 +188,8 @@ TEST_CASE("external: a faulty program ends its own repeat only, with exit 65 or 
        "request 3 (ask): the program exited with status 137 (the shell's status for a program killed by "
        "signal 9)"},
       {"hang", 69, "request 3 (ask): no reply within 1 s"},
+      // init, then per test point an incumbent and per update an ask and a tell: done is 13
+      {"linger", 69, "after done (request 13), the program should exit with status 0; no reply within 1 s"},
   };
   const fs::path d = fresh_temp_dir("pgbench-external-faults");
   for (const auto& f : faults)

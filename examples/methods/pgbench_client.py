@@ -20,9 +20,10 @@ def _plain(x):
     return x.tolist() if hasattr(x, "tolist") else x  # numpy arrays and scalars
 
 
-def _reply(out, obj):
+def _reply(out, obj, flush=True):
     out.write(json.dumps(obj, default=_plain, allow_nan=False) + "\n")
-    out.flush()
+    if flush:  # pgbench sends the next request without waiting for tell's reply: it may wait
+        out.flush()
 
 
 def run(method_class):
@@ -41,7 +42,7 @@ def run(method_class):
             _reply(out, {"candidates": candidates})
         elif kind == "tell":
             method.tell(msg)
-            _reply(out, {})
+            _reply(out, {}, flush=False)
         elif kind == "incumbent":
             _reply(out, {"params": _plain(method.incumbent(msg))})
         elif kind == "done":

@@ -151,8 +151,13 @@ std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int
       active.clear();
       specs.clear();
       first.clear();
+      const auto asks = [&](const Repeat& x) {
+        return !x.out() && !x.r.diverged && static_cast<std::int64_t>(x.used) + x.per_update <= point;
+      };
+      for (auto& x : group)
+        if (asks(x)) x.method->prepare_ask();
       for (auto& x : group) {
-        if (x.out() || x.r.diverged || static_cast<std::int64_t>(x.used) + x.per_update > point) continue;
+        if (!asks(x)) continue;
         const EpisodeSource source(*plant, root, static_cast<std::uint64_t>(x.r.repeat),
                                    static_cast<std::uint64_t>(x.update));
         auto mine = x.method->ask(source);
@@ -188,6 +193,8 @@ std::vector<RunResult> run_learning_group(const Config& cfg, std::span<const int
     active.clear();
     specs.clear();
     first.clear();
+    for (auto& x : group)
+      if (!x.out() && !x.r.diverged) x.method->prepare_test_point(point);
     for (auto& x : group) {
       if (x.out()) continue;
       // the incumbent of a method that names one now (an external program); a diverged run's

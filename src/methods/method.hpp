@@ -60,6 +60,11 @@ class Method {
   // Called at each test point of the protocol (after `episode` training episodes), before
   // current() is tested: an external method asks its program for the incumbent here.
   virtual void at_test_point(int episode) { (void)episode; }
+  // Announcements of the next ask() and at_test_point(), made for every repeat of a group
+  // before any of them is called: an external method sends its requests here, so that the
+  // programs of a group work at once. Optional; built-in methods ignore them.
+  virtual void prepare_ask() {}
+  virtual void prepare_test_point(int episode) { (void)episode; }
   // Called once after the last test of a repeat that ran to its end, with that test's cost.
   virtual void finish(int episodes, double final_cost) {
     (void)episodes;

@@ -7,6 +7,7 @@ ways named by MODE; modes 'flood' and 'slow' are faults that must still work.
   nan      NaN in a candidate's gains       dim      one gain too few
   missing  a reply without 'candidates'     exit     exit with status 3
   kill     kill -9 itself                   hang     never answer (a grandchild sleeps too)
+  ack      a reply to tell that is not {}   linger   no exit after done
   flood    4 MiB on stderr, then answer     slow     answer each request after 0.3 s
   ok       behave
 """
@@ -72,8 +73,10 @@ for line in sys.stdin:
                 sys.stderr.flush()
         reply({"candidates": candidates})
     elif msg["type"] == "tell":
-        reply({})
+        reply({"ok": True} if bad and mode == "ack" else {})
     elif msg["type"] == "incumbent":
         reply({"params": gains})
     elif msg["type"] == "done":
+        if bad and mode == "linger":
+            time.sleep(1000)
         sys.exit(0)
