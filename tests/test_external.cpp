@@ -317,3 +317,44 @@ TEST_CASE("external: the Python ARS V1 agrees with the built-in ars-v1 on the De
   CHECK(gap_py < 0.05);
   CHECK(gap_cpp < 0.05);
 }
+
+TEST_CASE("external: a sweep compares two programs and a built-in method, resumes a failed job, and reports",
+          "[external]") {
+  const fs::path d = fresh_temp_dir("pgbench-external-sweep");
+  const json sweep = {
+      {"base", std::string(PGBENCH_PRESETS_DIR) + "/lqr/dean.json"},
+      {"set", {{"protocol.repeats", 2}, {"protocol.episodes", 200}, {"protocol.test_episodes", 5}}},
+      {"experiments",
+       {{{"name", "python-ars"},
+         {"set",
+          {{"estimator.method", "external"},
+           {"estimator.external.command", example_method("random_search.py")},
+           {"estimator.external.args", {{"nu", 0.01}, {"alpha", 0.0001}}}}}},
+        {{"name", "fixed"}, {"set", {{"estimator.method", "external"}, {"estimator.external.command", faulty("ok")}}}},
+        {{"name", "ars-v1"}, {"set", {{"estimator.method", "ars-v1"}}}}}}};
+  std::ofstream(d / "sweep.json") << sweep.dump(2);
+  const std::string exe = PGBENCH_EXE;
+  // the second program's repeat 1 exits early: its job has no job file, the others are kept
+  const auto failed = timed("FAULTY_MODE=exit " + exe + " sweep sweep.json -o out", d);
+  INFO(failed.run.err);
+  CHECK(failed.run.code == 69);
+  CHECK(contains(failed.run.err, "sweep: job fixed/1 failed: request 3 (ask): the program exited with status 3"));
+  CHECK(contains(failed.run.err,
+                 "sweep: 1 job failed and 5 finished, kept in out/jobs; the same command runs the "
+                 "failed ones again"));
+  CHECK_FALSE(fs::exists(d / "out" / "index.json"));
+  // the same command resumes: only the failed job runs
+  const auto resumed = timed(exe + " sweep sweep.json -o out", d);
+  INFO(resumed.run.err);
+  REQUIRE(resumed.run.code == 0);
+  CHECK(contains(resumed.run.err, "6 jobs: 1 to run, 5 already done"));
+  const json index = json::parse(read_text(d / "out" / "index.json"));
+  REQUIRE(index.at("context").at("external").size() == 2);
+  CHECK(index.at("context").at("external").at(0).at("script").get<std::string>() ==
+        std::string(PGBENCH_EXAMPLES_DIR) + "/methods/random_search.py");
+  CHECK(index.at("context").at("external").at(0).at("script_fnv1a64").get<std::string>().size() == 16);
+  const auto report = pgbench::testing::run_shell("cd " + d.string() + " && " + exe + " report out", d);
+  INFO(report.err);
+  CHECK(report.code == 0);
+  CHECK(contains(read_text(d / "out" / "report.md"), "python-ars"));
+}

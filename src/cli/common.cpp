@@ -18,6 +18,7 @@
 #include "core/simd.hpp"
 #include "core/text.hpp"
 #include "io/result_file.hpp"
+#include "methods/external.hpp"
 #include "pgbench/build_info.hpp"
 #include "sweep/sweep.hpp"
 
@@ -265,6 +266,14 @@ CLI::Validator finite_number() {
 }
 
 void set_argv(int argc, char** argv) { g_argv.assign(argv, argv + argc); }
+
+void record_external(RunContext& ctx, const Config& cfg) {
+  if (find_method(cfg.estimator.method).kind != MethodKind::kExternal) return;
+  const std::string& command = cfg.section<ExternalConfig>("external").command;
+  for (const auto& p : ctx.external)
+    if (p.command == command) return;
+  ctx.external.push_back(external_program(command));
+}
 
 RunContext make_context(int threads) {
   RunContext c;

@@ -108,6 +108,8 @@ void raise_job_failures(const std::string& command, const std::vector<JobFailure
 
 void set_argv(int argc, char** argv);
 RunContext make_context(int threads);
+// Adds the program of cfg's external method to the context (command, script and its hash), once.
+void record_external(RunContext& ctx, const Config& cfg);
 
 struct Command {
   const char* name;

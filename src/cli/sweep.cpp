@@ -129,6 +129,7 @@ void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
   const auto all = sweep_jobs(m.experiments);
   const int threads = o.threads > 0 ? o.threads : hardware_threads();
   RunContext ctx = make_context(threads);
+  for (const auto& e : m.experiments) record_external(ctx, e.config);
 
   if (o.list) {
     // index, id, config hash, the command that runs the job alone, and whether the output

@@ -60,6 +60,7 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
   if (!o.csv.empty()) check_writable(o.csv);
   const int threads = o.threads > 0 ? o.threads : hardware_threads();
   RunContext ctx = make_context(threads);
+  record_external(ctx, cfg);
 
   spdlog::info("train: {}, {} repeat{} x {} episodes on {} thread{}", method_label(cfg), cfg.protocol.repeats,
                cfg.protocol.repeats == 1 ? "" : "s", cfg.protocol.episodes, threads, threads == 1 ? "" : "s");

@@ -58,7 +58,9 @@ void run_tune_command(const TuneOptions& o) {
     w.own_sweep = sweep_path;
     w.lock = false;  // held for the whole tuning
     w.command = "tune";
-    const auto out = run_whole_sweep(m, dir, make_context(threads), w);
+    RunContext ctx = make_context(threads);
+    for (const auto& e : m.experiments) record_external(ctx, e.config);
+    const auto out = run_whole_sweep(m, dir, ctx, w);
     picks.clear();
     bool extended = false;
     for (auto& method : spec.methods) {

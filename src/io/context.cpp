@@ -2,14 +2,19 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <optional>
+#include <sstream>
 #include <thread>
 
 #include "core/simd.hpp"
 #include "io/checked_json.hpp"
+#include "io/jobfile.hpp"
 #include "pgbench/build_info.hpp"
 
 namespace pgbench {
@@ -43,6 +48,24 @@ const std::string& cpu_model() {
 }
 }  // namespace
 
+ExternalProgram external_program(const std::string& command) {
+  ExternalProgram p;
+  p.command = command;
+  std::istringstream words(command);
+  for (std::string w; words >> w;) {
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(w, ec)) p.script = w;
+  }
+  if (!p.script.empty()) {
+    std::ifstream in(p.script, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(bytes)));
+    p.script_fnv1a64 = hex;
+  }
+  return p;
+}
+
 Json context_json(const RunContext& c) {
   char host[256] = {};
   if (gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
@@ -57,6 +80,19 @@ Json context_json(const RunContext& c) {
   j["argv"] = c.argv;
   j["wall_time_s"] = c.wall_time_s;
   if (c.summed_jobs > 0) j["summed_jobs"] = c.summed_jobs;
+  if (!c.external.empty()) {
+    Json programs = Json::array();
+    for (const auto& p : c.external) {
+      Json e;
+      e["command"] = p.command;
+      if (!p.script.empty()) {
+        e["script"] = p.script;
+        e["script_fnv1a64"] = p.script_fnv1a64;
+      }
+      programs.push_back(e);
+    }
+    j["external"] = programs;
+  }
   j["cpu"] = cpu_model();
   j["cores"] = static_cast<int>(std::thread::hardware_concurrency());
   j["simd_path"] = simd_code_path();
@@ -65,7 +101,15 @@ Json context_json(const RunContext& c) {
 
 void check_context(const JsonIn& at, bool complete) {
   at.object({"pgbench_version", "git_commit", "compiler", "build_type", "date", "host", "threads", "argv",
-             "wall_time_s", "summed_jobs", "cpu", "cores", "simd_path"});
+             "wall_time_s", "summed_jobs", "external", "cpu", "cores", "simd_path"});
+  if (const auto programs = at.find("external"))
+    for (std::size_t i = 0, n = programs->array(); i < n; ++i) {
+      const JsonIn p = (*programs)[i];
+      p.object({"command", "script", "script_fnv1a64"});
+      p.at("command").string();
+      if (const auto s = p.find("script")) s->string();
+      if (const auto h = p.find("script_fnv1a64")) h->string();
+    }
   // a key every version writes: required when `complete`, else checked when present
   const auto member = [&](const char* k) { return complete ? std::optional<JsonIn>(at.at(k)) : at.find(k); };
   for (const char* k : {"pgbench_version", "git_commit", "compiler", "build_type", "date", "host"})

@@ -8,6 +8,17 @@
 
 namespace pgbench {
 
+// An external method's program as it ran: its command and, when the command names an existing
+// file (its last word that does: the script of "python3 my_method.py --fast"), that file and the
+// FNV-1a 64 hash of its bytes, so that a result says which version of the script made it.
+struct ExternalProgram {
+  std::string command;
+  std::string script;          // "" when the command names no existing file
+  std::string script_fnv1a64;  // 16 hex digits
+};
+// The record of `command`, read from the current folder.
+ExternalProgram external_program(const std::string& command);
+
 struct RunContext {
   std::vector<std::string> argv;
   int threads = 1;
@@ -16,6 +27,7 @@ struct RunContext {
   // > 0: the results were gathered from this many jobs that ran in more than one run (a resumed
   // sweep, merged shards), and wall_time_s is the sum of their wall times, not one run's
   int summed_jobs = 0;
+  std::vector<ExternalProgram> external;  // the programs of external methods, once each ("external")
 };
 
 std::string utc_now_iso8601();
