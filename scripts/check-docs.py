@@ -3,7 +3,7 @@
 
 Every fenced block whose info string is `console` is a sequence of `$ COMMAND` lines, each
 followed by the output the document shows. Each block runs in a fresh scratch folder (with the
-repository's presets/, scripts/ and tests/golden/, and `pgbench` on PATH as the binary under
+repository's presets/, scripts/, examples/ and tests/golden/, and `pgbench` on PATH as the binary under
 test), each command under bash with NO_COLOR=1 and no terminal; its output is its stdout, then
 its stderr, and `$?` is the previous command's exit status. The output must equal the document's after masking what changes from run to run: log timestamps
 [HH:MM:SS], durations in seconds ("0.3 s"), rates ("1.2e+08 per second") and mktemp folders
@@ -78,7 +78,7 @@ def blocks(text):
 
 def scratch(exe):
     d = tempfile.mkdtemp(prefix="pgbench-docs-")
-    for sub in ("presets", "scripts", os.path.join("tests", "golden")):
+    for sub in ("presets", "scripts", "examples", os.path.join("tests", "golden")):
         shutil.copytree(os.path.join(ROOT, sub), os.path.join(d, sub))
     os.makedirs(os.path.join(d, "bin"))
     os.makedirs(os.path.join(d, "build", "ci"))

@@ -36,8 +36,11 @@ std::string refusal(F parse) {
   return "";
 }
 
-std::string faulty(const std::string& mode) {
-  return "/usr/bin/python3 " + std::string(PGBENCH_TESTS_DIR) + "/external/faulty.py " + mode;
+// the misbehaving program; a hang leaves a grandchild whose command line holds `marker` (one per
+// test case: CTest runs them at once)
+std::string faulty(const std::string& mode, const std::string& marker = "pgbench-faulty-grandchild") {
+  return "PGBENCH_TEST_MARKER=" + marker + " /usr/bin/python3 " + std::string(PGBENCH_TESTS_DIR) +
+         "/external/faulty.py " + mode;
 }
 
 // A short protocol on the Dean et al. LQR (9 gains): tests at 0, 20 and 40 episodes, 2 repeats
@@ -195,15 +198,16 @@ TEST_CASE("external: a faulty program ends its own repeat only, with exit 65 or 
   for (const auto& f : faults)
     for (const char* threads : {"1", "2"}) {  // 1: both repeats in one lock-step group
       INFO(f.mode << " on " << threads << " threads");
-      const auto t = timed(
-          short_train(faulty(f.mode), std::string("--threads ") + threads + " --set estimator.external.timeout=1"), d);
+      const auto t = timed(short_train(faulty(f.mode, "pgbench-faulty-faults"),
+                                       std::string("--threads ") + threads + " --set estimator.external.timeout=1"),
+                           d);
       INFO(t.run.err);
       CHECK(t.run.code == f.code);
       CHECK(t.seconds < 6.0);  // within the timeout, plus the other repeat and the tests
       CHECK(contains(t.run.err, std::string("train: repeat 1 failed: ") + f.what));
       CHECK_FALSE(contains(t.run.err, "repeat 0 failed"));
       if (std::string(f.mode) == "nan") CHECK(contains(t.run.err, "(NaN and Infinity are not JSON"));
-      CHECK_FALSE(running("pgbench-faulty-grandchild"));
+      CHECK_FALSE(running("pgbench-faulty-faults"));
       const json r = json::parse(read_text(d / "r.json"));
       CHECK(r.at("runs").at(0).at("status") == "ok");
       CHECK(r.at("runs").at(1).at("status") == "error");
@@ -241,11 +245,11 @@ TEST_CASE("external: a program that floods stderr or answers slowly works, its s
 TEST_CASE("external: SIGINT reaches a hanging program, pgbench exits 130 within a second and leaves none",
           "[external]") {
   const fs::path d = fresh_temp_dir("pgbench-external-sigint");
-  const auto t = timed("timeout --preserve-status -s INT 2 " + short_train(faulty("hang")), d);
+  const auto t = timed("timeout --preserve-status -s INT 2 " + short_train(faulty("hang", "pgbench-faulty-sigint")), d);
   INFO(t.run.err);
   CHECK(t.run.code == 130);
   CHECK(t.seconds < 3.0);
-  CHECK_FALSE(running("pgbench-faulty-grandchild"));
+  CHECK_FALSE(running("pgbench-faulty-sigint"));
   CHECK_FALSE(fs::exists(d / "r.json"));
 }
 
@@ -357,4 +361,43 @@ TEST_CASE("external: a sweep compares two programs and a built-in method, resume
   INFO(report.err);
   CHECK(report.code == 0);
   CHECK(contains(read_text(d / "out" / "report.md"), "python-ars"));
+}
+
+TEST_CASE("external: the config of an external method is checked and read back without running it", "[external]") {
+  const fs::path d = fresh_temp_dir("pgbench-external-config");
+  const std::string train = std::string(PGBENCH_EXE) + " train --seeds 1 --episodes 20 --set protocol.eval_every=10 ";
+  const auto run = [&](const std::string& args) {
+    return pgbench::testing::run_shell("cd " + d.string() + " && " + train + args, d);
+  };
+  const auto no_command = run("--method external -o r.json");
+  CHECK(no_command.code == 65);
+  CHECK(contains(no_command.err, "/estimator/external/command: the external method needs the program to run"));
+  const auto list = run("--command 'python3 x.py' --set estimator.external.args.step=0.1,0.2 -o r.json");
+  CHECK(list.code == 65);
+  CHECK(contains(list.err, "is an axis of `pgbench sweep --set`"));
+  const auto slash = run("--command 'python3 x.py' --set 'estimator.external.args={\"a/b\":1}' -o r.json");
+  CHECK(slash.code == 65);
+  CHECK(contains(slash.err, "/estimator/external/args/\"a/b\": a key here may not contain '/' or '~'"));
+  const auto flag = run("--method ars-v1 --command 'python3 x.py' -o r.json");
+  CHECK(flag.code == 2);
+  // args merge key by key (preset, then --set), and the echo holds them
+  json preset = json::parse(read_text(std::string(PGBENCH_PRESETS_DIR) + "/lqr/double-integrator.json"));
+  preset["estimator"] = json::parse(R"({"method": "external", "external": {"args": {"step": 0.1, "n": 2}}})");
+  std::ofstream(d / "p.json") << preset.dump();
+  std::ofstream(d / "count.sh") << "echo started >> " << (d / "starts.log").string() << "\n"
+                                << "exec python3 " << PGBENCH_EXAMPLES_DIR << "/methods/minimal.py\n";
+  const auto ok = run("--preset p.json --set estimator.external.args.step=0.2 --command 'sh count.sh' -o r.json");
+  INFO(ok.err);
+  REQUIRE(ok.code == 0);
+  const json r = json::parse(read_text(d / "r.json"));
+  CHECK(r.at("config").at("estimator").at("external").at("args") == json::parse(R"({"step":0.2,"n":2})"));
+  CHECK(r.at("context").at("external").at(0).at("script") == "count.sh");
+  // reading the result back (report, evaluate --from) never starts the program again
+  CHECK(read_text(d / "starts.log") == "started\n");
+  for (const std::string cmd : {"report r.json", "evaluate --from r.json -o e.json"}) {
+    const auto x = pgbench::testing::run_shell("cd " + d.string() + " && " + PGBENCH_EXE + " " + cmd, d);
+    INFO(cmd << ": " << x.err);
+    CHECK(x.code == 0);
+  }
+  CHECK(read_text(d / "starts.log") == "started\n");
 }

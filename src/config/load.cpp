@@ -74,11 +74,14 @@ class FromJson final : public ConfigVisitor {
     if (const Json* j = find(k)) {
       if (!j->is_string()) fail(k, std::string("expected a string, got ") + j->type_name());
       x = j->get<std::string>();
+      utf8_only(k, *j);
     }
   }
   void object(const char* k, std::string& x, const char*) override {
     if (const Json* j = find(k)) {
       if (!j->is_object()) fail(k, std::string("expected an object, got ") + j->type_name());
+      plain_keys(k, *j);
+      utf8_only(k, *j);
       Json merged = x.empty() ? Json::object() : Json::parse(x);
       merged.merge_patch(*j);
       x = merged.dump();
@@ -137,6 +140,22 @@ class FromJson final : public ConfigVisitor {
     f.keys.emplace_back(k);
     auto it = f.in->find(k);
     return it == f.in->end() ? nullptr : &*it;
+  }
+  // text passed on (a command, an external method's args) must be valid UTF-8 to be echoed
+  void utf8_only(const char* k, const Json& j) const {
+    try {
+      (void)j.dump();
+    } catch (const Json::exception&) {
+      fail(k, "not valid UTF-8");
+    }
+  }
+  // the keys of a free object become JSON pointers (--set, the echo's checks): no '/' or '~'
+  void plain_keys(const std::string& k, const Json& j) const {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (it.key().find_first_of("/~") != std::string::npos)
+        fail(k + "/" + compact_json(it.key()), "a key here may not contain '/' or '~'");
+      if (it.value().is_object()) plain_keys(k + "/" + it.key(), it.value());
+    }
   }
   double number(const char* k, const Json& j) const {
     if (!j.is_number()) fail(k, std::string("expected a number, got ") + j.type_name());
@@ -319,8 +338,17 @@ void apply_set(const std::string& assignment, ConfigBase& cfg, std::vector<std::
   } catch (const Json::exception&) {
     throw ConfigError(source + ": " + ptr + ": expected a finite number");
   }
+  // below a free object (an external method's args) any value goes, so a list meant as a sweep
+  // axis would silently become a string
+  if (below_open && v.is_string() && value.find(',') != std::string::npos && value.front() != '"')
+    throw ConfigError(source + ": " + ptr + ": a list of values (key=v1,v2,...) is an axis of `pgbench sweep --set`; " +
+                      "for one string with commas, quote it as JSON (key='\"a,b\"')");
   Json patch = Json::object();
-  patch[Json::json_pointer(ptr)] = v;
+  try {
+    patch[Json::json_pointer(ptr)] = v;
+  } catch (const Json::exception&) {
+    throw ConfigError(source + ": " + ptr + ": not a valid key");
+  }
   try {
     apply_json(patch, cfg, source, warnings);
   } catch (const ConfigError& e) {

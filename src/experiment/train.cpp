@@ -10,7 +10,7 @@ namespace pgbench {
 
 int diverged_count(const TrainOutput& out) {
   return static_cast<int>(
-      std::count_if(out.runs.begin(), out.runs.end(), [](const RunResult& r) { return r.diverged; }));
+      std::count_if(out.runs.begin(), out.runs.end(), [](const RunResult& r) { return r.diverged && !r.failed(); }));
 }
 
 std::vector<Level> summary_levels(const Config& cfg) { return summary_levels(cfg, *make_plant(cfg)); }

@@ -51,10 +51,26 @@ const std::string& cpu_model() {
 ExternalProgram external_program(const std::string& command) {
   ExternalProgram p;
   p.command = command;
+  // the script an interpreter runs ("python3 my_method.py --config c.json"), else the program
+  // itself ("./my_method"): the first word after an interpreter that names a file, else the first
   std::istringstream words(command);
-  for (std::string w; words >> w;) {
+  std::vector<std::string> w;
+  for (std::string s; words >> s;) w.push_back(s);
+  const auto is_file = [](const std::string& s) {
     std::error_code ec;
-    if (std::filesystem::is_regular_file(w, ec)) p.script = w;
+    return std::filesystem::is_regular_file(s, ec);
+  };
+  if (!w.empty()) {
+    const std::string base = std::filesystem::path(w[0]).filename().string();
+    bool interpreter = false;
+    for (const char* name : {"python", "perl", "ruby", "node", "Rscript", "julia", "bash", "sh", "octave", "matlab"})
+      interpreter = interpreter || base.rfind(name, 0) == 0;
+    if (interpreter) {
+      for (std::size_t i = 1; i < w.size() && p.script.empty(); ++i)
+        if (w[i][0] != '-' && is_file(w[i])) p.script = w[i];
+    } else if (is_file(w[0])) {
+      p.script = w[0];
+    }
   }
   if (!p.script.empty()) {
     std::ifstream in(p.script, std::ios::binary);

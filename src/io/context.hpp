@@ -9,8 +9,10 @@
 namespace pgbench {
 
 // An external method's program as it ran: its command and, when the command names an existing
-// file (its last word that does: the script of "python3 my_method.py --fast"), that file and the
-// FNV-1a 64 hash of its bytes, so that a result says which version of the script made it.
+// file, that file and the FNV-1a 64 hash of its bytes, so that a result says which version of
+// the script made it. The file: after an interpreter (python*, perl, ruby, node, Rscript, julia,
+// bash, sh, octave, matlab), the first word that is not an option and names a file (the script
+// of "python3 m.py --config c.json"); otherwise the first word, when it names one ("./m").
 struct ExternalProgram {
   std::string command;
   std::string script;          // "" when the command names no existing file

@@ -132,6 +132,8 @@ Config config_from_echo(const JsonIn& at, Use use, Echo kind) {
 }
 
 bool method_has_offset(const Config& cfg, const ParamLayout& layout) {
+  // an external method (protocol version 1) has none, and reading a file never starts its program
+  if (find_method(cfg.estimator.method).kind == MethodKind::kExternal) return false;
   auto method = make_method(cfg, layout);
   method->reset(Vec::Zero(layout.size_i()), 0);
   return method->offset().size() > 0;

@@ -210,7 +210,8 @@ Child::Status Child::pump(double timeout_s, const std::function<bool()>& done) {
       } else if (w < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) {
         close_fd(in_);  // it closed its stdin: what it does next tells (usually it exits)
         pending_.clear();
-        what_ = "closed its stdin";
+        note_exit();  // how it ended, when it did within the grace period
+        if (exit_code_ < 0 && what_.rfind("killed", 0) != 0) what_ = "closed its stdin";
         return Status::kExited;
       }
     }
@@ -222,10 +223,6 @@ Child::Status Child::send(const std::string& line, double timeout_s) {
   if (in_ < 0) {
     what_ = "closed its stdin";
     return Status::kExited;
-  }
-  if (line.size() > kMaxLine) {
-    what_ = "a request longer than " + std::to_string(kMaxLine >> 20) + " MiB";
-    return Status::kLineTooLong;
   }
   pending_ += line;
   pending_ += '\n';

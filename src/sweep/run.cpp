@@ -44,6 +44,7 @@ std::size_t run_sweep_jobs(const std::vector<SweepExperiment>& experiments, cons
           rec.run = std::move(results[k]);
           if (rec.run.stopped) return;  // cut short: not a result
           if (rec.run.failed()) {       // no job file: a resume runs it again
+            if (observer) observer->job_done();
             const std::lock_guard<std::mutex> lock(failed_mutex);
             failed.emplace_back(groups[g][k], JobFailure{job.id, rec.run.fault});
             continue;
