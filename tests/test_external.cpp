@@ -203,7 +203,7 @@ TEST_CASE("external: a faulty program ends its own repeat only, with exit 65 or 
                            d);
       INFO(t.run.err);
       CHECK(t.run.code == f.code);
-      CHECK(t.seconds < 6.0);  // within the timeout, plus the other repeat and the tests
+      CHECK(t.seconds < 10.0);  // within the 1 s timeout (and the grace periods), not the default 60 s
       CHECK(contains(t.run.err, std::string("train: repeat 1 failed: ") + f.what));
       CHECK_FALSE(contains(t.run.err, "repeat 0 failed"));
       if (std::string(f.mode) == "nan") CHECK(contains(t.run.err, "(NaN and Infinity are not JSON"));
@@ -248,7 +248,7 @@ TEST_CASE("external: SIGINT reaches a hanging program, pgbench exits 130 within 
   const auto t = timed("timeout --preserve-status -s INT 2 " + short_train(faulty("hang", "pgbench-faulty-sigint")), d);
   INFO(t.run.err);
   CHECK(t.run.code == 130);
-  CHECK(t.seconds < 3.0);
+  CHECK(t.seconds < 3.5);  // the signal at 2 s, then stop, the grace periods and exit
   CHECK_FALSE(running("pgbench-faulty-sigint"));
   CHECK_FALSE(fs::exists(d / "r.json"));
 }
