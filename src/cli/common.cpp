@@ -285,29 +285,31 @@ RunContext make_context(int threads) {
   return c;
 }
 
+namespace {
+// "COMMAND: WHERE failed: MESSAGE", one line per failure
+std::string failure_lines(const std::string& command, const std::vector<FailedRepeat>& failed) {
+  std::string lines;
+  for (const auto& f : failed)
+    lines += (lines.empty() ? "" : "\n") + command + ": " + f.where + " failed: " + f.fault.message;
+  return lines;
+}
+}  // namespace
+
 void raise_job_failures(const std::string& command, const std::vector<JobFailure>& failed, std::size_t finished,
                         const std::filesystem::path& dir) {
   if (failed.empty()) return;
   std::vector<FailedRepeat> v;
   for (const auto& f : failed) v.push_back({"job " + f.id, f.fault});
-  try {
-    raise_failures(command, v);
-  } catch (const MethodFailed& e) {
-    throw MethodFailed(std::string(e.what()) + "\n" + command + ": " + std::to_string(failed.size()) + " job" +
-                           (failed.size() == 1 ? "" : "s") + " failed and " + std::to_string(finished) +
-                           " finished, kept in " + (dir / "jobs").string() +
-                           "; the same command runs the failed ones again",
-                       e.code());
-  }
+  throw MethodFailed(failure_lines(command, v) + "\n" + command + ": " + std::to_string(failed.size()) + " job" +
+                         (failed.size() == 1 ? "" : "s") + " failed and " + std::to_string(finished) +
+                         " finished, kept in " + (dir / "jobs").string() +
+                         "; the same command runs the failed ones again",
+                     failed.front().fault.exit_code());
 }
 
 void raise_failures(const std::string& command, const std::vector<FailedRepeat>& failed) {
   if (failed.empty()) return;
-  std::string lines;
-  for (const auto& f : failed)
-    lines += (lines.empty() ? "" : "\n") + command + ": " + f.where + " failed: " + f.fault.message;
-  throw MethodFailed(lines,
-                     failed.front().fault.kind == MethodFault::Kind::kBadMessage ? kExitDataErr : kExitUnavailable);
+  throw MethodFailed(failure_lines(command, failed), failed.front().fault.exit_code());
 }
 
 }  // namespace pgbench::cli

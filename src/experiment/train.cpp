@@ -22,11 +22,6 @@ std::vector<Level> summary_levels(const Config& cfg, const Plant& plant) {
   return v;
 }
 
-int failed_count(const TrainOutput& out) {
-  return static_cast<int>(
-      std::count_if(out.runs.begin(), out.runs.end(), [](const RunResult& r) { return r.failed(); }));
-}
-
 TrainOutput aggregate_runs(const Config& cfg, std::vector<RunResult> runs) {
   TrainOutput out;
   out.runs = std::move(runs);

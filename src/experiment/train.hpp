@@ -16,9 +16,8 @@ struct TrainOutput {
   CurveSummary summary;
 };
 
-// The repeats that diverged; those whose method failed (an external program's fault).
+// The repeats that diverged (a failed one, an external program's fault, is not counted).
 int diverged_count(const TrainOutput& out);
-int failed_count(const TrainOutput& out);
 
 // The levels of a run's summary: protocol.levels when set (absolute levels), else the plant's
 // own (Plant::levels for the protocol's test episodes).

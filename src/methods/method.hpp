@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "policy/linear_policy.hpp"
 #include "rollout/episode_source.hpp"
 #include "rollout/rollout.hpp"
@@ -36,6 +37,8 @@ struct MethodFault {
   Kind kind = Kind::kNone;
   std::string message;  // one line: "reply 5 (to ask): /candidates/2: ..."
   explicit operator bool() const { return kind != Kind::kNone; }
+  // The exit code of a run that ends with this fault: 65 (broke the protocol) or 69 (unreachable)
+  int exit_code() const { return kind == Kind::kBadMessage ? kExitDataErr : kExitUnavailable; }
 };
 
 class Method {

@@ -94,7 +94,7 @@ std::vector<TrainOutput> run_sweep_in_memory(const std::vector<SweepExperiment>&
     for (const auto& r : runs[e])
       if (r.failed())
         throw MethodFailed(experiments[e].name + " repeat " + std::to_string(r.repeat) + " failed: " + r.fault.message,
-                           r.fault.kind == MethodFault::Kind::kBadMessage ? kExitDataErr : kExitUnavailable);
+                           r.fault.exit_code());
   std::vector<TrainOutput> out(experiments.size());
   parallel_for(experiments.size(), threads,
                [&](std::size_t e) { out[e] = aggregate_runs(experiments[e].config, std::move(runs[e])); });
