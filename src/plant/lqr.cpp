@@ -96,7 +96,9 @@ std::size_t Lqr::step_lanes(BatchState& s, std::size_t n, const double* u, RngLa
                             const StepOutput& out) const {
   const Eigen::Index nx = a_.rows(), nu = b_.cols();
   const std::size_t stride = s.size();  // actions are action_dim x capacity
-  Eigen::VectorXd x(nx), v(nu), next(nx), z(nx);
+  // every vector made once per call: a product inside an expression would allocate its
+  // temporary at each step of each lane (half the LQR's time went to calloc and free)
+  Eigen::VectorXd x(nx), v(nu), next(nx), z(nx), qx(nx), rv(nu);
   // the process noise: each lane's engine draws its components' normals in component order
   const bool draw = noisy_ && noise != nullptr;
   thread_local std::vector<double> xi;
@@ -113,7 +115,9 @@ std::size_t Lqr::step_lanes(BatchState& s, std::size_t n, const double* u, RngLa
       v[a] = ua;
       out.applied[static_cast<std::size_t>(a) * stride + i] = ua;
     }
-    double cost = x.dot(q_ * x) + v.dot(r_ * v);
+    qx.noalias() = q_ * x;  // the same product kernel as the temporary it replaces: the same bits
+    rv.noalias() = r_ * v;
+    double cost = x.dot(qx) + v.dot(rv);
     next.noalias() = a_ * x + b_ * v;
     if (draw) {
       for (Eigen::Index k = 0; k < nx; ++k) z[k] = xi[static_cast<std::size_t>(k) * n + i];
