@@ -28,6 +28,7 @@ pgbench_require(Eigen3 libeigen3-dev 3.3 NO_MODULE)
 pgbench_require(CLI11 libcli11-dev)
 pgbench_require(nlohmann_json nlohmann-json3-dev 3.10)
 pgbench_require(spdlog libspdlog-dev)
+pgbench_require(ZLIB zlib1g-dev)
 find_package(Threads REQUIRED)
 
 set(PGBENCH_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
@@ -97,7 +98,7 @@ target_compile_definitions(pgbench_model PUBLIC PGBENCH_SOURCE_DIR="${CMAKE_SOUR
 add_library(pgbench_io STATIC ${PGBENCH_IO_SOURCES})
 add_dependencies(pgbench_io pgbench_git_commit)
 target_compile_options(pgbench_io PRIVATE ${PGBENCH_WARNINGS})
-target_link_libraries(pgbench_io PUBLIC pgbench_model)
+target_link_libraries(pgbench_io PUBLIC pgbench_model ZLIB::ZLIB)
 add_library(pgbench_core STATIC ${PGBENCH_CORE_SOURCES})
 add_dependencies(pgbench_core pgbench_git_commit)
 target_compile_options(pgbench_core PRIVATE ${PGBENCH_WARNINGS})
@@ -181,7 +182,7 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /opt/pgbench)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 # the run-time packages only: the C++ runtime and libc (Eigen, CLI11 and nlohmann-json are
-# header-only; spdlog's compiled part is linked from libspdlog1.10-fmt9 and libfmt9)
+# header-only; spdlog's compiled part is linked from libspdlog1.10-fmt9 and libfmt9; zlib1g)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 include(CPack)
 

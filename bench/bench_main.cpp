@@ -189,17 +189,17 @@ int main(int argc, char** argv) {
     double t1 = 1e300, t2 = 1e300, t_alone = 1e300;
     for (int r = 0; r < rounds; ++r) {
       double t0 = now();
-      summary1 = sweep_summary_csv(fast, run_sweep_in_memory(fast, 1));
+      summary1 = sweep_summary_csv(fast, digests_of(run_sweep_in_memory(fast, 1)));
       t1 = std::min(t1, now() - t0);
       t0 = now();
-      summary2 = sweep_summary_csv(fast, run_sweep_in_memory(fast, 2));
+      summary2 = sweep_summary_csv(fast, digests_of(run_sweep_in_memory(fast, 2)));
       t2 = std::min(t2, now() - t0);
       t0 = now();
-      summary_alone = sweep_summary_csv(fast, run_sweep_in_memory(fast, 1, 1));
+      summary_alone = sweep_summary_csv(fast, digests_of(run_sweep_in_memory(fast, 1, 1)));
       t_alone = std::min(t_alone, now() - t0);
     }
     const double t0 = now();
-    summary_scalar = sweep_summary_csv(slow, run_sweep_in_memory(slow, 1));
+    summary_scalar = sweep_summary_csv(slow, digests_of(run_sweep_in_memory(slow, 1)));
     const double t_scalar = now() - t0;
     std::printf("reference sweep %s (%zu experiments, %zu jobs):\n", sweep_file.c_str(), fast.size(), jobs);
     std::printf("  batched, 1 thread  %8.3f s   (repeats in groups of %zu)\n", t1, kRepeatsPerGroup);

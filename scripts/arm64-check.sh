@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 SUDO=""
 [[ $(id -u) -ne 0 ]] && SUDO=sudo
 need=()
-for p in crossbuild-essential-arm64 libspdlog-dev:arm64 libfmt-dev:arm64 qemu-user-static; do
+for p in crossbuild-essential-arm64 libspdlog-dev:arm64 libfmt-dev:arm64 zlib1g-dev:arm64 qemu-user-static; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")
 done
 if ((${#need[@]})); then

@@ -8,7 +8,7 @@
 #   scripts/install-deps.sh --test   also clang and its fuzzer runtime, for the fuzz targets, and
 #                                    valgrind, which runs the AVX2 code path (scripts/test.sh)
 set -euo pipefail
-pkgs=(build-essential cmake git libeigen3-dev libcli11-dev nlohmann-json3-dev libspdlog-dev help2man)
+pkgs=(build-essential cmake git libeigen3-dev libcli11-dev nlohmann-json3-dev libspdlog-dev zlib1g-dev help2man)
 # parallel: tests/cluster/run.sh (the Slurm packages are installed by that script)
 # python3: scripts/check-docs.py runs the docs' console examples
 # python3-numpy: the external methods of examples/methods (their tests run /usr/bin/python3)

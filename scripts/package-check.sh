@@ -43,8 +43,8 @@ deb=$(ls "$scratch"/deb/pgbench_*.deb)
 depends=$(dpkg-deb -f "$deb" Depends)
 echo "package-check: $(basename "$deb"), Depends: $depends"
 names=$(tr ',' '\n' <<<"$depends" | sed 's/^ *//; s/ .*//' | sort | tr '\n' ' ')
-[[ $names == "libc6 libfmt9 libgcc-s1 libspdlog1.10-fmt9 libstdc++6 " ]] ||
-  fail "Depends names $names; expected the run-time libraries libc6 libfmt9 libgcc-s1 libspdlog1.10-fmt9 libstdc++6"
+[[ $names == "libc6 libfmt9 libgcc-s1 libspdlog1.10-fmt9 libstdc++6 zlib1g " ]] ||
+  fail "Depends names $names; expected the run-time libraries libc6 libfmt9 libgcc-s1 libspdlog1.10-fmt9 libstdc++6 zlib1g"
 listing=$(dpkg-deb -c "$deb" | awk '{print $NF}')
 for f in "${files[@]}"; do grep -qx "./opt/pgbench/$f" <<<"$listing" || fail "the package lacks /opt/pgbench/$f"; done
 outside=$(grep -v '^\./opt/' <<<"$listing" | grep -v '^\./$' || true)

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "cli/common.hpp"
+#include "io/gzip.hpp"
 #include "io/output.hpp"
 #include "registry/registry.hpp"
 #include "test_support.hpp"
@@ -950,7 +951,8 @@ TEST_CASE("cli: a sweep's tables load without cleaning: updater none, one missin
   TempDir d;
   run_ok(d, {"sweep", "--set", "estimator.method=vpg,cmaes", "--set", "updater.lr=0.1", "--set",
              "estimator.cmaes.sigma0=1,2", "--seeds", "1", "--episodes", "100", "-o", "s"});
-  const std::string summary = d.read("s/summary.csv"), curves = d.read("s/curves.csv");
+  const std::string summary = d.read("s/summary.csv"),
+                    curves = pgbench::gunzip(d.read("s/curves.csv.gz"), "curves.csv.gz");
   for (const std::string* t : {&summary, &curves}) CHECK_FALSE(contains(*t, "null"));  // missing is empty
   // a row, its quoted fields (the experiment names hold commas) unquoted
   const auto fields = [](const std::string& line) {

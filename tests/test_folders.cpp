@@ -3,9 +3,11 @@
 // uses itself, and lets one writer at a time in (flock; exit 75 for a second one).
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
@@ -39,7 +41,7 @@ std::string sweep(const fs::path& out, const std::string& methods) {
 TEST_CASE("folders: a sweep refuses to overwrite files it did not write, before any work", "[folders]") {
   const fs::path d = fresh_temp_dir("pgbench-folders-own");
   const fs::path out = d / "out";
-  for (const char* f : {"method=vpg.json", "index.json", "summary.csv", "curves.csv"}) {
+  for (const char* f : {"method=vpg.json", "index.json", "summary.csv", "curves.csv.gz"}) {
     fs::remove_all(out);
     write(out / f, "the user's own data\n");
     const Ran r = run(sweep(out, "vpg,fd"), d);
@@ -235,5 +237,97 @@ TEST_CASE("folders: remove_ours removes only unchanged listed files, names the c
   const FolderFiles again(d);
   CHECK(again.listed() == std::vector<std::string>{"b.json"});
   CHECK_FALSE(again.ours("b.json"));
+  fs::remove_all(d);
+}
+
+TEST_CASE("folders: files written piece by piece appear together at commit, listed with their hashes", "[folders]") {
+  const fs::path d = fresh_temp_dir("pgbench-folders-pieces");
+  const auto entries = [&d] {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(d)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  // 3 MiB in pieces that do not line up with the 1 MiB writes, and a small file
+  std::string big;
+  {
+    FolderFiles folder(d);
+    FolderWriter w(folder, {"big.csv", "sub/small.json"}, "test");
+    for (int i = 0; big.size() < (3u << 20); ++i) {
+      const std::string piece = "row " + std::to_string(i) + std::string(static_cast<std::size_t>(i % 997), 'x') + "\n";
+      big += piece;
+      w.append(0, piece);
+    }
+    w.append(1, "{}\n");
+    w.complete(1);
+    CHECK_FALSE(fs::exists(d / "big.csv"));  // nothing in place before commit
+    CHECK_FALSE(fs::exists(d / "sub/small.json"));
+    w.commit();
+  }
+  CHECK(read_text(d / "big.csv") == big);
+  CHECK(read_text(d / "sub/small.json") == "{}\n");
+  CHECK(entries() == std::vector<std::string>{".pgbench-files.json", "big.csv", "sub"});  // no temporaries
+  const FolderFiles again(d);
+  CHECK(again.ours("big.csv"));
+  CHECK(again.ours("sub/small.json"));
+  // a writer destroyed before commit leaves the old files and no temporaries
+  {
+    FolderFiles folder(d);
+    FolderWriter w(folder, {"big.csv", "other.csv"}, "test");
+    w.append(0, std::string(std::size_t{2} << 20, 'y'));
+    w.append(1, "z");
+    w.complete(1);
+  }
+  CHECK(read_text(d / "big.csv") == big);
+  CHECK(entries() == std::vector<std::string>{".pgbench-files.json", "big.csv", "sub"});
+  CHECK(FolderFiles(d).ours("big.csv"));
+}
+
+TEST_CASE("folders: a writer of many files holds a descriptor only for those still being written", "[folders]") {
+  const fs::path d = fresh_temp_dir("pgbench-folders-many");
+  // a sweep of 300 experiments under a limit of 64 open files: each result file is complete
+  // before the next is written, curves.csv stays open throughout
+  rlimit old{};
+  REQUIRE(::getrlimit(RLIMIT_NOFILE, &old) == 0);
+  rlimit low = old;
+  low.rlim_cur = 64;
+  REQUIRE(::setrlimit(RLIMIT_NOFILE, &low) == 0);
+  std::string error;
+  try {
+    std::vector<std::string> rels;
+    for (int i = 0; i < 300; ++i) rels.push_back("e" + std::to_string(i) + ".json");
+    rels.emplace_back("curves.csv");
+    FolderFiles folder(d);
+    FolderWriter w(folder, rels, "test");
+    for (std::size_t i = 0; i + 1 < rels.size(); ++i) {
+      w.append(i, "{\"i\": " + std::to_string(i) + "}\n");
+      w.complete(i);
+      w.append(rels.size() - 1, std::to_string(i) + "\n");
+    }
+    w.commit();
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  ::setrlimit(RLIMIT_NOFILE, &old);
+  CHECK(error.empty());
+  CHECK(read_text(d / "e299.json") == "{\"i\": 299}\n");
+  CHECK(FolderFiles(d).listed().size() == 301);
+}
+
+TEST_CASE("folders: a sweep run again replaces the plain curves.csv it wrote before, never the user's", "[folders]") {
+  const fs::path d = fresh_temp_dir("pgbench-folders-old-curves");
+  const fs::path out = d / "out";
+  REQUIRE(run(sweep(out, "vpg,fd"), d).code == 0);
+  // as an earlier version left it: a plain curves.csv, listed in the manifest
+  write(out / "curves.csv", "experiment,method\n");
+  FolderFiles(out).record({"curves.csv"});
+  REQUIRE(FolderFiles(out).ours("curves.csv"));
+  REQUIRE(run(sweep(out, "vpg,fd"), d).code == 0);  // every job done: the outputs are written again
+  CHECK_FALSE(fs::exists(out / "curves.csv"));
+  CHECK(FolderFiles(out).listed("curves.csv") == std::vector<std::string>{"curves.csv.gz"});
+  // a curves.csv of the user's is theirs
+  write(out / "curves.csv", "my own curves\n");
+  REQUIRE(run(sweep(out, "vpg,fd"), d).code == 0);
+  CHECK(read_text(out / "curves.csv") == "my own curves\n");
   fs::remove_all(d);
 }

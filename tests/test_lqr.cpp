@@ -191,8 +191,8 @@ TEST_CASE("lqr: its levels are relative to the exact optimum, and no LQR output 
   }
   const std::string result = dump_json(train_result_json(cfg, out, RunContext{}));
   const std::vector<SweepExperiment> ex{{"dean", cfg, ""}};
-  const std::string csv = sweep_summary_csv(ex, {out});
-  const std::string md = sweep_summary_markdown(ex, {out});
+  const std::string csv = sweep_summary_csv(ex, {digest_of(out)});
+  const std::string md = sweep_summary_markdown(ex, {digest_of(out)});
   for (const std::string* text : {&result, &csv, &md}) {
     CHECK(text->find("-120") == std::string::npos);
     CHECK(text->find("-80") == std::string::npos);

@@ -14,6 +14,7 @@
 
 #include "core/error.hpp"
 #include "core/json.hpp"
+#include "io/gzip.hpp"
 #include "sweep/sweep.hpp"
 #include "test_support.hpp"
 
@@ -284,7 +285,34 @@ TEST_CASE("sweep: report --beyond tables every method per task, with the tuning 
   fs::remove_all(d);
 }
 
-TEST_CASE("sweep: summary.csv has a column per swept key and curves.csv every curve in long format", "[sweep]") {
+TEST_CASE("sweep: Python's gzip, csv and float() read curves.csv.gz back to the result files' costs, exactly",
+          "[sweep]") {
+  // two noise levels and two learning rates, one of them far too large
+  const fs::path d = temp_dir("curves-python");
+  const std::string cmd = std::string(PGBENCH_EXE) + " -q sweep --preset " + PGBENCH_PRESETS_DIR +
+                          "/quick.json --seeds 3 --episodes 200 --set plant.noise_level=0,0.05 "
+                          "--set updater.name=gd --set updater.lr=0.01,10 -o " +
+                          d.string();
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  const std::string check = "/usr/bin/python3 " + std::string(PGBENCH_SOURCE_DIR) + "/scripts/check-curves.py ";
+  const auto ok = pgbench::testing::run_shell(check + d.string(), d);
+  INFO(ok.err);
+  CHECK(ok.code == 0);
+  // one cost edited in a result file: the check must see it
+  const fs::path f = d / "noise_level=0.05,lr=10.json";
+  std::string text = read_text(f);
+  const std::size_t at = text.find("\"cost\": [");
+  REQUIRE(at != std::string::npos);
+  const std::size_t digit = text.find_first_of("123456789", at);
+  text[digit] = text[digit] == '9' ? '8' : static_cast<char>(text[digit] + 1);
+  std::ofstream(f, std::ios::binary) << text;
+  const auto bad = pgbench::testing::run_shell(check + d.string(), d);
+  CHECK(bad.code == 1);
+  CHECK(bad.err.find("the result file has") != std::string::npos);
+  fs::remove_all(d);
+}
+
+TEST_CASE("sweep: summary.csv has a column per swept key and curves.csv.gz every curve in long format", "[sweep]") {
   const fs::path d = temp_dir("csv");
   const std::string cmd = std::string(PGBENCH_EXE) + " -q sweep --preset " + PGBENCH_PRESETS_DIR +
                           "/quick.json --seeds 2 --episodes 100 --set plant.noise_level=0,0.05 -o " + d.string();
@@ -304,8 +332,8 @@ TEST_CASE("sweep: summary.csv has a column per swept key and curves.csv every cu
                     0) == 0);
   CHECK(sl[1].find(",vpg,rprop,0.0,") != std::string::npos);
   CHECK(sl[2].find(",vpg,rprop,0.05,") != std::string::npos);
-  // curves.csv: 2 experiments x 2 repeats x 3 evaluation points (0, 50, 100)
-  const auto cl = lines(read_text(d / "curves.csv"));
+  // curves.csv.gz: 2 experiments x 2 repeats x 3 evaluation points (0, 50, 100)
+  const auto cl = lines(gunzip(read_text(d / "curves.csv.gz"), "curves.csv.gz"));
   CHECK(cl[0] == "experiment,method,updater,plant.noise_level,repeat,seed,episode,cost,status");
   REQUIRE(cl.size() == 1 + 2 * 2 * 3);
   CHECK(cl[12].find(",vpg,rprop,0.05,1,") != std::string::npos);

@@ -168,16 +168,16 @@ TEST_CASE("tune: the pick is the highest IQM of the final test cost, ties to the
     }
   }
   // IQM of 4 repeats: the middle two; {-3, -3, -100, -3} -> -3 ties {-3, -3, -3, -3}: the first
-  TunePick p = pick_of(m, ex, out);
+  TunePick p = pick_of(m, ex, digests_of(out));
   CHECK(p.experiment == "m@2");
   CHECK(p.iqm_final == -3.0);
   // a non-finite final cost (a diverged LQR) counts as -inf
   out[1].runs[0].eval_costs.back() = NAN;
   out[1].runs[1].eval_costs.back() = NAN;
-  p = pick_of(m, ex, out);
+  p = pick_of(m, ex, digests_of(out));
   CHECK(p.experiment == "m@3");
   ex.pop_back();
-  CHECK_THROWS_AS(pick_of(m, ex, out), ConfigError);
+  CHECK_THROWS_AS(pick_of(m, ex, digests_of(out)), ConfigError);
 }
 
 TEST_CASE("tune: fewer diverged tuning repeats rank first, so a pick's tail counts", "[tune]") {
@@ -198,13 +198,13 @@ TEST_CASE("tune: fewer diverged tuning repeats rank first, so a pick's tail coun
       out[i].runs.push_back(r);
     }
   }
-  TunePick p = pick_of(m, ex, out);
+  TunePick p = pick_of(m, ex, digests_of(out));
   CHECK(p.experiment == "m@1");  // the only configuration that never diverged, at a worse IQM
   CHECK(p.iqm_final == -5.0);
   CHECK(p.diverged == 0);
   // once every configuration diverged in one repeat, the IQM decides among them
   out[0].runs[7].diverged = true;
-  p = pick_of(m, ex, out);
+  p = pick_of(m, ex, digests_of(out));
   CHECK(p.experiment == "m@3");
   CHECK(p.diverged == 1);
   // the rule itself: the count first, then the IQM; a NaN final counts as -inf

@@ -45,13 +45,16 @@ void run_merge(const MergeOptions& o) {
   try {
     const FolderLock lock(out_dir, FolderLock::Mode::kExclusive, "merge");
     FolderFiles(out_dir).check_writable(sweep_output_names(m), "merge");
-    double job_seconds = 0.0;
     LogObserver log;
-    const auto out = gather_sweep(m, dirs, &job_seconds, o.threads > 0 ? o.threads : hardware_threads(), &log);
+    const SweepJobFiles files = find_sweep_jobs(m, dirs, &log);
     RunContext ctx = make_context(1);
-    ctx.wall_time_s = job_seconds;  // the sum of the jobs' wall times
+    ctx.wall_time_s = files.seconds;  // the sum of the jobs' wall times
     ctx.summed_jobs = static_cast<int>(sweep_jobs(m.experiments).size());
-    write_sweep_outputs(out_dir, m, out, ctx, "merge");
+    const int threads = o.threads > 0 ? o.threads : hardware_threads();
+    write_sweep_outputs(
+        out_dir, m,
+        [&](std::size_t first, std::size_t count) { return load_sweep_experiments(m, files, first, count, threads); },
+        sweep_output_batch(threads), ctx, "merge");
   } catch (...) {
     // a folder this merge created holds nothing of use when it fails: only its lock
     if (created) {
@@ -62,7 +65,7 @@ void run_merge(const MergeOptions& o) {
   }
   spdlog::info(
       "merge: sweep {}: {} experiments from {} folder{}; wrote {} result files, index.json, summary.md, summary.csv "
-      "and curves.csv to {}",
+      "and curves.csv.gz to {}",
       m.hash, m.experiments.size(), dirs.size(), dirs.size() == 1 ? "" : "s", m.experiments.size(), out_dir.string());
 }
 

@@ -30,8 +30,8 @@ void log_plant_steps(const std::string& command, std::uint64_t steps0, double se
                steps / std::max(seconds, 1e-9));
 }
 
-std::vector<TrainOutput> run_whole_sweep(const SweepManifest& m, const std::filesystem::path& dir, RunContext ctx,
-                                         const WholeSweepOptions& o) {
+std::vector<ExperimentDigest> run_whole_sweep(const SweepManifest& m, const std::filesystem::path& dir, RunContext ctx,
+                                              const WholeSweepOptions& o) {
   const std::string& cmd = o.command;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -102,18 +102,20 @@ std::vector<TrainOutput> run_whole_sweep(const SweepManifest& m, const std::file
   raise_job_failures(cmd, failures, finished, dir);
   log_plant_steps(cmd, steps0, progress.elapsed_s());
   // merge this folder's job files into the results
-  double job_seconds = 0.0;
-  auto out = gather_sweep(m, {dir}, &job_seconds, o.threads, &log);
+  const SweepJobFiles files = find_sweep_jobs(m, {dir}, &log);
   ctx.wall_time_s = progress.elapsed_s();
   if (todo.size() < all.size()) {
     // some jobs ran before, in another run: this run's time is not the sweep's, so the outputs
     // give what `pgbench merge` gives, the sum of the jobs' wall times as on one thread
-    ctx.wall_time_s = job_seconds;
+    ctx.wall_time_s = files.seconds;
     ctx.threads = 1;
     ctx.summed_jobs = static_cast<int>(all.size());
   }
-  write_sweep_outputs(dir, m, out, ctx);
-  spdlog::info("{}: wrote {} result files, index.json, summary.md, summary.csv and curves.csv to {} ({:.1f} s)", cmd,
+  auto out = write_sweep_outputs(
+      dir, m,
+      [&](std::size_t first, std::size_t count) { return load_sweep_experiments(m, files, first, count, o.threads); },
+      sweep_output_batch(o.threads), ctx);
+  spdlog::info("{}: wrote {} result files, index.json, summary.md, summary.csv and curves.csv.gz to {} ({:.1f} s)", cmd,
                m.experiments.size(), dir.string(), progress.elapsed_s());
   return out;
 }

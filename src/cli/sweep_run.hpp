@@ -30,9 +30,9 @@ OutputError other_sweep_error(const std::string& command, const std::filesystem:
 void log_plant_steps(const std::string& command, std::uint64_t steps0, double seconds);
 
 // Runs every job of `m` without a valid job file in `dir`, then writes the sweep's outputs there
-// and returns them (in experiment order). Interrupted when a signal stops it (finished jobs are
+// and returns their digests (in experiment order). Interrupted when a signal stops it (finished jobs are
 // kept; the same command resumes); OutputError for a folder it may not write.
-std::vector<TrainOutput> run_whole_sweep(const SweepManifest& m, const std::filesystem::path& dir, RunContext ctx,
-                                         const WholeSweepOptions& o);
+std::vector<ExperimentDigest> run_whole_sweep(const SweepManifest& m, const std::filesystem::path& dir, RunContext ctx,
+                                              const WholeSweepOptions& o);
 
 }  // namespace pgbench::cli

@@ -49,7 +49,7 @@ void run_tune_command(const TuneOptions& o) {
     m.sweep = sweep_path;
     m.experiments = expand_tune(spec, sweep_path);
     // the round's sweep file, for the record: `pgbench sweep` of it runs the same experiments
-    FolderFiles(dir).write({{kSweepName, tune_sweep_json(spec).dump(2) + "\n"}}, "tune");
+    FolderFiles(dir).write({{kSweepName, dump_json(tune_sweep_json(spec))}}, "tune");
     m.hash = sweep_definition_hash(m.experiments);
     spdlog::info("tune: round {}: {} configurations", round, m.experiments.size());
     WholeSweepOptions w;
@@ -75,7 +75,7 @@ void run_tune_command(const TuneOptions& o) {
     if (!extended) break;
   }
   const TunePicks result = tune_picks(spec, picks);
-  FolderFiles(dir).write({{kPicksName, to_json(result).dump(2) + "\n"}}, "tune");
+  FolderFiles(dir).write({{kPicksName, dump_json(to_json(result))}}, "tune");
   // the picks, one line per method, to stdout
   std::string text;
   for (const auto& m : result.methods) {

@@ -1,5 +1,6 @@
 #include "core/json.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <map>
@@ -15,7 +16,65 @@ std::string format_double(double x) {
   return std::string(buf, res.ptr);
 }
 
-std::string dump_json(const Json& j) { return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n"; }
+namespace {
+std::string scalar_text(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }
+
+// nlohmann's two-space layout, except that an array of scalars (a curve's costs, a controller's
+// gains) takes one line instead of one line per number: half the size of a result file
+void pretty(const Json& j, std::size_t depth, std::string& out) {
+  const auto indent = [&out](std::size_t d) { out.append(2 * d, ' '); };
+  if (j.is_object()) {
+    if (j.empty()) {
+      out += "{}";
+      return;
+    }
+    out += "{\n";
+    bool first = true;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      out += first ? "" : ",\n";
+      first = false;
+      indent(depth + 1);
+      out += scalar_text(Json(it.key()));
+      out += ": ";
+      pretty(it.value(), depth + 1, out);
+    }
+    out += "\n";
+    indent(depth);
+    out += "}";
+  } else if (j.is_array()) {
+    if (j.empty()) {
+      out += "[]";
+      return;
+    }
+    const bool flat = std::none_of(j.begin(), j.end(), [](const Json& e) { return e.is_structured(); });
+    out += flat ? "[" : "[\n";
+    bool first = true;
+    for (const auto& e : j) {
+      out += first ? "" : flat ? ", " : ",\n";
+      first = false;
+      if (flat) {
+        out += scalar_text(e);
+      } else {
+        indent(depth + 1);
+        pretty(e, depth + 1, out);
+      }
+    }
+    if (!flat) {
+      out += "\n";
+      indent(depth);
+    }
+    out += "]";
+  } else {
+    out += scalar_text(j);
+  }
+}
+}  // namespace
+
+std::string dump_json(const Json& j) {
+  std::string out;
+  pretty(j, 0, out);
+  return out + "\n";
+}
 
 std::string compact_json(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }
 

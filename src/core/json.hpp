@@ -10,8 +10,9 @@ namespace pgbench {
 
 using Json = nlohmann::ordered_json;
 
-std::string format_double(double x);   // shortest round-trip decimal; "nan"/"inf" spelled out
-std::string dump_json(const Json& j);  // two-space indent, trailing newline
+std::string format_double(double x);  // shortest round-trip decimal; "nan"/"inf" spelled out
+// Two-space indent, an array of scalars on one line, trailing newline.
+std::string dump_json(const Json& j);
 // One-line JSON text of a value for messages; invalid UTF-8 in strings becomes U+FFFD
 // instead of throwing (user input can hold any bytes).
 std::string compact_json(const Json& j);

@@ -67,11 +67,6 @@ FolderLock::~FolderLock() {
   ::close(fd_);
 }
 
-namespace {
-std::string content_hash(const std::string& text) { return hex64(fnv1a64(text)); }
-
-}  // namespace
-
 // the hash of a file's content, or "" when it cannot be read (or is not a regular file). Read in
 // pieces, without the size limit of an input: a file pgbench wrote may be larger than any file
 // it reads back (a tuning's curves.csv passes 256 MiB), and it must still be known as its own.
@@ -139,27 +134,39 @@ void FolderFiles::check_writable(const std::vector<std::string>& rels, const std
 
 void FolderFiles::write(const std::vector<std::pair<std::string, std::string>>& files, const std::string& command) {
   std::vector<std::string> rels;
-  std::vector<std::pair<std::string, std::string>> outputs;
-  for (const auto& [rel, text] : files) {
-    rels.push_back(rel);
-    outputs.emplace_back((dir_ / rel).string(), text);
-  }
-  check_writable(rels, command);
-  for (const auto& [rel, text] : files) {
+  for (const auto& f : files) rels.push_back(f.first);
+  FolderWriter w(*this, rels, command);
+  for (std::size_t i = 0; i < files.size(); ++i) w.append(i, files[i].second);
+  w.commit();
+}
+
+FolderWriter::FolderWriter(FolderFiles& folder, std::vector<std::string> rels, const std::string& command)
+    : folder_(folder), rels_(std::move(rels)), hashes_(rels_.size(), kFnv1a64Offset) {
+  folder_.check_writable(rels_, command);
+  for (const auto& rel : rels_) {
     std::error_code ec;
-    fs::create_directories((dir_ / rel).parent_path(), ec);
+    fs::create_directories((folder_.dir_ / rel).parent_path(), ec);
+    out_.add((folder_.dir_ / rel).string());
   }
-  // listed before they are written, so that a run killed in between finds them listed; if the
-  // write fails (no file is replaced then), the manifest goes back to what it was
-  const auto before = files_;
-  for (const auto& [rel, text] : files) files_[rel] = content_hash(text);
-  save();
+}
+
+void FolderWriter::append(std::size_t i, std::string_view text) {
+  hashes_.at(i) = fnv1a64(text, hashes_[i]);
+  out_.append(i, text);
+}
+
+void FolderWriter::commit() {
+  // listed before they are put in place, so that a run killed in between finds them listed; if
+  // that fails (no file is replaced then), the manifest goes back to what it was
+  const auto before = folder_.files_;
+  for (std::size_t i = 0; i < rels_.size(); ++i) folder_.files_[rels_[i]] = hex64(hashes_[i]);
+  folder_.save();
   try {
-    write_outputs(outputs);
+    out_.commit();
   } catch (...) {
-    files_ = before;
+    folder_.files_ = before;
     try {
-      save();
+      folder_.save();
     } catch (const std::exception&) {
     }
     throw;

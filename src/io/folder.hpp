@@ -15,6 +15,8 @@
 #include <utility>
 #include <vector>
 
+#include "io/output.hpp"
+
 namespace pgbench {
 
 inline constexpr const char* kFolderManifestName = ".pgbench-files.json";
@@ -67,9 +69,28 @@ class FolderFiles {
   std::vector<std::string> listed(const std::string& prefix = "") const;
 
  private:
+  friend class FolderWriter;
   void save();
   std::filesystem::path dir_;
   std::map<std::string, std::string> files_;  // relative path -> content hash
+};
+
+// Files written into a folder piece by piece (FolderFiles::write for text too large to hold):
+// checked when made (FolderFiles::check_writable), listed in the manifest with their hashes and
+// put in place together at commit(), all or none. Destroyed before commit(), it writes nothing.
+class FolderWriter {
+ public:
+  FolderWriter(FolderFiles& folder, std::vector<std::string> rels, const std::string& command);
+  // Appends to rels[i]; complete(i) when it has all its text (StagedOutputs::complete).
+  void append(std::size_t i, std::string_view text);
+  void complete(std::size_t i) { out_.complete(i); }
+  void commit();
+
+ private:
+  FolderFiles& folder_;
+  std::vector<std::string> rels_;
+  std::vector<std::uint64_t> hashes_;  // FNV-1a 64 of what each has been given
+  StagedOutputs out_;
 };
 
 // Whether `text` is (the start of) a job file that pgbench wrote: its first key is

@@ -46,110 +46,144 @@ void check_writable(const std::string& path) {
   ::unlink(probe.c_str());
 }
 
-namespace {
+enum class StagedOutputs::Target { kStdout, kDevice, kRegular };
 
-enum class Target { kStdout, kDevice, kRegular };
-
-struct Staged {
-  std::string path;  // where the content goes (a symlink's target)
+struct StagedOutputs::Out {
+  std::string given;  // the path as given, for messages
+  std::string path;   // where the content goes (a symlink's target)
   Target target = Target::kRegular;
-  std::string tmp;  // kRegular: the written temporary file
-  const std::string* content = nullptr;
+  std::string tmp;     // kRegular: the temporary file being written
+  int fd = -1;         // kRegular: open on tmp from its first piece until it is complete
+  std::string buffer;  // what is not written yet (all of it for stdout and devices)
+  bool complete = false;
 };
 
-// Writes all of `content` to a new file and flushes it to disk; false on any failure.
-bool write_new_file(const std::string& path, const std::string& content) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) return false;
-  const char* p = content.data();
-  std::size_t left = content.size();
-  bool ok = true;
-  while (ok && left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0 && errno == EINTR) continue;
-    ok = n > 0;
-    if (ok) {
-      p += n;
-      left -= static_cast<std::size_t>(n);
-    }
+namespace {
+constexpr std::size_t kFlushBytes = std::size_t{1} << 20;  // a regular file is written in pieces of this
+
+// Writes all of [p, p + n) to fd; false on any failure (errno says why).
+bool write_all(int fd, const char* p, std::size_t n) {
+  while (n > 0) {
+    const ssize_t w = ::write(fd, p, n);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    p += w;
+    n -= static_cast<std::size_t>(w);
   }
-  ok = ok && ::fsync(fd) == 0;
-  ok = (::close(fd) == 0) && ok;
-  return ok;
+  return true;
+}
+}  // namespace
+
+StagedOutputs::StagedOutputs() = default;
+
+StagedOutputs::~StagedOutputs() {
+  for (auto& o : outs_) {
+    if (o.fd >= 0) ::close(o.fd);
+    if (!committed_ && !o.tmp.empty()) std::remove(o.tmp.c_str());
+  }
 }
 
-Staged stage(const std::string& path, const std::string& content) {
+std::size_t StagedOutputs::add(const std::string& path) {
   static std::atomic<unsigned> counter{0};
-  Staged s;
-  s.content = &content;
+  Out o;
+  o.given = path;
   if (path == "-") {
-    s.target = Target::kStdout;
-    return s;
+    o.target = Target::kStdout;
+    outs_.push_back(std::move(o));
+    return outs_.size() - 1;
   }
   check_writable(path);
   std::error_code ec;
-  s.path = path;
+  o.path = path;
   const auto st = std::filesystem::symlink_status(path, ec);
   if (!ec && std::filesystem::is_symlink(st)) {
     // write through the link: replace its target, not the link
     const auto t = std::filesystem::weakly_canonical(path, ec);
-    if (!ec) s.path = t.string();
+    if (!ec) o.path = t.string();
   }
-  const auto target_status = std::filesystem::status(s.path, ec);
+  const auto target_status = std::filesystem::status(o.path, ec);
   if (!ec && std::filesystem::exists(target_status) && !std::filesystem::is_regular_file(target_status)) {
-    // a device or a pipe (e.g. /dev/null): written directly, never renamed over
-    s.target = Target::kDevice;
-    return s;
+    // a device or a pipe (e.g. /dev/null): written directly at commit(), never renamed over
+    o.target = Target::kDevice;
+    outs_.push_back(std::move(o));
+    return outs_.size() - 1;
   }
-  s.tmp = s.path + ".tmp." + std::to_string(getpid()) + "." + std::to_string(counter++);
-  if (!write_new_file(s.tmp, content)) {
-    const int err = errno;
-    std::remove(s.tmp.c_str());
-    throw OutputError("cannot write " + path + ": " + std::strerror(err));
-  }
-  return s;
+  o.tmp = o.path + ".tmp." + std::to_string(getpid()) + "." + std::to_string(counter++);
+  outs_.push_back(std::move(o));
+  return outs_.size() - 1;
 }
 
-void write_direct(const Staged& s) {
-  if (s.target == Target::kStdout) {
-    std::cout << *s.content;
-    std::cout.flush();
-    if (!std::cout) throw OutputError("cannot write to stdout");
+void StagedOutputs::write_out(Out& o, std::string_view text) {
+  if (o.fd < 0) {  // opened at its first piece, so that only the outputs being written hold one
+    o.fd = ::open(o.tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (o.fd < 0) throw OutputError("cannot write " + o.given + ": " + std::strerror(errno));
+  }
+  if (!write_all(o.fd, text.data(), text.size()))
+    throw OutputError("cannot write " + o.given + ": " + std::strerror(errno));
+}
+
+void StagedOutputs::flush(Out& o) {
+  if (o.target != Target::kRegular) return;
+  write_out(o, o.buffer);
+  o.buffer.clear();
+}
+
+void StagedOutputs::append(std::size_t i, std::string_view text) {
+  Out& o = outs_.at(i);
+  if (o.complete) throw OutputError("internal: " + o.given + " was written to after it was complete");
+  if (o.target == Target::kRegular && o.buffer.empty() && text.size() >= kFlushBytes) {
+    write_out(o, text);  // a large piece goes as it is, without a copy
     return;
   }
-  std::ofstream out(s.path, std::ios::binary);
-  out << *s.content;
-  out.flush();
-  if (!out) throw OutputError("cannot write " + s.path + (errno ? std::string(": ") + std::strerror(errno) : ""));
+  o.buffer.append(text);
+  if (o.target == Target::kRegular && o.buffer.size() >= kFlushBytes) flush(o);
 }
 
-void remove_temporaries(const std::vector<Staged>& staged) {
-  for (const auto& s : staged)
-    if (!s.tmp.empty()) std::remove(s.tmp.c_str());
+void StagedOutputs::complete(std::size_t i) {
+  Out& o = outs_.at(i);
+  if (o.complete) return;
+  o.complete = true;
+  if (o.target != Target::kRegular) return;
+  flush(o);
+  std::string().swap(o.buffer);  // its memory too: a sweep has as many outputs as experiments
+  const bool synced = ::fsync(o.fd) == 0;
+  const int err = errno;
+  const bool closed = ::close(o.fd) == 0;
+  o.fd = -1;
+  if (!synced || !closed) throw OutputError("cannot write " + o.given + ": " + std::strerror(synced ? errno : err));
 }
 
-}  // namespace
-
-void write_outputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
-  std::vector<Staged> staged;
-  staged.reserve(outputs.size());
-  try {
-    for (const auto& [path, content] : outputs) staged.push_back(stage(path, content));
-    for (const auto& s : staged)
-      if (s.target != Target::kRegular) write_direct(s);
-  } catch (...) {
-    remove_temporaries(staged);
-    throw;
-  }
-  for (std::size_t i = 0; i < staged.size(); ++i) {
-    if (staged[i].target != Target::kRegular) continue;
-    std::error_code ec;
-    std::filesystem::rename(staged[i].tmp, staged[i].path, ec);
-    if (ec) {
-      remove_temporaries({staged.begin() + static_cast<std::ptrdiff_t>(i), staged.end()});
-      throw OutputError("cannot write " + staged[i].path + ": " + ec.message());
+void StagedOutputs::commit() {
+  // every temporary complete and on disk first
+  for (std::size_t i = 0; i < outs_.size(); ++i) complete(i);
+  // then stdout and devices, then the renames
+  for (auto& o : outs_) {
+    if (o.target == Target::kStdout) {
+      std::cout << o.buffer;
+      std::cout.flush();
+      if (!std::cout) throw OutputError("cannot write to stdout");
+    } else if (o.target == Target::kDevice) {
+      std::ofstream out(o.path, std::ios::binary);
+      out << o.buffer;
+      out.flush();
+      if (!out) throw OutputError("cannot write " + o.path + (errno ? std::string(": ") + std::strerror(errno) : ""));
     }
   }
+  for (std::size_t i = 0; i < outs_.size(); ++i) {
+    Out& o = outs_[i];
+    if (o.target != Target::kRegular) continue;
+    std::error_code ec;
+    std::filesystem::rename(o.tmp, o.path, ec);
+    if (ec) throw OutputError("cannot write " + o.path + ": " + ec.message());  // the rest are removed
+    o.tmp.clear();
+  }
+  committed_ = true;
+}
+
+void write_outputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
+  StagedOutputs staged;
+  for (const auto& [path, content] : outputs) staged.append(staged.add(path), content);
+  staged.commit();
 }
 
 void write_output(const std::string& path, const std::string& content) { write_outputs({{path, content}}); }

@@ -27,7 +27,7 @@ SweepIndex read_sweep_index(const std::filesystem::path& dir);
 SweepIndex parse_sweep_index(Json doc, const std::string& source);
 
 // The names a sweep's output folder uses for its own files and folders (index.json, summary.*,
-// curves.csv, jobs/, figures/, report.md, beyond.md, the manifest and the lock): an experiment
+// curves.csv.gz, jobs/, figures/, report.md, beyond.md, the manifest and the lock): an experiment
 // cannot be named one of them, in any case, since its result file is <name>.json.
 const std::vector<std::string>& reserved_experiment_names();
 // Why `name` cannot name an experiment (a path, a reserved name, too long), or "" when it can.

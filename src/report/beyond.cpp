@@ -77,7 +77,7 @@ class Beyond {
       Json j = envelope(FileKind::kReportValues);
       j["values"] = Json::object();
       for (const auto& [k, v] : values) j["values"][k] = v;
-      write_output(o_.values_output, j.dump(2) + "\n");
+      write_output(o_.values_output, dump_json(j));
     }
     if (!o_.notes_file.empty()) md << fill_findings(read_input_file(o_.notes_file), values, o_.notes_file);
     write_output(o_.output, md.str());

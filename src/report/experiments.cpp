@@ -30,6 +30,10 @@ Experiment experiment_of(const std::string& name, const std::string& description
   x.final_cost = x.curve.mean.empty() ? 0.0 : x.curve.mean.back();
   for (const auto& r : x.file.runs) x.diverged += r.run.diverged ? 1 : 0;
   x.repeats = static_cast<int>(x.file.runs.size());
+  // the report reads the runs and curve typed, above: their JSON, most of a result file's
+  // memory, is not kept for every experiment of a sweep at once
+  x.file.doc.erase("runs");
+  x.file.doc.erase("curve");
   return x;
 }
 }  // namespace

@@ -22,7 +22,7 @@ struct Experiment {
   std::string description;  // the sweep's (index.json); empty when it has none
   // what a legend calls it: the description, else the name
   const std::string& label() const { return description.empty() ? name : description; }
-  ResultFile file;  // the whole result file, checked (file.doc: its JSON)
+  ResultFile file;  // the whole result file, checked (file.doc: its JSON but for "runs" and "curve", read typed)
   Curve curve;
   double initial = 0.0, best = 0.0, final_cost = 0.0;
   int best_episode = 0, diverged = 0, repeats = 0;

@@ -317,37 +317,34 @@ class Report {
     const std::string learned = episodes_text(x->file.doc.at("config").at("protocol").at("episodes").get<int>());
     md << "### Figure 2: an initial controller and one learned by VPG-Rprop in " << learned << " episodes\n\n";
     // the repeat whose initial test cost is nearest the paper's example (-384)
-    const Json& runs = x->file.doc.at("runs");
+    const auto& runs = x->file.runs;
     std::size_t pick = 0;
     double dist = 1e300;
     for (std::size_t i = 0; i < runs.size(); ++i) {
-      if (runs[i].at("status") != "ok") continue;
-      const double c = runs[i].at("curve").at("cost").at(0).get<double>();
+      const RunResult& r = runs[i].run;
+      if (r.diverged || r.failed() || r.eval_costs.empty()) continue;  // status "ok" only
+      const double c = r.eval_costs.front();
       if (std::abs(c + 384.0) < dist) {
         dist = std::abs(c + 384.0);
         pick = i;
       }
     }
-    const Json& run = runs[pick];
+    if (runs.empty()) return;
+    const RunResult& run = runs[pick].run;
     Config cfg;
     apply_json(x->file.doc.at("config"), cfg, "figure2 config");
     const auto plant = make_plant(cfg);
-    auto gains = [](const Json& g) {
-      const auto v = g.get<std::vector<double>>();
-      return Vec(Eigen::Map<const Vec>(v.data(), static_cast<Eigen::Index>(v.size())));
-    };
     // the paper's Figure 2 starts the cart-pole at rest, 0.5 m from the centre
     const std::size_t position = plant->spec().state_index("position");
     std::vector<EpisodeSpec> specs(2);
-    specs[0].gains = gains(run.at("initial").at("gains"));
-    specs[1].gains = gains(run.at("final").at("gains"));
+    specs[0].gains = x->file.layout.gains_of(run.initial_params);
+    specs[1].gains = x->file.layout.gains_of(run.final_params);
     specs[0].start = specs[1].start = State(plant->spec().state_dim(), 0.0);
     if (position < plant->spec().state_dim()) specs[0].start[position] = specs[1].start[position] = 0.5;
     const int steps = 1000;
     std::vector<Trajectory> tr;
     rollout(*plant, specs, steps, true, tr);
-    const double c0 = run.at("curve").at("cost").front().get<double>(),
-                 c1 = run.at("curve").at("cost").back().get<double>();
+    const double c0 = run.eval_costs.front(), c1 = run.eval_costs.back();
     const fs::path dir(o_.figures_dir);
     std::string dat = "# step position_initial position_learned\n";
     for (int t = 0; t <= steps; ++t) {

@@ -15,6 +15,8 @@
 #include <cstring>
 #include <mutex>
 
+#include "runner/signals.hpp"
+
 extern char** environ;
 
 namespace pgbench {
@@ -117,6 +119,7 @@ Child::Child(const std::string& command, const std::string& folder, LineSink on_
     close_fd(err[0]);
     return;
   }
+  register_child_group(pid_);  // a quit at once (a second signal) ends the group too
   in_ = in[1];
   out_ = out[0];
   err_ = err[0];
@@ -273,6 +276,7 @@ void Child::terminate() {
     }
     // whatever is left of the group (the child, or what it started), then the child itself
     ::kill(-pid_, SIGKILL);
+    unregister_child_group(pid_);  // before the reaping frees the ID for reuse
     while (::waitpid(pid_, &wait_status_, 0) < 0 && errno == EINTR) {
     }
     reaped_ = true;

@@ -9,9 +9,15 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 static_assert(std::atomic<bool>::is_always_lock_free, "the stop flag is set from a signal handler");
+std::atomic<pid_t> g_groups[kMaxChildGroups];  // 0: a free slot
+static_assert(std::atomic<pid_t>::is_always_lock_free, "the groups are read from a signal handler");
 
 extern "C" void on_stop_signal(int) {
-  if (g_stop.exchange(true)) _exit(130);  // the second signal: at once
+  if (g_stop.exchange(true)) {  // the second signal: at once, with the programs pgbench started
+    for (auto& g : g_groups)
+      if (const pid_t pgid = g.load(); pgid > 0) kill(-pgid, SIGKILL);
+    _exit(130);
+  }
   static const char msg[] =
       "\npgbench: stopping at the next job or evaluation boundary (finished jobs are kept); "
       "interrupt again to quit at once\n";
@@ -32,5 +38,19 @@ const std::atomic<bool>* install_stop_handlers() {
 }
 
 bool stop_requested() { return g_stop.load(); }
+
+void register_child_group(pid_t pgid) {
+  for (auto& g : g_groups) {
+    pid_t free_slot = 0;
+    if (g.compare_exchange_strong(free_slot, pgid)) return;
+  }
+}
+
+void unregister_child_group(pid_t pgid) {
+  for (auto& g : g_groups) {
+    pid_t mine = pgid;
+    if (g.compare_exchange_strong(mine, 0)) return;
+  }
+}
 
 }  // namespace pgbench

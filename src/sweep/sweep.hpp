@@ -9,6 +9,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "config/load.hpp"
@@ -19,6 +20,11 @@
 #include "runner/observer.hpp"
 
 namespace pgbench {
+
+// A sweep's learning curves, gzip-compressed (io/gzip.hpp; pandas, R and DuckDB read it as it
+// is). Earlier versions wrote them plain as curves.csv, which a sweep removes when it is its own.
+inline constexpr const char* kCurvesName = "curves.csv.gz";
+inline constexpr const char* kOldCurvesName = "curves.csv";
 
 struct SweepExperiment {
   std::string name;
@@ -131,20 +137,50 @@ std::vector<std::vector<std::size_t>> group_jobs(const std::vector<SweepJob>& jo
 std::optional<JobRecord> valid_job(const std::filesystem::path& path, const SweepJob& job, const Config& cfg,
                                    std::string& why);
 
-// Gathers every job of `m` from the folders' job files. Throws ConfigError listing the
-// missing and duplicate jobs (found valid in more than one folder) when there are any.
-// `job_seconds` (if given) receives the sum of the jobs' wall times. The experiments' statistics
-// (bootstrap intervals) are computed on `threads` threads; they do not depend on it.
-std::vector<TrainOutput> gather_sweep(const SweepManifest& m, const std::vector<std::filesystem::path>& dirs,
-                                      double* job_seconds = nullptr, int threads = 1, Observer* observer = nullptr);
+// The job files that make up a sweep: for each experiment, each of its jobs and the file that
+// holds it, in job order; and the sum of the jobs' wall times.
+struct SweepJobFiles {
+  std::vector<std::vector<std::pair<SweepJob, std::filesystem::path>>> experiments;
+  double seconds = 0.0;
+};
+// Finds every job of `m` in the folders' job files, each read and checked (valid_job) but not
+// kept. Throws ConfigError listing the missing and duplicate jobs (found valid in more than one
+// folder) when there are any.
+SweepJobFiles find_sweep_jobs(const SweepManifest& m, const std::vector<std::filesystem::path>& dirs,
+                              Observer* observer = nullptr);
+// The outputs of experiments [first, first + count) of `m`, read from their job files again and
+// aggregated; the statistics (bootstrap intervals) on `threads` threads, which they do not
+// depend on. ConfigError when a file no longer holds its job (it changed since it was found).
+std::vector<TrainOutput> load_sweep_experiments(const SweepManifest& m, const SweepJobFiles& files, std::size_t first,
+                                                std::size_t count, int threads);
+
+// What the sweep's tables (and the tuner) keep of an experiment once its files are written.
+struct ExperimentDigest {
+  CurveSummary summary;
+  double final = 0.0;          // the mean test cost at the last evaluation point
+  int diverged = 0;            // diverged_count
+  std::size_t runs = 0;        // its runs, of which
+  std::vector<double> finals;  // those with test costs give their last one, in repeat order
+};
+ExperimentDigest digest_of(const TrainOutput& out);
+std::vector<ExperimentDigest> digests_of(const std::vector<TrainOutput>& out);
 
 // The files write_sweep_outputs writes, relative to the folder.
 std::vector<std::string> sweep_output_names(const SweepManifest& m);
+// The experiments a sweep's writer loads at a time on `threads` threads: two per thread, so that
+// the statistics keep the threads busy while memory holds a handful of experiments.
+inline std::size_t sweep_output_batch(int threads) { return 2 * static_cast<std::size_t>(threads > 0 ? threads : 1); }
+// Gets the outputs of experiments [first, first + count), in order.
+using ExperimentLoader = std::function<std::vector<TrainOutput>(std::size_t first, std::size_t count)>;
 // Writes the per-experiment result files, index.json, summary.csv, curves.csv and summary.md
-// into `dir`, all or none, and lists them in its manifest (io/folder.hpp). OutputError, before
-// anything is written, when one of them exists and is not pgbench's. `command` names the caller.
-void write_sweep_outputs(const std::filesystem::path& dir, const SweepManifest& m, const std::vector<TrainOutput>& out,
-                         const RunContext& ctx, const std::string& command = "sweep");
+// into `dir`, all or none, and lists them in its manifest (io/folder.hpp). The experiments come
+// from `load`, `batch` at a time, and each batch is written (curves.csv row by row) before the
+// next is loaded: memory holds one batch, never the sweep. OutputError, before anything is
+// written, when one of the files exists and is not pgbench's. `command` names the caller.
+// Returns each experiment's digest.
+std::vector<ExperimentDigest> write_sweep_outputs(const std::filesystem::path& dir, const SweepManifest& m,
+                                                  const ExperimentLoader& load, std::size_t batch,
+                                                  const RunContext& ctx, const std::string& command = "sweep");
 
 // The swept keys of a sweep: every config key (dotted, "plant.noise_level") whose resolved value
 // differs between its experiments, in config order (estimator.method and updater.name aside:
@@ -160,13 +196,15 @@ SweptKeys swept_keys(const std::vector<SweepExperiment>& ex);
 // column per level of the plants' (episodes_to_-120 and episodes_to_-80 for the cart-pole: a
 // level's name keeps its sign).
 // `keys`: the sweep's swept_keys when the caller has them (else computed here).
-std::string sweep_summary_csv(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out,
+std::string sweep_summary_csv(const std::vector<SweepExperiment>& ex, const std::vector<ExperimentDigest>& out,
                               const SweptKeys* keys = nullptr);
 // Every learning curve in long format (seaborn's lineplot takes it as it is): experiment,
-// method, updater, the swept keys, repeat, seed, episode, cost, status.
-std::string sweep_curves_csv(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out,
-                             const SweptKeys* keys = nullptr);
+// method, updater, the swept keys, repeat, seed, episode, cost, status. The header line, then
+// the rows of experiment `i` (appended to `rows`).
+std::string sweep_curves_header(const SweptKeys& keys);
+void append_curve_rows(std::string& rows, const SweepExperiment& ex, const TrainOutput& out,
+                       const std::vector<std::string>& swept_values);
 // The summary table with the same columns as Markdown.
-std::string sweep_summary_markdown(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out);
+std::string sweep_summary_markdown(const std::vector<SweepExperiment>& ex, const std::vector<ExperimentDigest>& out);
 
 }  // namespace pgbench

@@ -1,11 +1,13 @@
 // A sweep's outputs: per-experiment result files, index.json and the summary tables.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 
 #include "core/file_kind.hpp"
 #include "io/folder.hpp"
+#include "io/gzip.hpp"
 #include "io/output.hpp"
 #include "io/results.hpp"
 #include "registry/registry.hpp"
@@ -22,44 +24,81 @@ std::string updater_text(const Config& c) { return is_gradient_method(c) ? c.upd
 std::vector<std::string> sweep_output_names(const SweepManifest& m) {
   std::vector<std::string> names;
   for (const auto& e : m.experiments) names.push_back(e.name + ".json");
-  for (const char* f : {"summary.csv", "curves.csv", "summary.md", "index.json"}) names.emplace_back(f);
+  for (const char* f : {"summary.csv", kCurvesName, "summary.md", "index.json"}) names.emplace_back(f);
   return names;
 }
 
-void write_sweep_outputs(const fs::path& dir, const SweepManifest& m, const std::vector<TrainOutput>& out,
-                         const RunContext& ctx, const std::string& command) {
+ExperimentDigest digest_of(const TrainOutput& out) {
+  ExperimentDigest d;
+  d.summary = out.summary;
+  d.final = out.curve.empty() ? std::nan("") : out.curve.back().mean;
+  d.diverged = diverged_count(out);
+  d.runs = out.runs.size();
+  for (const auto& r : out.runs)
+    if (!r.eval_costs.empty()) d.finals.push_back(r.eval_costs.back());
+  return d;
+}
+
+std::vector<ExperimentDigest> digests_of(const std::vector<TrainOutput>& out) {
+  std::vector<ExperimentDigest> d;
+  for (const auto& o : out) d.push_back(digest_of(o));
+  return d;
+}
+
+std::vector<ExperimentDigest> write_sweep_outputs(const fs::path& dir, const SweepManifest& m,
+                                                  const ExperimentLoader& load, std::size_t batch,
+                                                  const RunContext& ctx, const std::string& command) {
   FolderFiles folder(dir);
-  folder.check_writable(sweep_output_names(m), command);
-  std::vector<std::pair<std::string, std::string>> files;
+  const std::vector<std::string> names = sweep_output_names(m);
+  const std::size_t n = m.experiments.size(), summary_csv = n, curves_csv = n + 1, summary_md = n + 2,
+                    index_json = n + 3;
+  FolderWriter files(folder, names, command);
   Json index = envelope(FileKind::kSweepIndex);
   index["context"] = context_json(ctx);
   index["sweep"] = m.sweep.empty() ? Json() : Json(m.sweep);  // null: the sweep came from --preset / --set
   Json list = Json::array();
-  for (std::size_t i = 0; i < m.experiments.size(); ++i) {
-    const std::string file = m.experiments[i].name + ".json";
-    files.emplace_back(file, dump_json(train_result_json(m.experiments[i].config, out[i], ctx)));
-    Json e;
-    e["name"] = m.experiments[i].name;
-    if (!m.experiments[i].description.empty()) e["description"] = m.experiments[i].description;
-    e["file"] = file;
-    e["method"] = m.experiments[i].config.estimator.method;
-    e["updater"] = is_gradient_method(m.experiments[i].config) ? Json(m.experiments[i].config.updater.name) : Json();
-    e["summary"] = summary_json(out[i]);
-    list.push_back(e);
+  const SweptKeys swept = swept_keys(m.experiments);
+  GzipWriter curves;
+  files.append(curves_csv, curves.write(sweep_curves_header(swept)));
+  std::vector<ExperimentDigest> digests;
+  digests.reserve(n);
+  batch = std::max<std::size_t>(batch, 1);
+  for (std::size_t first = 0; first < n; first += batch) {
+    const std::vector<TrainOutput> out = load(first, std::min(batch, n - first));
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      const std::size_t i = first + k;
+      const SweepExperiment& ex = m.experiments[i];
+      files.append(i, dump_json(train_result_json(ex.config, out[k], ctx)));
+      files.complete(i);
+      std::string rows;
+      append_curve_rows(rows, ex, out[k], swept.values[i]);
+      files.append(curves_csv, curves.write(rows));
+      Json e;
+      e["name"] = ex.name;
+      if (!ex.description.empty()) e["description"] = ex.description;
+      e["file"] = names[i];
+      e["method"] = ex.config.estimator.method;
+      e["updater"] = is_gradient_method(ex.config) ? Json(ex.config.updater.name) : Json();
+      e["summary"] = summary_json(out[k]);
+      list.push_back(e);
+      digests.push_back(digest_of(out[k]));
+    }
   }
   index["experiments"] = list;
-  const SweptKeys swept = swept_keys(m.experiments);
-  files.emplace_back("summary.csv", sweep_summary_csv(m.experiments, out, &swept));
-  files.emplace_back("curves.csv", sweep_curves_csv(m.experiments, out, &swept));
-  files.emplace_back("summary.md", sweep_summary_markdown(m.experiments, out));
-  files.emplace_back("index.json", dump_json(index));
-  folder.write(files, command);
+  files.append(curves_csv, curves.finish());
+  files.append(summary_csv, sweep_summary_csv(m.experiments, digests, &swept));
+  files.append(summary_md, sweep_summary_markdown(m.experiments, digests));
+  files.append(index_json, dump_json(index));
+  files.commit();
+  // the uncompressed curves of an earlier version, when pgbench wrote them: stale beside the new
+  folder.remove_ours({kOldCurvesName});
+  return digests;
 }
 
 namespace {
 // the level columns of a table: every experiment's levels by name, in order of first appearance
 // (one plant's sweep: its levels; a sweep over plants: each plant's, empty where another's)
-std::vector<std::string> level_columns(const std::vector<TrainOutput>& out) {
+std::vector<std::string> level_columns(const std::vector<ExperimentDigest>& out) {
   std::vector<std::string> names;
   for (const auto& o : out)
     for (const auto& l : o.summary.reached)
@@ -116,7 +155,7 @@ SweptKeys swept_keys(const std::vector<SweepExperiment>& ex) {
   return s;
 }
 
-std::string sweep_summary_csv(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out,
+std::string sweep_summary_csv(const std::vector<SweepExperiment>& ex, const std::vector<ExperimentDigest>& out,
                               const SweptKeys* keys) {
   const SweptKeys swept = keys ? *keys : swept_keys(ex);
   std::string s = "experiment,method,updater";
@@ -133,32 +172,31 @@ std::string sweep_summary_csv(const std::vector<SweepExperiment>& ex, const std:
     s += "," + lr_text(c) + "," + std::to_string(c.protocol.repeats) + "," + std::to_string(c.protocol.episodes) + "," +
          format_double(m.initial);
     for (const auto& l : levels) s += "," + level_cell(m, l, "");
-    s += "," + format_double(m.best) + "," + std::to_string(m.best_episode) + "," +
-         format_double(out[i].curve.back().mean) + "," + std::to_string(diverged_count(out[i])) + "\n";
+    s += "," + format_double(m.best) + "," + std::to_string(m.best_episode) + "," + format_double(out[i].final) + "," +
+         std::to_string(out[i].diverged) + "\n";
   }
   return s;
 }
 
-std::string sweep_curves_csv(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out,
-                             const SweptKeys* keys) {
-  const SweptKeys swept = keys ? *keys : swept_keys(ex);
+std::string sweep_curves_header(const SweptKeys& keys) {
   std::string s = "experiment,method,updater";
-  for (const auto& k : swept.keys) s += "," + csv_field(k);
-  s += ",repeat,seed,episode,cost,status\n";
-  for (std::size_t i = 0; i < ex.size(); ++i) {
-    const Config& c = ex[i].config;
-    std::string id = csv_field(ex[i].name) + "," + c.estimator.method + "," + updater_column(c);
-    for (const auto& v : swept.values[i]) id += "," + csv_field(v);
-    for (const auto& r : out[i].runs)
-      for (std::size_t p = 0; p < r.eval_episodes.size(); ++p)
-        s += id + "," + std::to_string(r.repeat) + "," + std::to_string(r.seed) + "," +
-             std::to_string(r.eval_episodes[p]) + "," + format_double(r.eval_costs[p]) + "," +
-             (r.diverged ? "diverged" : "ok") + "\n";
-  }
-  return s;
+  for (const auto& k : keys.keys) s += "," + csv_field(k);
+  return s + ",repeat,seed,episode,cost,status\n";
 }
 
-std::string sweep_summary_markdown(const std::vector<SweepExperiment>& ex, const std::vector<TrainOutput>& out) {
+void append_curve_rows(std::string& s, const SweepExperiment& ex, const TrainOutput& out,
+                       const std::vector<std::string>& swept_values) {
+  const Config& c = ex.config;
+  std::string id = csv_field(ex.name) + "," + c.estimator.method + "," + updater_column(c);
+  for (const auto& v : swept_values) id += "," + csv_field(v);
+  for (const auto& r : out.runs)
+    for (std::size_t p = 0; p < r.eval_episodes.size(); ++p)
+      s += id + "," + std::to_string(r.repeat) + "," + std::to_string(r.seed) + "," +
+           std::to_string(r.eval_episodes[p]) + "," + format_double(r.eval_costs[p]) + "," +
+           (r.diverged ? "diverged" : "ok") + "\n";
+}
+
+std::string sweep_summary_markdown(const std::vector<SweepExperiment>& ex, const std::vector<ExperimentDigest>& out) {
   const auto levels = level_columns(out);
   std::string s = "| experiment | method | updater | lr | initial |";
   for (const auto& l : levels) s += " " + level_header(l) + " |";
@@ -171,8 +209,8 @@ std::string sweep_summary_markdown(const std::vector<SweepExperiment>& ex, const
     s += "| " + ex[i].name + " | " + c.estimator.method + " | " + updater_text(c) + " | " + lr_text(c) + " | " +
          fixed1(m.initial) + " |";
     for (const auto& l : levels) s += " " + level_cell(m, l, "-") + " |";
-    s += " " + fixed1(m.best) + " | " + fixed1(out[i].curve.back().mean) + " | " +
-         std::to_string(diverged_count(out[i])) + "/" + std::to_string(c.protocol.repeats) + " |\n";
+    s += " " + fixed1(m.best) + " | " + fixed1(out[i].final) + " | " + std::to_string(out[i].diverged) + "/" +
+         std::to_string(c.protocol.repeats) + " |\n";
   }
   return s;
 }

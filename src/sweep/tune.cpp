@@ -181,7 +181,7 @@ bool method_grid_valid(const TuneSpec& spec, const TuneMethod& m, std::string* w
 }
 
 TunePick pick_of(const TuneMethod& m, const std::vector<SweepExperiment>& experiments,
-                 const std::vector<TrainOutput>& outputs) {
+                 const std::vector<ExperimentDigest>& outputs) {
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < experiments.size(); ++i) index[experiments[i].name] = i;
   TunePick best;
@@ -191,14 +191,10 @@ TunePick pick_of(const TuneMethod& m, const std::vector<SweepExperiment>& experi
     const auto it = index.find(name);
     if (it == index.end() || it->second >= outputs.size())
       throw ConfigError("tune: the sweep has no experiment " + name);
-    std::vector<double> finals;
-    int diverged = 0;
-    for (const auto& r : outputs[it->second].runs) {
-      if (r.eval_costs.empty()) throw ConfigError("tune: experiment " + name + " has a run without test costs");
-      finals.push_back(r.eval_costs.back());  // tuning_score counts a non-finite one as the worst there is
-      diverged += r.diverged ? 1 : 0;
-    }
-    const TuningScore score = tuning_score(finals, diverged);
+    const ExperimentDigest& d = outputs[it->second];
+    if (d.finals.size() != d.runs) throw ConfigError("tune: experiment " + name + " has a run without test costs");
+    // tuning_score counts a non-finite final cost as the worst there is
+    const TuningScore score = tuning_score(d.finals, d.diverged);
     if (first || ranks_above(score, {best.diverged, best.iqm_final}))
       best = {name, values, score.iqm_final, score.diverged};
     first = false;

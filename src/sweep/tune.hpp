@@ -59,7 +59,7 @@ std::vector<SweepExperiment> expand_tune(const TuneSpec& spec, const std::string
 
 // The pick among a method's configurations, from the sweep's experiments and their outputs.
 TunePick pick_of(const TuneMethod& m, const std::vector<SweepExperiment>& experiments,
-                 const std::vector<TrainOutput>& outputs);
+                 const std::vector<ExperimentDigest>& outputs);
 // Extends each key whose grid the pick sits at an edge of by one log step, and records where it
 // stopped; returns whether any key was extended. `valid` (if given) says whether the method's
 // grid with the new value is one the method accepts; a value it refuses is not added, and the
