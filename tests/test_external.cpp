@@ -256,15 +256,15 @@ TEST_CASE("external: SIGINT reaches a hanging program, pgbench exits 130 within 
 TEST_CASE("external: a second SIGINT quits at once and still ends the programs' process groups", "[external]") {
   // the programs run in groups of their own, which a terminal's Ctrl-C does not reach: quitting
   // at once must not leave them running
-  const fs::path d = fresh_temp_dir("pgbench-external-sigint2");
+  const fs::path d = fresh_temp_dir("pgbench-external-quit");
   // the second signal 50 ms after the first, while pgbench waits for the program to exit by itself
-  const auto t = timed("{ " + short_train(faulty("hang", "pgbench-faulty-sigint2")) +
+  const auto t = timed("{ " + short_train(faulty("hang", "pgbench-faulty-quit")) +
                            " & p=$!; sleep 1.5; kill -INT $p; sleep 0.05; kill -INT $p; wait $p; }",
                        d);
   INFO(t.run.err);
   CHECK(t.run.code == 130);
   CHECK(t.seconds < 3.0);
-  CHECK_FALSE(running("pgbench-faulty-sigint2"));
+  CHECK_FALSE(running("pgbench-faulty-quit"));
   CHECK_FALSE(fs::exists(d / "r.json"));
 }
 

@@ -199,11 +199,12 @@ SweptKeys swept_keys(const std::vector<SweepExperiment>& ex);
 std::string sweep_summary_csv(const std::vector<SweepExperiment>& ex, const std::vector<ExperimentDigest>& out,
                               const SweptKeys* keys = nullptr);
 // Every learning curve in long format (seaborn's lineplot takes it as it is): experiment,
-// method, updater, the swept keys, repeat, seed, episode, cost, status. The header line, then
-// the rows of experiment `i` (appended to `rows`).
+// method, updater, the swept keys, repeat, seed, episode, cost, status. The header line; the
+// identifying columns of an experiment's rows (its values of the swept keys given); and the rows
+// of one of its runs, appended to `rows`.
 std::string sweep_curves_header(const SweptKeys& keys);
-void append_curve_rows(std::string& rows, const SweepExperiment& ex, const TrainOutput& out,
-                       const std::vector<std::string>& swept_values);
+std::string curve_row_prefix(const SweepExperiment& ex, const std::vector<std::string>& swept_values);
+void append_curve_rows(std::string& rows, const std::string& prefix, const RunResult& run);
 // The summary table with the same columns as Markdown.
 std::string sweep_summary_markdown(const std::vector<SweepExperiment>& ex, const std::vector<ExperimentDigest>& out);
 

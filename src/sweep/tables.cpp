@@ -70,9 +70,14 @@ std::vector<ExperimentDigest> write_sweep_outputs(const fs::path& dir, const Swe
       const SweepExperiment& ex = m.experiments[i];
       files.append(i, dump_json(train_result_json(ex.config, out[k], ctx)));
       files.complete(i);
+      // a run's rows at a time: what is held does not grow with the repeats
+      const std::string prefix = curve_row_prefix(ex, swept.values[i]);
       std::string rows;
-      append_curve_rows(rows, ex, out[k], swept.values[i]);
-      files.append(curves_csv, curves.write(rows));
+      for (const auto& r : out[k].runs) {
+        rows.clear();
+        append_curve_rows(rows, prefix, r);
+        files.append(curves_csv, curves.write(rows));
+      }
       Json e;
       e["name"] = ex.name;
       if (!ex.description.empty()) e["description"] = ex.description;
@@ -184,16 +189,18 @@ std::string sweep_curves_header(const SweptKeys& keys) {
   return s + ",repeat,seed,episode,cost,status\n";
 }
 
-void append_curve_rows(std::string& s, const SweepExperiment& ex, const TrainOutput& out,
-                       const std::vector<std::string>& swept_values) {
+std::string curve_row_prefix(const SweepExperiment& ex, const std::vector<std::string>& swept_values) {
   const Config& c = ex.config;
   std::string id = csv_field(ex.name) + "," + c.estimator.method + "," + updater_column(c);
   for (const auto& v : swept_values) id += "," + csv_field(v);
-  for (const auto& r : out.runs)
-    for (std::size_t p = 0; p < r.eval_episodes.size(); ++p)
-      s += id + "," + std::to_string(r.repeat) + "," + std::to_string(r.seed) + "," +
-           std::to_string(r.eval_episodes[p]) + "," + format_double(r.eval_costs[p]) + "," +
-           (r.diverged ? "diverged" : "ok") + "\n";
+  return id;
+}
+
+void append_curve_rows(std::string& s, const std::string& prefix, const RunResult& r) {
+  for (std::size_t p = 0; p < r.eval_episodes.size(); ++p)
+    s += prefix + "," + std::to_string(r.repeat) + "," + std::to_string(r.seed) + "," +
+         std::to_string(r.eval_episodes[p]) + "," + format_double(r.eval_costs[p]) + "," +
+         (r.diverged ? "diverged" : "ok") + "\n";
 }
 
 std::string sweep_summary_markdown(const std::vector<SweepExperiment>& ex, const std::vector<ExperimentDigest>& out) {
