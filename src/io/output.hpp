@@ -18,11 +18,12 @@ void write_output(const std::string& path, const std::string& content);
 void write_outputs(const std::vector<std::pair<std::string, std::string>>& outputs);
 
 // The same, for outputs written piece by piece, so that none has to be held whole in memory
-// (a sweep's curves.csv): add() each output, append() its text in as many pieces as it takes,
-// then commit() puts them all in place. A regular file is written to its temporary as it comes
-// (in pieces of 1 MiB, opened at the first); stdout and devices get their text at commit(), after every temporary is
-// complete. Destroyed before commit() (or when commit() throws), it removes its temporaries and
-// replaces nothing. Every call throws OutputError.
+// (a sweep's curves.csv.gz): add() each output, append() its text in as many pieces as it
+// takes, then commit() puts them all in place. A regular file is written to its temporary as it
+// comes (in pieces of 1 MiB; the temporary is opened at the first); stdout and devices get their
+// text at commit(), after every temporary is complete. Destroyed before commit() (or when
+// commit() throws), it removes its temporaries and replaces nothing. Every call throws
+// OutputError.
 class StagedOutputs {
  public:
   StagedOutputs();

@@ -172,10 +172,10 @@ std::vector<std::string> sweep_output_names(const SweepManifest& m);
 inline std::size_t sweep_output_batch(int threads) { return 2 * static_cast<std::size_t>(threads > 0 ? threads : 1); }
 // Gets the outputs of experiments [first, first + count), in order.
 using ExperimentLoader = std::function<std::vector<TrainOutput>(std::size_t first, std::size_t count)>;
-// Writes the per-experiment result files, index.json, summary.csv, curves.csv and summary.md
+// Writes the per-experiment result files, index.json, summary.csv, curves.csv.gz and summary.md
 // into `dir`, all or none, and lists them in its manifest (io/folder.hpp). The experiments come
-// from `load`, `batch` at a time, and each batch is written (curves.csv row by row) before the
-// next is loaded: memory holds one batch, never the sweep. OutputError, before anything is
+// from `load`, `batch` at a time, and each batch is written (its curves a run at a time) before
+// the next is loaded: memory holds one batch, never the sweep. OutputError, before anything is
 // written, when one of the files exists and is not pgbench's. `command` names the caller.
 // Returns each experiment's digest.
 std::vector<ExperimentDigest> write_sweep_outputs(const std::filesystem::path& dir, const SweepManifest& m,
