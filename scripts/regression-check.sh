@@ -7,6 +7,8 @@
 # PGBENCH_COMPARE, if set, runs the comparison instead of PGBENCH (scripts/arm64-check.sh).
 # PGBENCH_WRAPPER, if set, runs the sweep under it, e.g. PGBENCH_WRAPPER="valgrind -q --tool=none"
 # (valgrind hides AVX-512, so the AVX2+FMA clones run: scripts/test.sh checks every code path).
+# PGBENCH_SWEEP_ARGS, if set, adds arguments to the sweep, e.g. "--set plant.early_exit=false"
+# (the path without the early exit must give the same numbers).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 update=0
@@ -22,7 +24,8 @@ sweep=${3:-presets/ci-sweep.json}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 read -ra wrapper <<<"${PGBENCH_WRAPPER:-}"
-"${wrapper[@]}" "$exe" -q sweep "$sweep" -o "$out/run" --threads 2
+read -ra sweep_args <<<"${PGBENCH_SWEEP_ARGS:-}"
+"${wrapper[@]}" "$exe" -q sweep "$sweep" -o "$out/run" --threads 2 "${sweep_args[@]}"
 if [[ $update == 1 ]]; then
   rm -rf "$golden"
   mkdir -p "$golden"

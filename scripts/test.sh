@@ -38,6 +38,10 @@ ctest --preset ci -j"$jobs"
 phase "release tests"
 # the CI-sized paper sweep must reproduce the committed golden results number for number
 bash scripts/regression-check.sh build/ci/pgbench
+# and so must the path without the early exit of settled episodes, and evaluate with and
+# without it gives the same costs, lengths and failures (docs/performance.md#early-exit)
+PGBENCH_SWEEP_ARGS="--set plant.early_exit=false" bash scripts/regression-check.sh build/ci/pgbench
+bash scripts/check-early-exit.sh build/ci/pgbench
 phase "regression check"
 # every console example of README.md and docs/*.md prints what the document shows
 # (scripts/check-docs.py build/ci/pgbench --update regenerates them)

@@ -100,6 +100,7 @@ Config changed_config() {
   c.plant_params<pgbench::CartPoleConfig>().rk4_substeps = 4;
   c.plant_params<pgbench::CartPoleConfig>().kernel = "scalar";
   c.plant_params<pgbench::CartPoleConfig>().clip_force = false;
+  c.plant_params<pgbench::CartPoleConfig>().early_exit = false;
   c.plant_params<pgbench::CartPoleConfig>().force_limit = 12.0;
   c.plant_params<pgbench::CartPoleConfig>().fail_angle = 0.8;
   c.plant_params<pgbench::CartPoleConfig>().fail_position = 2.0;
@@ -574,7 +575,11 @@ TEST_CASE("config: a result echoes what ran: the chosen components' sections onl
   CHECK_FALSE(vpg.at("plant").contains("A"));  // an LQR key
   // apart from the sections left out, it is the whole tree
   const Json full = pgbench::to_json(Config{});
-  for (const char* k : {"plant", "policy", "init", "protocol"}) CHECK(vpg.at(k) == full.at(k));
+  // but for the execution settings, which change no number (plant.early_exit)
+  Json full_plant = full.at("plant");
+  full_plant.erase("early_exit");
+  CHECK(vpg.at("plant") == full_plant);
+  for (const char* k : {"policy", "init", "protocol"}) CHECK(vpg.at(k) == full.at(k));
   // reinforce shares vpg's section; gd has none
   Config r = pgbench::load_config("", {"estimator.method=reinforce", "updater.name=gd"});
   pgbench::resolve(r);

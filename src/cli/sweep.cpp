@@ -203,7 +203,7 @@ void run_sweep_command(const SweepOptions& o, const CLI::App& sub) {
                all.size(), what, todo.size(), selected.size() - todo.size(), threads, threads == 1 ? "" : "s");
   Progress progress("sweep", todo.size(), episodes);
   const std::atomic<bool>* stop = install_stop_handlers();
-  const std::uint64_t steps0 = plant_steps_taken();
+  const PlantSteps steps0 = plant_steps_now();
   std::vector<JobFailure> failures;
   const std::size_t finished =
       run_sweep_jobs(m.experiments, todo, dir, m.hash, ctx, threads, &progress, stop, &failures);

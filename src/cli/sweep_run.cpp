@@ -24,10 +24,13 @@ OutputError other_sweep_error(const std::string& command, const std::filesystem:
                      "); choose another -o folder, or add --force to replace that sweep's files");
 }
 
-void log_plant_steps(const std::string& command, std::uint64_t steps0, double seconds) {
-  const double steps = static_cast<double>(plant_steps_taken() - steps0);
-  spdlog::info("{}: {:.4g} plant steps in {:.1f} s, {:.3g} per second", command, steps, seconds,
-               steps / std::max(seconds, 1e-9));
+PlantSteps plant_steps_now() { return {plant_steps_taken(), plant_steps_skipped()}; }
+
+void log_plant_steps(const std::string& command, PlantSteps since, double seconds) {
+  const double steps = static_cast<double>(plant_steps_taken() - since.taken);
+  const double skipped = static_cast<double>(plant_steps_skipped() - since.skipped);
+  spdlog::info("{}: {:.4g} plant steps in {:.1f} s, {:.3g} per second; {:.1f}% of them skipped by the early exit",
+               command, steps, seconds, steps / std::max(seconds, 1e-9), steps > 0.0 ? 100.0 * skipped / steps : 0.0);
 }
 
 std::vector<ExperimentDigest> run_whole_sweep(const SweepManifest& m, const std::filesystem::path& dir, RunContext ctx,
@@ -91,7 +94,7 @@ std::vector<ExperimentDigest> run_whole_sweep(const SweepManifest& m, const std:
                  all.size(), todo.size(), all.size() - todo.size(), o.threads, o.threads == 1 ? "" : "s");
   Progress progress(cmd, todo.size(), episodes);
   const std::atomic<bool>* stop = install_stop_handlers();
-  const std::uint64_t steps0 = plant_steps_taken();
+  const PlantSteps steps0 = plant_steps_now();
   std::vector<JobFailure> failures;
   const std::size_t finished =
       run_sweep_jobs(m.experiments, todo, dir, m.hash, ctx, o.threads, &progress, stop, &failures);

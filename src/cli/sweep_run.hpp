@@ -26,8 +26,15 @@ struct WholeSweepOptions {
 // The refusal of a folder that holds another sweep's results (`old`), naming it.
 OutputError other_sweep_error(const std::string& command, const std::filesystem::path& dir, const SweepManifest& old);
 
-// Logs "CMD: N plant steps in S s, R per second" for the steps taken since `steps0`.
-void log_plant_steps(const std::string& command, std::uint64_t steps0, double seconds);
+// The process's plant-step counters (rollout.hpp): the steps of its episodes, and of those the
+// steps the early exit did not simulate.
+struct PlantSteps {
+  std::uint64_t taken = 0, skipped = 0;
+};
+PlantSteps plant_steps_now();
+// Logs "CMD: N plant steps in S s, R per second; P% of them skipped by the early exit" for the
+// steps taken since `since`.
+void log_plant_steps(const std::string& command, PlantSteps since, double seconds);
 
 // Runs every job of `m` without a valid job file in `dir`, then writes the sweep's outputs there
 // and returns their digests (in experiment order). Interrupted when a signal stops it (finished jobs are

@@ -22,6 +22,9 @@ class ToJson final : public ConfigVisitor {
       top()[k] = nullptr;
   }
   void flag(const char* k, bool& x, const char*) override { top()[k] = x; }
+  void execution_flag(const char* k, bool& x, const char*) override {
+    if (!chosen_only_) top()[k] = x;
+  }
   void choice(const char* k, std::string& x, const std::vector<std::string>&, const char*) override { top()[k] = x; }
   void component(const char* k, std::string& x, const char*, const char*) override { top()[k] = x; }
   void text(const char* k, std::string& x, const char*) override { top()[k] = x; }

@@ -39,6 +39,10 @@ class ConfigVisitor {
   // null means "derived from other fields" (resolve())
   virtual void field(const char* key, std::optional<double>& x, const char* unit, const char* doc, const Range& r) = 0;
   virtual void flag(const char* key, bool& x, const char* doc) = 0;
+  // an execution setting: how a result is computed, never what it is (a test shows the numbers
+  // equal either way). Loaded, validated and documented as a flag, but left out of the echo of
+  // what ran (echo_json), so that neither result files nor job hashes depend on it.
+  virtual void execution_flag(const char* key, bool& x, const char* doc) { flag(key, x, doc); }
   // a string from a fixed set
   virtual void choice(const char* key, std::string& x, const std::vector<std::string>& choices, const char* doc) = 0;
   // the name of a registered component of `kind` ("plant", "estimator", "updater"), checked by

@@ -30,6 +30,11 @@ void cart_pole_step_lanes(const CartPoleConfig& p, std::size_t n, double* angle,
 // the policy, the clipping, the batched kernel's RK4 step, the noise from b.noise, the judge and
 // the reward in one vector pass over the lanes, bit for bit what the separate passes give.
 std::size_t cart_pole_step_linear(const CartPoleConfig& p, const LinearBlock& b, int t, int steps);
+// The certified settled set of the noise-free closed loop under F = K x (plant/settle.hpp) inside
+// p's target region, for p's unclipped force (the box around the set must keep |K x| below
+// p.force_limit when p.clip_force): cart_pole_settle.cpp encloses the Jacobian of
+// cart_pole_interval's map in interval jets. nullopt when K does not stabilise or none is proven.
+std::optional<SettledSet> cart_pole_settled_set(const CartPoleConfig& p, const double* gains);
 // Total mechanical energy [J] (kinetic + potential of the pole's centre of mass, pivot height 0).
 double cart_pole_energy(const CartPoleConfig& p, const CartPoleState& x);
 
@@ -57,6 +62,11 @@ class CartPole final : public Plant {
     return cart_pole_step_linear(p_, b, t, steps);
   }
   void interval(const double* x, const double* f, double* next) const override;
+  // the early exit, for the batched kernel only (the scalar reference steps every episode to
+  // its end) and unless plant.early_exit is false
+  bool settles() const override { return p_.early_exit && !scalar_; }
+  // cart_pole_settled_set, when settles()
+  std::optional<SettledSet> settled_set(const double* gains) const override;
   double worst_return(int steps) const override { return step_reward(Region::kFailed, 0, steps); }
   // cart_pole_levels(), whatever the test's length
   std::vector<Level> levels(int) const override { return cart_pole_levels(); }

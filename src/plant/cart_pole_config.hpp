@@ -30,6 +30,8 @@ struct CartPoleConfig {
   double noise_level = 0.0;                                   // dimensionless; 0 is the deterministic plant
   std::vector<double> noise_std_factors{0.5, 2.0, 2.0, 2.0};  // state units per noise_level, per component
   StartConfig start;                                          // start-state distribution, training and test
+  bool early_exit = true;  // stop a settled noise-free episode early (an execution setting, not echoed:
+                           // docs/performance.md#early-exit)
 };
 
 inline void describe(StartConfig& c, ConfigVisitor& v) {
@@ -64,6 +66,10 @@ inline void describe(CartPoleConfig& c, ConfigVisitor& v) {
   v.vec("noise_std_factors", c.noise_std_factors, "state units",
         "s_i: noise standard deviation per unit noise_level, per state component", Range::non_negative(), 4);
   section(v, "start", c.start, "start-state distribution (training and test)");
+  v.execution_flag("early_exit", c.early_exit,
+                   "stop simulating a noise-free episode of a linear controller once its state enters a set certified "
+                   "never to leave the target region, its remaining steps counted as 0 (the same numbers; "
+                   "docs/performance.md#early-exit); false steps every episode to its end");
 }
 
 // The cross-field checks of the cart-pole's settings (ConfigError naming the field).

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/rng.hpp"
+#include "plant/settle.hpp"
 #include "stats/level.hpp"
 
 namespace pgbench {
@@ -123,6 +124,19 @@ class Plant {
   // Coulomb cart friction, mu_c sgn(xdot)): what linearisations differentiate. The default is
   // interval() itself.
   virtual void smooth_interval(const double* x, const double* f, double* next) const { interval(x, f, next); }
+  // The early exit of settled episodes (docs/performance.md#early-exit): whether settled_set may
+  // give a set at all (a cheap test, before any certificate is searched). A plant offers it only
+  // where every step inside the set earns exactly 0 and the exit is switched on.
+  virtual bool settles() const { return false; }
+  // A set that the noise-free closed loop under u = K x (gains row-major, action_dim x state_dim)
+  // never leaves and on which every step earns 0, certified for these gains (plant/settle.hpp),
+  // or nullopt. An episode of the noise-free plant under exactly that policy whose state after a
+  // step lies in the set earns 0 for every remaining step, whatever its horizon, so the engine
+  // may stop simulating it there.
+  virtual std::optional<SettledSet> settled_set(const double* gains) const {
+    (void)gains;
+    return std::nullopt;
+  }
   // The return of an episode that ends at its first step: what a non-finite controller scores.
   virtual double worst_return(int steps) const = 0;
   // Whether a learning run whose mean test return is `test_return` has diverged, given the

@@ -52,12 +52,18 @@ struct Trajectory {
 };
 
 // Runs every spec for up to `steps` steps. `out` is resized to specs.size(). With record=false
-// only length, failed and ret are filled (the fast path for evaluations).
+// only length, failed and ret are filled (the fast path for evaluations); an episode of a
+// deterministic linear policy on a noise-free plant then stops early, with the same length,
+// failed and ret, once its state enters the set Plant::settled_set certifies for its gains.
 void rollout(const Plant& plant, std::span<const EpisodeSpec> specs, int steps, bool record,
              std::vector<Trajectory>& out);
 
 // Episode-steps taken by every rollout of this process so far, on all threads (one atomic add
 // per rollout): the unit of the figures in docs/performance.md. Never reset.
 std::uint64_t plant_steps_taken();
+// Of those, the steps the early exit of settled episodes did not simulate (Plant::settled_set):
+// every episode whose state entered its controller's certified settled set leaves the batch
+// there, its remaining steps earning 0. Never reset.
+std::uint64_t plant_steps_skipped();
 
 }  // namespace pgbench
