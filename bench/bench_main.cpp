@@ -18,6 +18,7 @@
 
 #include "config/core_config.hpp"
 #include "config/load.hpp"
+#include "core/simd.hpp"
 #include "experiment/evaluate.hpp"
 #include "experiment/learn.hpp"
 #include "plant/cart_pole.hpp"
@@ -75,14 +76,18 @@ int main(int argc, char** argv) {
   if (sets.empty()) sets = {"protocol.repeats=4", "protocol.episodes=2000"};
   spdlog::set_level(spdlog::level::warn);  // no per-experiment log lines from the sweeps
   const double min_s = quick ? 0.05 : 0.2;
-  const CartPoleConfig plant_cfg;
-  CartPoleConfig scalar_cfg = plant_cfg;
+  // the kernel's own speed: the early exit off (its own line below)
+  CartPoleConfig plant_cfg;
+  plant_cfg.early_exit = false;
+  CartPoleConfig scalar_cfg = plant_cfg, exiting_cfg = plant_cfg;
   scalar_cfg.kernel = "scalar";
-  const CartPole batched(plant_cfg), scalar(scalar_cfg);
+  exiting_cfg.early_exit = true;
+  const CartPole batched(plant_cfg), scalar(scalar_cfg), exiting(exiting_cfg);
   const Config cfg;
   const Vec gains = (Vec(4) << 30.61, 7.77, 0.45, 1.72).finished();
   const TestSet test = make_test_set(cfg.protocol, batched, 0);
-  std::printf("episode-steps per second, per core (one thread); best of 5 alternating rounds\n");
+  std::printf("episode-steps per second, per core (one thread); best of 5 alternating rounds; code path %s\n",
+              simd_code_path());
 
   // 1. the plant kernel alone, under a fixed force pattern. In the operating range (the plant as
   // pgbench uses it: episodes end once |angle| > 0.7) the lanes restart from the test starts
@@ -145,6 +150,17 @@ int main(int argc, char** argv) {
     const auto [ts, tb] = per_call(eval(scalar), eval(batched), min_s);
     line(copies == 1 ? "evaluation 50x500, stabilising gains" : "evaluation 200x500 (4 repeats' tests)", work / ts,
          work / tb);
+  }
+  // the same evaluation of a learned controller, with the early exit of settled episodes (its
+  // steps counted as the episodes' full length, simulated or not)
+  {
+    const Vec learned = (Vec(4) << 66.38, 17.2, 10.0, 11.11).finished();
+    auto eval = [&](const Plant& plant) {
+      return [&] { sink += evaluate_controller(plant, learned, test.starts, {}, 500).mean_cost; };
+    };
+    const double work = static_cast<double>(test.starts.size()) * 500.0;
+    const auto [ts, tb] = per_call(eval(scalar), eval(exiting), min_s);
+    line("evaluation 50x500, learned gains, early exit", work / ts, work / tb);
   }
 
   // 3. a recorded training batch: 10 episodes x 200 steps, stochastic policy; and 40, the batch

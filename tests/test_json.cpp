@@ -35,3 +35,32 @@ TEST_CASE("json: differing leaves are those with another value or absent somewhe
   const Json i = Json::parse(R"({"v": 1})"), f = Json::parse(R"({"v": 1.0})");
   CHECK(differing_leaves({&i, &f}, ".").empty());
 }
+
+TEST_CASE("json: dump_json_streamed writes dump_json's bytes, one element of the array at a time", "[json]") {
+  Json doc = Json::object();
+  doc["kind"] = "result";
+  doc["runs"] = nullptr;  // the placeholder, in its place
+  doc["curve"] = Json::array({Json{{"episode", 0}, {"mean", -1.5}}, Json{{"episode", 50}, {"mean", -0.25}}});
+  doc["summary"] = Json{{"best", 3.0}, {"to", Json::object()}, {"list", Json::array()}};
+  for (const std::size_t count : {0U, 1U, 3U}) {
+    INFO(count);
+    Json runs = Json::array();
+    const auto element = [](std::size_t i) {
+      return Json{{"repeat", i}, {"costs", Json::array({1.0, 2.5, -0.125})}, {"nested", Json{{"a", Json::array()}}}};
+    };
+    for (std::size_t i = 0; i < count; ++i) runs.push_back(element(i));
+    Json whole = doc;
+    whole["runs"] = runs;
+    std::string streamed;
+    std::size_t pieces = 0;
+    pgbench::dump_json_streamed(doc, "runs", count, element, [&](const std::string& p) {
+      streamed += p;
+      ++pieces;
+    });
+    CHECK(streamed == pgbench::dump_json(whole));
+    CHECK(pieces == count + 1);  // each element goes out as soon as it is written
+  }
+  std::string empty;
+  pgbench::dump_json_streamed(Json::object(), "runs", 0, nullptr, [&](const std::string& p) { empty += p; });
+  CHECK(empty == pgbench::dump_json(Json::object()));
+}

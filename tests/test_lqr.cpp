@@ -159,6 +159,10 @@ TEST_CASE("lqr: a training result gives every run's exact cost and its gap to th
     CHECK(run.at("optimality_gap").get<double>() == Approx((optimum - exact) / std::abs(optimum)));
     CHECK(run.at("optimality_gap").get<double>() >= 0.0);  // nothing beats the optimum
   }
+  // a sweep writes the same bytes a run at a time
+  std::string streamed;
+  write_train_result(cfg, out, RunContext{}, [&](const std::string& piece) { streamed += piece; });
+  CHECK(streamed == dump_json(j));
   // the cart-pole has no closed form: no such fields
   Config cp;
   cp.protocol.episodes = 100;

@@ -76,6 +76,40 @@ std::string dump_json(const Json& j) {
   return out + "\n";
 }
 
+void dump_json_streamed(const Json& j, const std::string& key, std::size_t count,
+                        const std::function<Json(std::size_t)>& element,
+                        const std::function<void(const std::string&)>& sink) {
+  // pretty()'s layout of a top-level object, with the array of objects at `key` written as
+  // pretty() writes an array of structured elements at depth 1
+  std::string out = "{\n";
+  bool first = true;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    out += first ? "  " : ",\n  ";
+    first = false;
+    out += scalar_text(Json(it.key()));
+    out += ": ";
+    if (it.key() != key) {
+      pretty(it.value(), 1, out);
+      continue;
+    }
+    if (count == 0) {
+      out += "[]";
+      continue;
+    }
+    out += "[\n";
+    for (std::size_t i = 0; i < count; ++i) {
+      out += i == 0 ? "    " : ",\n    ";
+      pretty(element(i), 2, out);
+      sink(out);
+      out.clear();
+    }
+    out += "\n  ]";
+  }
+  out += first ? "}\n" : "\n}\n";
+  if (first) out = "{}\n";
+  sink(out);
+}
+
 std::string compact_json(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }
 
 Json finite_or_null(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }

@@ -1,6 +1,8 @@
 #pragma once
 // JSON and number text for results and messages: one ordered JSON type, numbers in their
 // shortest exact (round-trip) form.
+#include <cstddef>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -13,6 +15,12 @@ using Json = nlohmann::ordered_json;
 std::string format_double(double x);  // shortest round-trip decimal; "nan"/"inf" spelled out
 // Two-space indent, an array of scalars on one line, trailing newline.
 std::string dump_json(const Json& j);
+// dump_json(j)'s bytes in pieces, so that a long array need not be held whole: the top-level key
+// `key` of the object j (any placeholder value there, for its place) is written as an array of
+// `count` objects, element(i) made one at a time; each piece goes to `sink` as soon as it is done.
+void dump_json_streamed(const Json& j, const std::string& key, std::size_t count,
+                        const std::function<Json(std::size_t)>& element,
+                        const std::function<void(const std::string&)>& sink);
 // One-line JSON text of a value for messages; invalid UTF-8 in strings becomes U+FFFD
 // instead of throwing (user input can hold any bytes).
 std::string compact_json(const Json& j);

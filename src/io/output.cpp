@@ -59,7 +59,9 @@ struct StagedOutputs::Out {
 };
 
 namespace {
-constexpr std::size_t kFlushBytes = std::size_t{1} << 20;  // a regular file is written in pieces of this
+// a regular file is written in pieces of this: small enough that a buffer does not grow with a
+// result file (1 MiB held 2 MB at 40 repeats), large enough that the writes cost nothing
+constexpr std::size_t kFlushBytes = std::size_t{1} << 16;
 
 // Writes all of [p, p + n) to fd; false on any failure (errno says why).
 bool write_all(int fd, const char* p, std::size_t n) {

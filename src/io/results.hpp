@@ -1,5 +1,6 @@
 #pragma once
 // The schema of result files (docs/results.md): train results as JSON and as long-format CSV.
+#include <functional>
 #include <string>
 
 #include "experiment/train.hpp"
@@ -17,6 +18,10 @@ Json summary_json(const TrainOutput& out);
 Json curve_json(const std::vector<CurvePoint>& curve);
 // context, config, runs, curve, summary
 Json train_result_json(const Config& cfg, const TrainOutput& out, const RunContext& ctx);
+// dump_json(train_result_json(...))'s bytes in pieces, one run at a time, to `sink`: what is held
+// does not grow with the repeats (a sweep's result files)
+void write_train_result(const Config& cfg, const TrainOutput& out, const RunContext& ctx,
+                        const std::function<void(const std::string&)>& sink);
 // header experiment,method,updater,repeat,seed,episode,cost,status (the first three as a sweep's
 // curves.csv has them, so that the CSVs of several runs concatenate; experiment is `name`)
 std::string train_curves_csv(const Config& cfg, const TrainOutput& out, const std::string& name);

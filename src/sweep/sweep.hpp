@@ -167,9 +167,10 @@ std::vector<ExperimentDigest> digests_of(const std::vector<TrainOutput>& out);
 
 // The files write_sweep_outputs writes, relative to the folder.
 std::vector<std::string> sweep_output_names(const SweepManifest& m);
-// The experiments a sweep's writer loads at a time on `threads` threads: two per thread, so that
-// the statistics keep the threads busy while memory holds a handful of experiments.
-inline std::size_t sweep_output_batch(int threads) { return 2 * static_cast<std::size_t>(threads > 0 ? threads : 1); }
+// The experiments a sweep's writer loads at a time on `threads` threads: one per thread, so that
+// the statistics keep the threads busy while memory holds as few experiments as that allows
+// (each holds its repeats' curves: two per thread took 1.57x the memory at 40 repeats as at 4).
+inline std::size_t sweep_output_batch(int threads) { return static_cast<std::size_t>(threads > 0 ? threads : 1); }
 // Gets the outputs of experiments [first, first + count), in order.
 using ExperimentLoader = std::function<std::vector<TrainOutput>(std::size_t first, std::size_t count)>;
 // Writes the per-experiment result files, index.json, summary.csv, curves.csv.gz and summary.md

@@ -68,7 +68,7 @@ std::vector<ExperimentDigest> write_sweep_outputs(const fs::path& dir, const Swe
     for (std::size_t k = 0; k < out.size(); ++k) {
       const std::size_t i = first + k;
       const SweepExperiment& ex = m.experiments[i];
-      files.append(i, dump_json(train_result_json(ex.config, out[k], ctx)));
+      write_train_result(ex.config, out[k], ctx, [&](const std::string& piece) { files.append(i, piece); });
       files.complete(i);
       // a run's rows at a time: what is held does not grow with the repeats
       const std::string prefix = curve_row_prefix(ex, swept.values[i]);
