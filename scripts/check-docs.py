@@ -6,7 +6,7 @@ followed by the output the document shows. Each block runs in a fresh scratch fo
 repository's presets/, scripts/, examples/ and tests/golden/, and `pgbench` on PATH as the binary under
 test), each command under bash with NO_COLOR=1 and no terminal; its output is its stdout, then
 its stderr, and `$?` is the previous command's exit status. The output must equal the document's after masking what changes from run to run: log timestamps
-[HH:MM:SS], durations in seconds ("0.3 s"), rates ("1.2e+08 per second") and mktemp folders
+[HH:MM:SS], durations in seconds ("0.3 s"), rates ("1.2e+08 [simulated] per second") and mktemp folders
 (/tmp/tmp.XXXXXXXXXX). A line `...` in the document stands for any number of lines.
 
 Directives, as HTML comments on the lines just before a block:
@@ -30,7 +30,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MASKS = [
     (re.compile(r"\[\d\d:\d\d:\d\d\]"), "[HH:MM:SS]"),
     (re.compile(r"\b\d+(\.\d+)? s\b"), "N s"),
-    (re.compile(r"[0-9.]+(e[+-]\d+)? per second"), "N per second"),
+    (re.compile(r"[0-9.]+(e[+-]\d+)? (simulated )?per second"), "N per second"),
     (re.compile(r"/tmp/tmp\.[A-Za-z0-9]+"), "/tmp/tmp.XXXXXXXXXX"),  # mktemp -d
 ]
 

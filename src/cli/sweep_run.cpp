@@ -29,8 +29,10 @@ PlantSteps plant_steps_now() { return {plant_steps_taken(), plant_steps_skipped(
 void log_plant_steps(const std::string& command, PlantSteps since, double seconds) {
   const double steps = static_cast<double>(plant_steps_taken() - since.taken);
   const double skipped = static_cast<double>(plant_steps_skipped() - since.skipped);
-  spdlog::info("{}: {:.4g} plant steps in {:.1f} s, {:.3g} per second; {:.1f}% of them skipped by the early exit",
-               command, steps, seconds, steps / std::max(seconds, 1e-9), steps > 0.0 ? 100.0 * skipped / steps : 0.0);
+  spdlog::info(
+      "{}: {:.4g} plant steps in {:.1f} s, {:.1f}% of them skipped by the early exit; {:.3g} simulated per second",
+      command, steps, seconds, steps > 0.0 ? 100.0 * skipped / steps : 0.0,
+      (steps - skipped) / std::max(seconds, 1e-9));
 }
 
 std::vector<ExperimentDigest> run_whole_sweep(const SweepManifest& m, const std::filesystem::path& dir, RunContext ctx,

@@ -32,8 +32,8 @@ struct PlantSteps {
   std::uint64_t taken = 0, skipped = 0;
 };
 PlantSteps plant_steps_now();
-// Logs "CMD: N plant steps in S s, R per second; P% of them skipped by the early exit" for the
-// steps taken since `since`.
+// Logs "CMD: N plant steps in S s, P% of them skipped by the early exit; R simulated per second"
+// for the steps taken since `since` (R counts the steps simulated, not those skipped).
 void log_plant_steps(const std::string& command, PlantSteps since, double seconds);
 
 // Runs every job of `m` without a valid job file in `dir`, then writes the sweep's outputs there

@@ -40,8 +40,9 @@ inline double up(double x) { return x + (std::abs(x) * 0x1p-51 + 0x1p-1073); }
 inline double down(double x) { return x - (std::abs(x) * 0x1p-51 + 0x1p-1073); }
 // [lo, hi] moved outward by one ulp; the whole line when a bound is NaN
 inline Enclosure widen(double lo, double hi) {
-  if (std::isnan(lo) || std::isnan(hi)) return {-kInf, kInf};
-  return {down(lo), up(hi)};
+  const double l = down(lo), h = up(hi);  // up(-inf) is NaN, as is any bound from a NaN
+  if (std::isnan(l) || std::isnan(h)) return {-kInf, kInf};
+  return {l, h};
 }
 inline Enclosure hull4(double a, double b, double c, double d) {
   if (std::isnan(a) || std::isnan(b) || std::isnan(c) || std::isnan(d)) return {-kInf, kInf};

@@ -44,6 +44,9 @@ std::optional<SettledSet> cart_pole_settled_set(const CartPoleConfig& p, const d
   SettleProblem pr;
   pr.dim = 4;
   pr.bounds = {{0, p.target_angle}, {2, p.target_position}};
+  // the velocities weighted 100: measured on five controllers, the episodes then enter the set
+  // far earlier than with Q = I (docs/performance.md#early-exit)
+  pr.weights = {1.0, 100.0, 1.0, 100.0};
   const std::array<double, 4> k{gains[0], gains[1], gains[2], gains[3]};
   pr.enclose = [&p, k](const std::vector<double>& half, std::vector<Enclosure>& jac) {
     JState x;

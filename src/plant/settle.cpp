@@ -11,9 +11,9 @@ namespace {
 
 using Mat = Eigen::MatrixXd;
 
-// P with M' P M - P = -I, from the Kronecker form (M' (x) M' - I) vec P = -vec I (column-major
+// P with M' P M - P = -Q, from the Kronecker form (M' (x) M' - I) vec P = -vec Q (column-major
 // vec: vec(A X B) = (B' (x) A) vec X); symmetrised
-Mat lyapunov(const Mat& m) {
+Mat lyapunov(const Mat& m, const Mat& q) {
   const Eigen::Index d = m.rows(), n = d * d;
   Mat k(n, n);
   for (Eigen::Index j = 0; j < d; ++j)
@@ -21,7 +21,7 @@ Mat lyapunov(const Mat& m) {
       for (Eigen::Index l = 0; l < d; ++l)
         for (Eigen::Index c = 0; c < d; ++c) k(i + j * d, c + l * d) = m(l, j) * m(c, i);
   k -= Mat::Identity(n, n);
-  Eigen::VectorXd rhs = -Eigen::Map<const Eigen::VectorXd>(Mat::Identity(d, d).eval().data(), n);
+  Eigen::VectorXd rhs = -Eigen::Map<const Eigen::VectorXd>(q.data(), n);
   const Eigen::VectorXd p = k.partialPivLu().solve(rhs);
   Mat out = Eigen::Map<const Mat>(p.data(), d, d);
   return 0.5 * (out + out.transpose());
@@ -55,13 +55,25 @@ std::optional<SettledSet> certify_settled(const SettleProblem& pr) {
   // definite P exists exactly when M / r is stable (Lyapunov's theorem).
   const double rho = Eigen::EigenSolver<Mat>(m, false).eigenvalues().cwiseAbs().maxCoeff();
   if (!(rho < 1.0)) return std::nullopt;
-  const Mat p = lyapunov(m / (0.5 * (1.0 + rho)));
+  Mat q = Mat::Identity(d, d);
+  for (std::size_t i = 0; i < std::min(dim, pr.weights.size()); ++i) {
+    if (!(pr.weights[i] > 0.0)) return std::nullopt;
+    q(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i)) = pr.weights[i];
+  }
+  const Mat p = lyapunov(m / (0.5 * (1.0 + rho)), q);
   if (!p.allFinite()) return std::nullopt;
   const Eigen::LLT<Mat> llt(p);
   if (llt.info() != Eigen::Success) return std::nullopt;
   const Mat u = llt.matrixU();
   const Mat u_inv = u.triangularView<Eigen::Upper>().solve(Mat::Identity(d, d));
   if (!u_inv.allFinite()) return std::nullopt;
+  // The rounding of the kernel's map, some 1e-13 |x| (docs/performance.md#early-exit), weighs
+  // cond(U) times as much in |.|_P; |U|_F |U^-1|_F bounds cond(U), and 1e6 keeps that product
+  // below 1e-7, a tenth of the margin.
+  if (!(u.norm() * u_inv.norm() <= 1e6)) return std::nullopt;
+  // U^-1 as computed: U u_inv = I + E, so |U J U^-1| <= |U J u_inv| / (1 - |E|)
+  const double residual = (u * u_inv - Mat::Identity(d, d)).norm();
+  if (!(residual < 1e-6)) return std::nullopt;
   const Mat u_abs = u.cwiseAbs(), u_inv_abs = u_inv.cwiseAbs();
   // the box around S per unit radius: sqrt((P^-1)_ii), P^-1 = U^-1 U^-T
   std::vector<double> width(dim);
@@ -82,8 +94,9 @@ std::optional<SettledSet> certify_settled(const SettleProblem& pr) {
       }
     const double sigma = Eigen::JacobiSVD<Mat>(u * mid * u_inv).singularValues()(0);
     const double spread = (u_abs * rad * u_inv_abs).norm();  // Frobenius: bounds the spectral norm
-    // the slack covers the rounding of these few products of 4 x 4 matrices
-    const double k = (sigma + spread) * (1.0 + 1e-12);
+    // the slack covers the rounding of these few products of small matrices and of the SVD
+    // (relative, some 1e-15), the division that of the computed inverse
+    const double k = (sigma + spread) * (1.0 + 1e-12) / (1.0 - residual);
     return std::isfinite(k) ? k : std::numeric_limits<double>::infinity();
   };
   // kappa over the box around S of radius c

@@ -4,18 +4,21 @@
 // S = {x : |U x|^2 <= level} (U upper triangular) inside given bounds on some components (a
 // plant's target region) that f maps into itself:
 //
-//   1. P solves the discrete Lyapunov equation A' P A - P = -I for A = M / r, M the Jacobian of
-//      f at 0 and r = (1 + rho(M)) / 2 (none when M is not stable): then |M|_P < r. U is the
-//      transpose of P's Cholesky factor, |x|_P = |U x|.
+//   1. P solves the discrete Lyapunov equation A' P A - P = -Q for A = M / r, M the Jacobian of
+//      f at 0, r = (1 + rho(M)) / 2 (none when M is not stable) and Q = diag(weights): then
+//      |M|_P < r. U is the transpose of P's Cholesky factor, |x|_P = |U x|. The weights shape
+//      the set and change nothing else.
 //   2. For a radius c, B is the box around S (half widths c sqrt((P^-1)_ii)). The plant encloses
 //      the Jacobian of f over B in intervals [J] = J_m +- R. For x in S the mean value theorem
 //      gives f(x) = J x for some J in [J] (B is convex and holds the segment from 0 to x), so
 //      |f(x)|_P <= kappa |x|_P with kappa = sigma_max(U J_m U^-1) + |(|U| R |U^-1|)|_F.
-//   3. kappa <= 1 - kSettleMargin proves f(S) inside S in exact arithmetic; the margin covers the
-//      floating-point map's own rounding (relative 1e-13 or so of |x|, docs/performance.md).
-//      The search tries the largest radius whose box meets the bounds, then the radius where
-//      kappa, about linear in c, would reach 1 - kSettleMargin, halved, then halves that until it
-//      proves it.
+//   3. kappa <= 1 - kSettleMargin proves f(S) inside S for the exact map f, up to the rounding
+//      of kappa's own few matrix products (a slack of 1e-12, and the computed U^-1's residual);
+//      the margin covers the floating-point map's rounding (some 1e-13 of |x|, times cond(U) in
+//      |.|_P, which must stay below 1e6: docs/performance.md#early-exit). The search tries the
+//      largest radius whose box meets the bounds, then, while kappa is too large, half the
+//      radius where the line through kappa at rest and the last kappa would reach the bound (at
+//      most half the last radius).
 //
 // The set is what the rollout engine tests each lane against: a state in S stays in S, so in
 // the bounds, at every later step.
@@ -46,6 +49,8 @@ struct SettleProblem {
   std::function<bool(const std::vector<double>& half, std::vector<Enclosure>& jacobian)> enclose;
   // |x_i| <= bound on all of S, as (i, bound) pairs: the plant's target region
   std::vector<std::pair<std::size_t, double>> bounds;
+  // Q's diagonal (positive; missing entries 1): the plant's choice of the set's shape
+  std::vector<double> weights;
 };
 
 // 1 - kappa at least this, for a certificate

@@ -215,15 +215,15 @@ struct Block {
   }
 };
 
-// Runs specs [lo, hi) (hi - lo <= the block's stride) for their whole horizon; D states and M
-// actions known at compile time for the common shape (the recording's loops then unroll), or at
-// run time when D = M = 0.
 // The settled sets of a rollout's specs: sets[which[i]] for spec i, or none where which[i] < 0.
 struct SpecSets {
   std::vector<SettledSet> sets;
   std::vector<std::ptrdiff_t> which;
 };
 
+// Runs specs [lo, hi) (hi - lo <= the block's stride) for their whole horizon; D states and M
+// actions known at compile time for the common shape (the recording's loops then unroll), or at
+// run time when D = M = 0.
 template <std::size_t D, std::size_t M>
 void run_block(const Plant& plant, bool fused, std::span<const EpisodeSpec> specs, std::size_t lo, std::size_t hi,
                int steps, bool record, const SpecSets& settle, Block& b, std::vector<Trajectory>& out) {
