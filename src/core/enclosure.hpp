@@ -15,21 +15,6 @@
 
 namespace pgbench {
 
-struct Enclosure {
-  double lo = 0.0, hi = 0.0;
-  constexpr Enclosure() = default;
-  constexpr Enclosure(double v) : lo(v), hi(v) {}  // NOLINT: a constant is the point interval
-  constexpr Enclosure(double l, double h) : lo(l), hi(h) {}
-  double mid() const { return 0.5 * lo + 0.5 * hi; }
-  // an upper bound on the largest distance from mid() to a point of the interval
-  double rad() const {
-    const double m = mid(), r = std::max(hi - m, m - lo);
-    return r + (r * 0x1p-51 + 0x1p-1073);
-  }
-  double mag() const { return std::max(std::abs(lo), std::abs(hi)); }  // max |x| over the interval
-  bool finite() const { return std::isfinite(lo) && std::isfinite(hi); }
-};
-
 namespace interval_detail {
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 // x moved outward by at least one ulp: a correctly rounded result lies within half an ulp of the
@@ -38,7 +23,25 @@ inline constexpr double kInf = std::numeric_limits<double>::infinity();
 // one ulp, but as a library call it cost the certificate search half its time.)
 inline double up(double x) { return x + (std::abs(x) * 0x1p-51 + 0x1p-1073); }
 inline double down(double x) { return x - (std::abs(x) * 0x1p-51 + 0x1p-1073); }
-// [lo, hi] moved outward by one ulp; the whole line when a bound is NaN
+}  // namespace interval_detail
+
+struct Enclosure {
+  double lo = 0.0, hi = 0.0;
+  constexpr Enclosure() = default;
+  constexpr Enclosure(double v) : lo(v), hi(v) {}  // NOLINT: a constant is the point interval
+  constexpr Enclosure(double l, double h) : lo(l), hi(h) {}
+  double mid() const { return 0.5 * lo + 0.5 * hi; }
+  // an upper bound on the largest distance from mid() to a point of the interval
+  double rad() const {
+    const double m = mid();
+    return interval_detail::up(std::max(hi - m, m - lo));
+  }
+  double mag() const { return std::max(std::abs(lo), std::abs(hi)); }  // max |x| over the interval
+  bool finite() const { return std::isfinite(lo) && std::isfinite(hi); }
+};
+
+namespace interval_detail {
+// [lo, hi] moved outward by at least one ulp; the whole line when a bound is NaN
 inline Enclosure widen(double lo, double hi) {
   const double l = down(lo), h = up(hi);  // up(-inf) is NaN, as is any bound from a NaN
   if (std::isnan(l) || std::isnan(h)) return {-kInf, kInf};

@@ -105,9 +105,7 @@ void dump_json_streamed(const Json& j, const std::string& key, std::size_t count
     }
     out += "\n  ]";
   }
-  out += first ? "}\n" : "\n}\n";
-  if (first) out = "{}\n";
-  sink(out);
+  sink(first ? std::string("{}\n") : out + "\n}\n");
 }
 
 std::string compact_json(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }

@@ -1,7 +1,6 @@
 #include "experiment/learn.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cstdint>
 #include <iterator>
 #include <memory>
@@ -15,15 +14,6 @@
 #include "rollout/rollout.hpp"
 
 namespace pgbench {
-
-namespace {
-bool bitwise_equal(const Vec& a, const Vec& b) {
-  if (a.size() != b.size()) return false;
-  for (Eigen::Index i = 0; i < a.size(); ++i)
-    if (std::bit_cast<std::uint64_t>(a[i]) != std::bit_cast<std::uint64_t>(b[i])) return false;
-  return true;
-}
-}  // namespace
 
 std::uint64_t repeat_seed(std::uint64_t root, std::uint64_t repeat) { return derive_seed(root, {repeat}); }
 

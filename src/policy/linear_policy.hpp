@@ -5,11 +5,22 @@
 // A parameter vector holds K row-major (gain (a, j) at a * state_dim + j), then sigma when the
 // policy learns it; ParamLayout is the one place that says so.
 #include <Eigen/Core>
+#include <bit>
 #include <cstddef>
+#include <cstdint>
 
 namespace pgbench {
 
 using Vec = Eigen::VectorXd;
+
+// Whether two vectors hold the same bits (a policy is a pure function of its gains' bits: the
+// test reuse of learn.cpp, the settled sets of rollout.cpp)
+inline bool bitwise_equal(const Vec& a, const Vec& b) {
+  if (a.size() != b.size()) return false;
+  for (Eigen::Index i = 0; i < a.size(); ++i)
+    if (std::bit_cast<std::uint64_t>(a[i]) != std::bit_cast<std::uint64_t>(b[i])) return false;
+  return true;
+}
 
 struct ParamLayout {
   std::size_t state_dim = 0;

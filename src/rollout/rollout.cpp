@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <bit>
 #include <cassert>
 #include <utility>
 
@@ -348,15 +347,9 @@ void rollout(const Plant& plant, std::span<const EpisodeSpec> specs, int steps, 
       for (Eigen::Index a = 0; a < e.offset.size(); ++a) zero_offset = zero_offset && e.offset[a] == 0.0;
       return !(e.sigma > 0.0) && zero_offset;
     };
-    const auto same_gains = [](const EpisodeSpec& a, const EpisodeSpec& b) {
-      return a.gains.size() == b.gains.size() &&
-             std::equal(a.gains.data(), a.gains.data() + a.gains.size(), b.gains.data(), [](double x, double y) {
-               return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
-             });
-    };
     for (std::size_t i = 0; i < n;) {
       std::size_t j = i + 1;
-      while (j < n && same_gains(specs[i], specs[j]) && policy_of(specs[j]) == policy_of(specs[i])) ++j;
+      while (j < n && bitwise_equal(specs[i].gains, specs[j].gains) && policy_of(specs[j]) == policy_of(specs[i])) ++j;
       if (policy_of(specs[i]) && (j - i) * horizon >= kSettleMinSteps) {
         if (auto set = plant.settled_set(specs[i].gains.data())) {
           if (settle.which.empty()) settle.which.assign(n, -1);
